@@ -1,0 +1,97 @@
+"""Local metric frames: the UTM zone of the data, and transforms to and from it."""
+
+from dataclasses import dataclass
+
+import numpy as np
+import shapely
+from pyproj import CRS, Transformer
+from pyproj.exceptions import CRSError
+
+from .errors import InputError
+
+WGS84 = CRS.from_epsg(4326)
+
+
+def parse_crs(crs, what="layer"):
+    """A pyproj CRS from an authority id, WKT or pyproj CRS; clear error when missing."""
+    if crs is None or (isinstance(crs, str) and not crs.strip()):
+        raise InputError(f"{what} has no coordinate reference system; set one (e.g. EPSG:4326) first")
+    try:
+        return CRS.from_user_input(crs)
+    except CRSError as exc:
+        raise InputError(f"{what} has an unreadable CRS '{str(crs)[:80]}': {exc}") from exc
+
+
+def utm_crs_for_lonlat(lon, lat):
+    """The WGS 84 / UTM CRS (EPSG 326xx north, 327xx south) of a longitude/latitude."""
+    if not (-180.0 <= lon <= 180.0 and -80.0 <= lat <= 84.0):
+        raise InputError(f"position lon={lon}, lat={lat} is outside the UTM domain")
+    zone = int((lon + 180.0) // 6.0) % 60 + 1
+    return CRS.from_epsg((32600 if lat >= 0 else 32700) + zone)
+
+
+@dataclass(frozen=True)
+class LocalFrame:
+    """A metric working CRS and the transforms between it and a source CRS."""
+
+    source: CRS
+    metric: CRS
+
+    @classmethod
+    def for_data(cls, crs, x, y, what="layer"):
+        """The frame for coordinates x, y given in ``crs``.
+
+        A projected metric CRS is kept as is; a geographic one maps to the
+        UTM zone of the data's centroid."""
+        source = parse_crs(crs, what)
+        if source.is_projected and source.axis_info[0].unit_name in ("metre", "meter"):
+            return cls(source, source)
+        x = np.asarray(x, dtype=float)
+        y = np.asarray(y, dtype=float)
+        finite = np.isfinite(x) & np.isfinite(y)
+        if not finite.any():
+            raise InputError(f"{what} has no coordinates to choose a local metric CRS from")
+        to_geo = Transformer.from_crs(source, WGS84, always_xy=True)
+        lon, lat = to_geo.transform(float(np.mean(x[finite])), float(np.mean(y[finite])))
+        return cls(source, utm_crs_for_lonlat(lon, lat))
+
+    @classmethod
+    def for_geometries(cls, crs, geometries, what="layer"):
+        """The frame for shapely geometries given in ``crs``."""
+        geoms = [g for g in geometries if g is not None and not g.is_empty]
+        if not geoms:
+            raise InputError(f"{what} has no geometry to choose a local metric CRS from")
+        bounds = shapely.bounds(np.asarray(geoms, dtype=object))
+        return cls.for_data(crs, (bounds[:, 0] + bounds[:, 2]) / 2, (bounds[:, 1] + bounds[:, 3]) / 2, what)
+
+    @property
+    def is_identity(self):
+        return self.source == self.metric
+
+    def _transformer(self, inverse=False):
+        a, b = (self.metric, self.source) if inverse else (self.source, self.metric)
+        return Transformer.from_crs(a, b, always_xy=True)
+
+    def to_metric(self, x, y):
+        """Source → metric coordinates."""
+        if self.is_identity:
+            return np.asarray(x, dtype=float), np.asarray(y, dtype=float)
+        return self._transformer().transform(x, y)
+
+    def to_source(self, x, y):
+        """Metric → source coordinates."""
+        if self.is_identity:
+            return np.asarray(x, dtype=float), np.asarray(y, dtype=float)
+        return self._transformer(inverse=True).transform(x, y)
+
+    def geometry_to_metric(self, geometry):
+        if self.is_identity or geometry is None:
+            return geometry
+        t = self._transformer()
+        return shapely.transform(geometry, lambda xy: np.column_stack(t.transform(xy[:, 0], xy[:, 1])))
+
+    def geometry_to_source(self, geometry):
+        if self.is_identity or geometry is None:
+            return geometry
+        t = self._transformer(inverse=True)
+        return shapely.transform(geometry, lambda xy: np.column_stack(t.transform(xy[:, 0], xy[:, 1])))

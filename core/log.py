@@ -1,0 +1,19 @@
+"""The ``pednav`` logger.  Headless it writes to stderr; the plugin adds a
+handler that routes records to the QGIS message log."""
+
+import logging
+import sys
+
+LOGGER_NAME = "pednav"
+
+
+def get_logger(name=None):
+    """The package logger, or a child of it (``pednav.<name>``)."""
+    logger = logging.getLogger(LOGGER_NAME)
+    if not logger.handlers:
+        handler = logging.StreamHandler(sys.stderr)
+        handler.setFormatter(logging.Formatter("%(levelname)s %(name)s: %(message)s"))
+        logger.addHandler(handler)
+        logger.setLevel(logging.INFO)
+        logger.propagate = False
+    return logger.getChild(name) if name else logger

@@ -1,0 +1,195 @@
+"""The navigation-graph model shared by every graph builder and the filter.
+
+A graph is held as numpy arrays (one entry per node / per edge) plus the
+edge geometries (shapely LineStrings in the metric CRS, oriented A→B).  Its
+public schema, written to GeoPackage by ``processing`` and read back with
+:meth:`NavGraph.from_edge_features`, is:
+
+nodes: ``node_id``, ``kind``, ``level``, ``ref`` (portal id or source)
+edges: ``id``, ``node_a``, ``node_b``, ``length`` (m), ``azimuth`` (degrees
+from grid north, A→B), ``scene_id``, ``kind``, ``indoor``, ``level_from``,
+``level_to``, ``sigma_heading`` (degrees), ``sigma_pos`` (m), ``graph_type``,
+and one ``cost_<profile>`` per mobility profile (NULL = impassable).
+"""
+
+from dataclasses import dataclass, field
+
+import networkx as nx
+import numpy as np
+import shapely
+from shapely.geometry import LineString, Point
+
+from .angles import azimuth_deg
+from .errors import InputError
+from .features import Feature, FeatureSet
+
+EDGE_KINDS = ("corridor", "room", "hall", "footway", "sidewalk", "crossing", "square",
+              "stairs", "elevator", "open_area")
+VERTICAL_KINDS = ("stairs", "elevator")
+EDGE_FIELDS = ("id", "node_a", "node_b", "length", "azimuth", "scene_id", "kind", "indoor",
+               "level_from", "level_to", "sigma_heading", "sigma_pos", "graph_type")
+NODE_FIELDS = ("node_id", "kind", "level", "ref")
+
+
+@dataclass
+class NavGraph:
+    """Nodes and oriented edges of a navigation graph in a metric CRS."""
+
+    crs: object
+    node_id: np.ndarray
+    node_xy: np.ndarray  # (n, 2)
+    node_level: np.ndarray
+    node_kind: np.ndarray  # object array of str
+    node_ref: np.ndarray  # object array of str
+    edge_id: np.ndarray
+    edge_a: np.ndarray  # node ids
+    edge_b: np.ndarray
+    edge_geometry: list  # LineStrings A→B
+    edge_length: np.ndarray
+    edge_azimuth: np.ndarray  # degrees, A→B (of the chord)
+    edge_scene: np.ndarray  # object array of str
+    edge_kind: np.ndarray  # object array of str
+    edge_indoor: np.ndarray  # bool
+    edge_level_from: np.ndarray
+    edge_level_to: np.ndarray
+    edge_sigma_heading: np.ndarray  # degrees
+    edge_sigma_pos: np.ndarray  # metres
+    edge_cost: dict = field(default_factory=dict)  # profile -> float array, NaN = impassable
+    graph_type: str = "portal"
+
+    @property
+    def n_nodes(self):
+        return len(self.node_id)
+
+    @property
+    def n_edges(self):
+        return len(self.edge_id)
+
+    def node_index(self):
+        """Map node id → row index."""
+        return {int(n): i for i, n in enumerate(self.node_id)}
+
+    def to_networkx(self, profile=None):
+        """An undirected ``networkx.Graph``; with ``profile``, impassable edges are left out
+        and the weight is that profile's cost, else the length."""
+        g = nx.Graph()
+        for i, nid in enumerate(self.node_id):
+            g.add_node(int(nid), xy=tuple(self.node_xy[i]), level=float(self.node_level[i]),
+                       kind=self.node_kind[i])
+        costs = self.edge_cost.get(profile) if profile else None
+        if profile and costs is None:
+            raise InputError(f"graph has no cost for profile '{profile}'; profiles: {', '.join(self.edge_cost)}")
+        for j in range(self.n_edges):
+            w = float(self.edge_length[j]) if costs is None else float(costs[j])
+            if not np.isfinite(w):
+                continue
+            a, b = int(self.edge_a[j]), int(self.edge_b[j])
+            if g.has_edge(a, b) and g[a][b]["weight"] <= w:
+                continue
+            g.add_edge(a, b, weight=w, index=j)
+        return g
+
+    def node_features(self):
+        """Node records in the public schema (geometry: Point)."""
+        return FeatureSet("nodes", self.crs, [
+            Feature(int(self.node_id[i]), Point(self.node_xy[i]),
+                    {"node_id": int(self.node_id[i]), "kind": str(self.node_kind[i]),
+                     "level": float(self.node_level[i]), "ref": str(self.node_ref[i])})
+            for i in range(self.n_nodes)])
+
+    def edge_features(self):
+        """Edge records in the public schema (geometry: LineString A→B)."""
+        feats = []
+        for j in range(self.n_edges):
+            attrs = {
+                "id": int(self.edge_id[j]), "node_a": int(self.edge_a[j]), "node_b": int(self.edge_b[j]),
+                "length": float(self.edge_length[j]), "azimuth": float(self.edge_azimuth[j]),
+                "scene_id": str(self.edge_scene[j]), "kind": str(self.edge_kind[j]),
+                "indoor": bool(self.edge_indoor[j]), "level_from": float(self.edge_level_from[j]),
+                "level_to": float(self.edge_level_to[j]),
+                "sigma_heading": float(self.edge_sigma_heading[j]),
+                "sigma_pos": float(self.edge_sigma_pos[j]), "graph_type": self.graph_type,
+            }
+            for profile, cost in self.edge_cost.items():
+                c = float(cost[j])
+                attrs[f"cost_{profile}"] = c if np.isfinite(c) else None
+            feats.append(Feature(int(self.edge_id[j]), self.edge_geometry[j], attrs))
+        return FeatureSet("edges", self.crs, feats)
+
+    @classmethod
+    def from_edge_features(cls, edges, nodes=None):
+        """Rebuild a graph from edge records (and optionally node records).
+
+        Node positions come from the node layer when given, else from the
+        edge end points.  Missing required fields raise ``InputError``."""
+        required = ("node_a", "node_b")
+        feats = [f for f in edges.features]
+        if not feats:
+            raise InputError(f"edge layer '{edges.name}' has no feature")
+        missing = [k for k in required if k not in feats[0].attributes]
+        if missing:
+            raise InputError(f"edge layer '{edges.name}' lacks field(s) {', '.join(missing)}; "
+                             "expected a PedNav graph (node_a, node_b, ...)")
+        geoms, rows = [], []
+        for f in feats:
+            g = f.geometry
+            if g is not None and g.geom_type == "MultiLineString" and len(g.geoms) == 1:
+                g = g.geoms[0]
+            if g is None or g.is_empty or g.geom_type != "LineString":
+                raise InputError("edge geometry must be a LineString", source=edges.name, feature=f.fid)
+            geoms.append(LineString(np.asarray(g.coords)[:, :2]))
+            rows.append(f.attributes)
+
+        def column(name, default, dtype=float):
+            vals = [r.get(name) for r in rows]
+            return np.array([default if v is None else v for v in vals], dtype=dtype)
+
+        a = column("node_a", -1, np.int64)
+        b = column("node_b", -1, np.int64)
+        starts = np.array([g.coords[0] for g in geoms])
+        ends = np.array([g.coords[-1] for g in geoms])
+        lengths = np.array([g.length for g in geoms])
+        level_from = column("level_from", 0.0)
+        level_to = column("level_to", 0.0)
+        node_pos = {}
+        for j in range(len(rows)):
+            node_pos.setdefault(int(a[j]), (starts[j], level_from[j]))
+            node_pos.setdefault(int(b[j]), (ends[j], level_to[j]))
+        kinds, refs = {}, {}
+        if nodes is not None:
+            for f in nodes.features:
+                nid = f.attributes.get("node_id", f.fid)
+                lvl = f.attributes.get("level")
+                node_pos[int(nid)] = (np.asarray(f.geometry.coords[0][:2]), 0.0 if lvl is None else float(lvl))
+                kinds[int(nid)] = f.attributes.get("kind") or ""
+                refs[int(nid)] = f.attributes.get("ref") or ""
+        ids = np.array(sorted(node_pos), dtype=np.int64)
+        cost = {}
+        for key in rows[0]:
+            if key.startswith("cost_"):
+                cost[key[5:]] = np.array([np.nan if r.get(key) is None else float(r[key]) for r in rows])
+        indoor = np.array([bool(r.get("indoor")) for r in rows], dtype=bool)
+        sigma_h = column("sigma_heading", np.nan)
+        sigma_h = np.where(np.isfinite(sigma_h), sigma_h, np.where(indoor, 10.0, 20.0))
+        sigma_p = column("sigma_pos", np.nan)
+        sigma_p = np.where(np.isfinite(sigma_p), sigma_p, np.where(indoor, 1.0, 3.0))
+        return cls(
+            crs=edges.crs,
+            node_id=ids,
+            node_xy=np.array([node_pos[int(i)][0] for i in ids], dtype=float).reshape(-1, 2),
+            node_level=np.array([node_pos[int(i)][1] for i in ids], dtype=float),
+            node_kind=np.array([kinds.get(int(i), "") for i in ids], dtype=object),
+            node_ref=np.array([refs.get(int(i), "") for i in ids], dtype=object),
+            edge_id=column("id", 0, np.int64) if "id" in rows[0] else np.arange(len(rows), dtype=np.int64),
+            edge_a=a, edge_b=b, edge_geometry=geoms, edge_length=lengths,
+            edge_azimuth=azimuth_deg(ends[:, 0] - starts[:, 0], ends[:, 1] - starts[:, 1]),
+            edge_scene=np.array([str(r.get("scene_id") or "") for r in rows], dtype=object),
+            edge_kind=np.array([str(r.get("kind") or "corridor") for r in rows], dtype=object),
+            edge_indoor=indoor, edge_level_from=level_from, edge_level_to=level_to,
+            edge_sigma_heading=sigma_h, edge_sigma_pos=sigma_p, edge_cost=cost,
+            graph_type=str(rows[0].get("graph_type") or "portal"),
+        )
+
+    def bounds(self):
+        """(minx, miny, maxx, maxy) of the edges."""
+        return tuple(shapely.total_bounds(np.asarray(self.edge_geometry, dtype=object)))

@@ -1,0 +1,1 @@
+"""PedNav's GUI: plugin class, replay dock, layer styling."""

@@ -1,0 +1,38 @@
+"""Start-up check of PedNav's Python dependencies (QGIS embeds the system
+Python, which does not see a venv)."""
+
+import importlib
+
+# module name -> pip requirement
+REQUIRED = {
+    "numpy": "numpy",
+    "scipy": "scipy",
+    "shapely": "shapely>=2.0",
+    "networkx": "networkx",
+    "sklearn": "scikit-learn",
+    "pyproj": "pyproj",
+}
+OPTIONAL = {"ezdxf": "ezdxf", "skops": "skops"}
+
+
+def missing(modules=None):
+    """Pip requirements of the modules that cannot be imported (shapely < 2 counts as missing)."""
+    absent = []
+    for module, requirement in (modules or REQUIRED).items():
+        try:
+            mod = importlib.import_module(module)
+        except ImportError:
+            absent.append(requirement)
+            continue
+        if module == "shapely" and not str(getattr(mod, "__version__", "0")).startswith("2"):
+            absent.append(requirement)
+    return absent
+
+
+def install_hint(requirements):
+    """How to install ``requirements`` into the Python that QGIS runs."""
+    reqs = " ".join(f'"{r}"' for r in requirements)
+    return (f"PedNav needs these Python packages: {', '.join(requirements)}. Install them into "
+            f"QGIS's Python, e.g. on Debian/Ubuntu: /usr/bin/python3 -m pip install --user {reqs} "
+            f"(on Windows: run the OSGeo4W Shell and type: python -m pip install {reqs}); "
+            "then restart QGIS.")

@@ -1,0 +1,85 @@
+"""The PedNav plugin: Processing provider, menu and toolbar."""
+
+from pathlib import Path
+
+from qgis.core import Qgis, QgsApplication
+from qgis.PyQt.QtGui import QIcon
+from qgis.PyQt.QtWidgets import QAction
+
+from . import dependencies
+
+ICON = Path(__file__).resolve().parent.parent / "resources" / "icons" / "pednav.svg"
+MENU = "&PedNav"
+
+
+class PedNavPlugin:
+    """Created by ``classFactory``; ``iface`` is None under qgis_process."""
+
+    def __init__(self, iface):
+        self.iface = iface
+        self.provider = None
+        self.actions = []
+        self.toolbar = None
+        self.log_handler = None
+        self.missing = dependencies.missing()
+
+    def initProcessing(self):
+        """Register the provider (needs no iface: also called by qgis_process)."""
+        if self.missing:
+            self._warn_missing()
+            return
+        from ..processing.provider import PedNavProvider
+
+        self.provider = PedNavProvider()
+        QgsApplication.processingRegistry().addProvider(self.provider)
+
+    def initGui(self):
+        from ..core.log import get_logger
+        from . import qgis_log
+
+        self.log_handler = qgis_log.install(get_logger())
+        self.initProcessing()
+        self.toolbar = self.iface.addToolBar("PedNav")
+        self.toolbar.setObjectName("PedNavToolbar")
+        self._add_action("Check map layers…", self._open_algorithm("pednav:checklayers"))
+
+    def _add_action(self, text, callback, icon=ICON):
+        action = QAction(QIcon(str(icon)), text, self.iface.mainWindow())
+        action.triggered.connect(callback)
+        self.iface.addPluginToMenu(MENU, action)
+        self.toolbar.addAction(action)
+        self.actions.append(action)
+        return action
+
+    def _open_algorithm(self, alg_id):
+        def open_dialog():
+            import processing
+
+            processing.execAlgorithmDialog(alg_id, {})
+
+        return open_dialog
+
+    def _warn_missing(self):
+        message = dependencies.install_hint(self.missing)
+        from qgis.core import QgsMessageLog
+
+        QgsMessageLog.logMessage(message, "PedNav", Qgis.Critical)
+        if self.iface is not None:
+            self.iface.messageBar().pushMessage("PedNav", message, level=Qgis.Critical, duration=0)
+
+    def unload(self):
+        for action in self.actions:
+            if self.iface is not None:
+                self.iface.removePluginMenu(MENU, action)
+        self.actions = []
+        if self.toolbar is not None:
+            self.toolbar.deleteLater()
+            self.toolbar = None
+        if self.provider is not None:
+            QgsApplication.processingRegistry().removeProvider(self.provider)
+            self.provider = None
+        if self.log_handler is not None:
+            from ..core.log import get_logger
+
+            get_logger().removeHandler(self.log_handler)
+            self.log_handler = None

@@ -1,0 +1,1 @@
+"""PedNav's Processing provider and algorithms (one algorithm per module)."""
