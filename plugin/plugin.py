@@ -24,7 +24,9 @@ class PedNavPlugin:
         self.missing = dependencies.missing()
 
     def initProcessing(self):
-        """Register the provider (needs no iface: also called by qgis_process)."""
+        """Register the provider once (needs no iface: also called by qgis_process)."""
+        if self.provider is not None:
+            return
         if self.missing:
             self._warn_missing()
             return

@@ -31,9 +31,10 @@ _VARIANT = {int: QVariant.LongLong, float: QVariant.Double, str: QVariant.String
 
 
 class PedNavAlgorithm(QgsProcessingAlgorithm):
-    """Base class: subclasses set the class attributes and implement ``run``.
+    """Base class: subclasses set the class attributes and implement ``process``.
 
-    ``run(parameters, context, feedback)`` returns the outputs dict; a
+    ``process(parameters, context, feedback)`` returns the outputs dict (do not
+    override ``run``: QGIS calls it with other arguments); a
     :class:`PedNavError` raised inside becomes a ``QgsProcessingException``
     with its readable message, and a cancellation leaves no output behind
     (sinks are only created once every feature is computed)."""
@@ -44,6 +45,12 @@ class PedNavAlgorithm(QgsProcessingAlgorithm):
     GROUP_ID = ""
     HELP = ""
     TAGS = ()
+
+    def __init_subclass__(cls, **kwargs):
+        super().__init_subclass__(**kwargs)
+        if "run" in cls.__dict__:
+            raise TypeError(f"{cls.__name__}: implement process(parameters, context, feedback), not run() "
+                            "(QgsProcessingAlgorithm.run is QGIS's own entry point)")
 
     def tr(self, text):
         return QCoreApplication.translate("PedNav", text)
@@ -74,14 +81,14 @@ class PedNavAlgorithm(QgsProcessingAlgorithm):
 
     def processAlgorithm(self, parameters, context, feedback):
         try:
-            return self.run(parameters, context, feedback)
+            return self.process(parameters, context, feedback)
         except CancelledError as exc:
             raise QgsProcessingException(self.tr("Cancelled by the user; no output was written.")) from exc
         except PedNavError as exc:
             get_logger("processing").info("%s failed: %s", self.ALG_ID, exc)
             raise QgsProcessingException(str(exc)) from exc
 
-    def run(self, parameters, context, feedback):  # pragma: no cover - abstract
+    def process(self, parameters, context, feedback):  # pragma: no cover - abstract
         raise NotImplementedError
 
 

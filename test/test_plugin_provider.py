@@ -1,0 +1,86 @@
+"""The plugin loads as ``pednav``, registers its provider and runs checklayers."""
+
+from pathlib import Path
+
+import pytest
+from shapely.geometry import Polygon
+
+
+def test_plugin_loaded_from_symlinked_parent_not_repo_root(plugin, plugin_parent):
+    import pednav
+
+    repo = Path(__file__).resolve().parent.parent
+    assert Path(pednav.__file__).parent == plugin_parent / "pednav"
+    import sys
+
+    assert all(Path(p or ".").resolve() != repo for p in sys.path)
+    # QGIS's own processing package is the one imported, not ours
+    import processing
+
+    assert "pednav" not in processing.__file__
+
+
+def test_provider_registered_with_checklayers(provider):
+    assert provider.id() == "pednav"
+    assert provider.name() == "PedNav"
+    ids = [a.id() for a in provider.algorithms()]
+    assert "pednav:checklayers" in ids
+    for alg in provider.algorithms():
+        assert alg.shortHelpString(), f"{alg.id()} has no help text"
+        assert alg.displayName() and alg.group()
+
+
+def test_gui_menu_and_toolbar(plugin, qgis_iface):
+    plugin.initGui()
+    try:
+        assert plugin.actions, "no menu/toolbar action created"
+        assert plugin.toolbar is not None
+    finally:
+        for action in plugin.actions:
+            qgis_iface.removePluginMenu("&PedNav", action)
+        plugin.actions = []
+
+
+def _memory_polygons(name, polys, crs="EPSG:25832"):
+    from qgis.core import QgsFeature, QgsField, QgsGeometry, QgsVectorLayer
+    from qgis.PyQt.QtCore import QVariant
+
+    layer = QgsVectorLayer(f"Polygon?crs={crs}", name, "memory")
+    layer.dataProvider().addAttributes([QgsField("indoor", QVariant.String), QgsField("level", QVariant.String)])
+    layer.updateFields()
+    feats = []
+    for poly, indoor, level in polys:
+        f = QgsFeature(layer.fields())
+        f.setGeometry(QgsGeometry.fromWkt(poly.wkt))
+        f.setAttributes([indoor, level])
+        feats.append(f)
+    layer.dataProvider().addFeatures(feats)
+    return layer
+
+
+def test_checklayers_reports_invalid_geometry_and_tags(run_alg, tmp_path):
+    layer = _memory_polygons("rooms", [
+        (Polygon([(0, 0), (4, 0), (4, 3), (0, 3)]), "room", "0"),
+        (Polygon([(0, 0), (2, 2), (2, 0), (0, 2)]), "corridor", "0;1"),
+    ])
+    html = tmp_path / "report.html"
+    result = run_alg("checklayers", {"INPUT": [layer], "OUTPUT_HTML": str(html),
+                                     "OUTPUT_TABLE": "memory:", "OUTPUT_PROBLEMS": "memory:"})
+    assert result["INVALID_COUNT"] == 1
+    text = html.read_text(encoding="utf-8")
+    assert "Self-intersection" in text and "indoor: room (1), corridor (1)" in text
+    summary = result["OUTPUT_TABLE"]
+    if isinstance(summary, str):
+        from qgis.core import QgsProcessingContext, QgsProcessingUtils
+
+        summary = QgsProcessingUtils.mapLayerFromString(summary, QgsProcessingContext())
+    rows = [f.attributes() for f in summary.getFeatures()]
+    assert rows[0][0] == "rooms" and rows[0][2] == 2 and rows[0][4] == 1
+
+
+def test_checklayers_without_input_is_a_readable_error(run_alg, tmp_path):
+    from qgis.core import QgsProcessingException
+
+    with pytest.raises(QgsProcessingException):
+        run_alg("checklayers", {"INPUT": [], "OUTPUT_HTML": str(tmp_path / "r.html"),
+                                "OUTPUT_TABLE": "memory:", "OUTPUT_PROBLEMS": "memory:"})
