@@ -1,0 +1,56 @@
+"""Logging goes to stderr headless and to the QGIS message log in the GUI;
+the start-up dependency check names what is missing."""
+
+import logging
+
+
+def test_logger_writes_to_stderr_headless(capsys):
+    from pednav.core.log import get_logger
+
+    get_logger("trace").warning("gap of 3.2 s in gyro")
+    assert "WARNING pednav.trace: gap of 3.2 s in gyro" in capsys.readouterr().err
+
+
+def test_qgis_log_handler_routes_records(qgis_app):
+    from qgis.core import QgsApplication
+
+    from pednav.core.log import get_logger
+    from pednav.plugin import qgis_log
+
+    logger = get_logger()
+    received = []
+
+    def on_message(message, tag, level):
+        received.append((message, tag))
+
+    QgsApplication.messageLog().messageReceived.connect(on_message)
+    handler = qgis_log.install(logger)
+    try:
+        get_logger("graph").error("scene 12 has no portal")
+    finally:
+        QgsApplication.messageLog().messageReceived.disconnect(on_message)
+        logger.removeHandler(handler)
+        logger.handlers.clear()  # get_logger() re-adds the stderr handler next time
+    assert ("pednav.graph: scene 12 has no portal", "PedNav") in received
+    assert not any(isinstance(h, logging.StreamHandler) and not isinstance(h, qgis_log.QgisLogHandler)
+                   for h in logger.handlers)
+
+
+def test_missing_dependency_is_named_with_install_hint():
+    from pednav.plugin import dependencies
+
+    assert dependencies.missing() == []
+    absent = dependencies.missing({"numpy": "numpy", "no_such_module_xyz": "no-such-package>=1"})
+    assert absent == ["no-such-package>=1"]
+    hint = dependencies.install_hint(absent)
+    assert "no-such-package>=1" in hint and "pip install" in hint
+
+
+def test_plugin_without_dependencies_loads_and_warns(qgis_iface, monkeypatch):
+    import pednav
+    from pednav.plugin import dependencies
+
+    monkeypatch.setattr(dependencies, "missing", lambda modules=None: ["shapely>=2.0"])
+    plugin = pednav.classFactory(qgis_iface)
+    plugin.initProcessing()  # must not raise
+    assert plugin.provider is None
