@@ -123,7 +123,7 @@ class NavGraph:
         Node positions come from the node layer when given, else from the
         edge end points.  Missing required fields raise ``InputError``."""
         required = ("node_a", "node_b")
-        feats = [f for f in edges.features]
+        feats = list(edges.features)
         if not feats:
             raise InputError(f"edge layer '{edges.name}' has no feature")
         missing = [k for k in required if k not in feats[0].attributes]
