@@ -10,6 +10,8 @@ from typing import Optional
 
 import numpy as np
 
+from .crs import LocalFrame
+
 
 @dataclass
 class SensorSeries:
@@ -58,9 +60,16 @@ class Reference:
     level: np.ndarray  # NaN where unknown
     crs: object  # authority id / WKT; a local frame is described in ``Trace.local_frame``
     kind: str = "track"  # "track" (dense) or "landmarks" (e.g. IPIN POSI waypoints)
+    height: Optional[np.ndarray] = None  # metres (e.g. HCU waypoint heights), None when unknown
 
     def __len__(self):
         return len(self.t)
+
+    def to_metric(self):
+        """(x, y, LocalFrame): the positions in the local metric CRS (UTM zone for geographic ones)."""
+        frame = LocalFrame.for_data(self.crs, self.x, self.y, what="reference")
+        x, y = frame.to_metric(self.x, self.y)
+        return np.asarray(x, dtype=float), np.asarray(y, dtype=float), frame
 
 
 @dataclass
@@ -129,6 +138,7 @@ class Steps:
     height: np.ndarray
     level_change: np.ndarray
     sigma_heading: float = np.radians(5.0)  # σθ_PDR(t1), radians (E. 125)
+    meta: dict = field(default_factory=dict)  # e.g. PDR parameters used, vertical segments (stairs/elevator)
 
     def __len__(self):
         return len(self.t)

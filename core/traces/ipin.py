@@ -1,0 +1,101 @@
+"""IPIN competition GetSensorData logfiles (``ACCE;``, ``GYRO;``, ``POSI;`` ... lines).
+
+Inertial sensors are put on the app clock (AppTimestamp) through their own
+SensorTimestamp, which gives exact sample intervals: t = SensorTs − offset,
+with one offset (median SensorTs − AppTs over the inertial lines) for the
+shared sensor clock.  GNSS and POSI lines use the AppTimestamp."""
+
+from pathlib import Path
+
+import numpy as np
+
+from ..trace import Reference, Trace, TraceIssue
+from .common import BadLines, make_gnss, make_series, report_missing
+
+# record type → (trace sensor, number of numeric fields after the type)
+_SENSORS = {"ACCE": ("acc", 5), "GYRO": ("gyro", 5), "MAGN": ("mag", 5), "PRES": ("pressure", 3)}
+_OTHER_MIN_FIELDS = {"GNSS": 10, "POSI": 6, "AHRS": 8}
+KNOWN = set(_SENSORS) | set(_OTHER_MIN_FIELDS) | {
+    "LIGH", "PROX", "HUMI", "TEMP", "SOUN", "WIFI", "BLUE", "BLE4", "RFID", "IMUX", "IMUL", "IMUI", "GSBS", "GNSB"}
+
+
+def sniff(head):
+    """True when the text looks like a GetSensorData logfile."""
+    if "GetSensorData" in head[:400]:
+        return True
+    lines = [ln for ln in head.splitlines() if ln and not ln.startswith("%")][:20]
+    return bool(lines) and sum(ln.split(";", 1)[0] in KNOWN for ln in lines) >= max(1, len(lines) // 2)
+
+
+def read_ipin(path, skip_bad_lines=False):
+    """Read a GetSensorData logfile into a :class:`Trace` (POSI = reference landmarks)."""
+    path = Path(path)
+    errors = BadLines(skip_bad_lines)
+    rows = {k: [] for k in list(_SENSORS) + ["GNSS", "POSI", "AHRS"]}
+    unknown = {}
+    header = []
+    with open(path, encoding="utf-8", errors="replace") as fh:
+        for lineno, line in enumerate(fh, start=1):
+            line = line.strip()
+            if not line:
+                continue
+            if line.startswith("%"):
+                header.append(line)
+                continue
+            parts = line.split(";")
+            kind = parts[0]
+            if kind in _SENSORS or kind in _OTHER_MIN_FIELDS:
+                need = _SENSORS[kind][1] if kind in _SENSORS else _OTHER_MIN_FIELDS[kind]
+                fields = [p for p in parts[1:] if p != ""]
+                if len(fields) < need:
+                    errors.bad(path, lineno, f"{kind} line has {len(fields)} values, expected {need}")
+                    continue
+                try:
+                    rows[kind].append([float(v) for v in fields[:need]])
+                except ValueError:
+                    errors.bad(path, lineno, f"{kind} line has a non-numeric value: {line[:60]!r}")
+            elif kind in KNOWN:
+                continue
+            else:
+                unknown[kind] = unknown.get(kind, 0) + 1
+                if not kind.isalnum() or len(kind) != 4:
+                    errors.bad(path, lineno, f"not a GetSensorData record: {line[:60]!r}")
+    issues = []
+    arrays = {k: np.asarray(v, dtype=float) for k, v in rows.items()}
+    # one offset for the shared sensor clock (SensorTs − AppTs), from the inertial lines
+    offsets = [a[:, 1] - a[:, 0] for k, a in arrays.items() if k in _SENSORS and len(a)]
+    offset = float(np.median(np.concatenate(offsets))) if offsets else 0.0
+    trace = Trace(name=path.stem, source=str(path))
+    for kind, (name, _) in _SENSORS.items():
+        a = arrays[kind]
+        if len(a):
+            t = a[:, 1] - offset
+            values = a[:, 2:5] if name != "pressure" else a[:, 2]
+            setattr(trace, name, make_series(name, t, values, issues))
+    g = arrays["GNSS"]
+    if len(g):
+        # AppTs; SensorTs(unix); lat; lon; alt; bearing; accuracy; speed; sat in view; sat in use
+        repeated = np.concatenate([[False], np.diff(g[:, 1]) == 0])
+        if repeated.any():
+            issues.append(TraceIssue("duplicate", "gnss", f"{int(repeated.sum())} GNSS line(s) repeat the previous "
+                                     "fix (same receiver time); dropped", int(repeated.sum())))
+            g = g[~repeated]
+        trace.gnss = make_gnss(g[:, 0], g[:, 2], g[:, 3], g[:, 4], g[:, 6], None, None, g[:, 9], issues)
+        trace.meta["t0_unix"] = float(np.median(g[:, 1] - g[:, 0]))
+    p = arrays["POSI"]
+    if len(p):
+        # AppTs; counter; lat; lon; floor; building
+        trace.reference = Reference(t=p[:, 0], x=p[:, 3], y=p[:, 2], level=p[:, 4], crs="EPSG:4326",
+                                    kind="landmarks")
+        trace.meta["landmark_ids"] = p[:, 1].astype(int)
+        trace.meta["building_ids"] = p[:, 5].astype(int)
+    a = arrays["AHRS"]
+    if len(a):
+        trace.meta["ahrs"] = {"t": a[:, 1] - offset, "pitch_roll_yaw_deg": a[:, 2:5]}
+    for kind, n in unknown.items():
+        issues.append(TraceIssue("unknown_record", kind, f"{n} line(s) of unknown record type {kind!r} ignored", n))
+    trace.meta["header"] = header
+    trace.meta["format"] = "ipin"
+    trace.issues = issues + errors.issues()
+    report_missing(trace)
+    return trace

@@ -1,0 +1,157 @@
+"""Microsoft Indoor Location Competition 2.0 traces (``unix_ms<TAB>TYPE_...<TAB>values``).
+
+``TYPE_WAYPOINT x y`` are metres in the floor's local frame: x east and y north
+from the south-west corner of the floor GeoJSON's bounding box, whose size is
+``floor_info.json``'s width × height.  When the GeoJSON is found (option
+``floor_geojson``, else ``geojson_map.json`` beside the trace or one folder up)
+the waypoints are converted to WGS84 by the linear map of that frame onto the
+lon/lat box; otherwise they stay in the local frame (crs None)."""
+
+import json
+from pathlib import Path
+
+import numpy as np
+
+from ..errors import InputError
+from ..trace import Reference, Trace, TraceIssue
+from .common import BadLines, make_series, report_missing
+
+_SENSORS = {"TYPE_ACCELEROMETER": "acc", "TYPE_GYROSCOPE": "gyro", "TYPE_MAGNETIC_FIELD": "mag",
+            "TYPE_PRESSURE": "pressure"}
+
+
+def sniff(head):
+    return "TYPE_ACCELEROMETER" in head or "\tTYPE_" in head or head.startswith("#\tstartTime")
+
+
+def _find(path, name, given):
+    if given:
+        given = Path(given)
+        if not given.exists():
+            raise InputError("file not found", source=given)
+        return given
+    for folder in (path.parent, path.parent.parent):
+        if (folder / name).exists():
+            return folder / name
+    return None
+
+
+def _coordinates(obj):
+    """Every (lon, lat) pair of nested GeoJSON coordinates, as a list."""
+    if obj and isinstance(obj[0], (int, float)):
+        return [obj[:2]]
+    return [pair for item in obj for pair in _coordinates(item)]
+
+
+def floor_level(name):
+    """Level number of a competition floor name: F1 → 0, F2 → 1, B1 → -1 (NaN otherwise)."""
+    name = (name or "").strip().upper()
+    if len(name) > 1 and name[0] in "FB" and name[1:].isdigit():
+        n = int(name[1:])
+        return float(n - 1) if name[0] == "F" else float(-n)
+    return np.nan
+
+
+def local_frame(geojson_path, floor_info_path=None):
+    """The local-metre → lon/lat frame: dict with the lon/lat box and the frame's width/height in metres."""
+    try:
+        data = json.loads(Path(geojson_path).read_text(encoding="utf-8"))
+        coords = np.asarray([pair for f in data["features"] if f.get("geometry")
+                             for pair in _coordinates(f["geometry"]["coordinates"])], dtype=float)
+    except (OSError, ValueError, KeyError, TypeError) as exc:
+        raise InputError(f"cannot read the floor GeoJSON: {exc}", source=geojson_path) from exc
+    lon0, lat0 = coords.min(axis=0)
+    lon1, lat1 = coords.max(axis=0)
+    frame = {"lon0": float(lon0), "lat0": float(lat0), "lon1": float(lon1), "lat1": float(lat1),
+             "geojson": str(geojson_path)}
+    if floor_info_path is not None:
+        try:
+            info = json.loads(Path(floor_info_path).read_text(encoding="utf-8"))["map_info"]
+            frame["width"], frame["height"] = float(info["width"]), float(info["height"])
+        except (OSError, ValueError, KeyError, TypeError) as exc:
+            raise InputError(f"cannot read map_info width/height: {exc}", source=floor_info_path) from exc
+    else:  # the box's own size in metres (local tangent plane)
+        r = 6371008.8
+        frame["width"] = float(np.radians(lon1 - lon0) * r * np.cos(np.radians((lat0 + lat1) / 2)))
+        frame["height"] = float(np.radians(lat1 - lat0) * r)
+    return frame
+
+
+def local_to_lonlat(frame, x, y):
+    """Local floor metres → (lon, lat)."""
+    lon = frame["lon0"] + np.asarray(x, dtype=float) / frame["width"] * (frame["lon1"] - frame["lon0"])
+    lat = frame["lat0"] + np.asarray(y, dtype=float) / frame["height"] * (frame["lat1"] - frame["lat0"])
+    return lon, lat
+
+
+def read_msilc(path, skip_bad_lines=False, floor_geojson=None, floor_info=None):
+    """Read a Microsoft Indoor Location Competition 2.0 trace file into a :class:`Trace`."""
+    path = Path(path)
+    errors = BadLines(skip_bad_lines)
+    rows = {k: [] for k in list(_SENSORS) + ["TYPE_WAYPOINT"]}
+    header = {}
+    with open(path, encoding="utf-8", errors="replace") as fh:
+        for lineno, line in enumerate(fh, start=1):
+            line = line.rstrip("\r\n")
+            if not line.strip():
+                continue
+            if line.startswith("#"):
+                for item in line[1:].split("\t"):
+                    if ":" in item:
+                        key, _, value = item.partition(":")
+                        header.setdefault(key.strip(), value.strip())
+                continue
+            parts = line.split("\t")
+            if len(parts) < 2 or not parts[1].startswith("TYPE_"):
+                errors.bad(path, lineno, f"expected 'unix_ms<TAB>TYPE_...<TAB>values', got {line[:60]!r}")
+                continue
+            kind = parts[1]
+            if kind not in rows:
+                continue
+            need = 2 if kind == "TYPE_WAYPOINT" else 3
+            try:
+                vals = [float(parts[0])] + [float(v) for v in parts[2:2 + need]]
+            except ValueError:
+                errors.bad(path, lineno, f"{kind} line has a non-numeric value: {line[:60]!r}")
+                continue
+            if len(vals) < need + 1:
+                errors.bad(path, lineno, f"{kind} line has {len(vals) - 1} values, expected {need}")
+                continue
+            rows[kind].append(vals)
+    issues = []
+    arrays = {k: np.asarray(v, dtype=float).reshape(-1, 4 if k != "TYPE_WAYPOINT" else 3) for k, v in rows.items()}
+    starts = [a[0, 0] for a in arrays.values() if len(a)]
+    if not starts:
+        raise InputError("no sensor or waypoint line found", source=path)
+    t0_ms = float(header.get("startTime", min(starts))) if header.get("startTime", "").isdigit() else min(starts)
+    trace = Trace(name=path.stem, source=str(path))
+    trace.meta.update({"format": "msilc", "t0_unix": t0_ms / 1000.0, "header": header})
+    for kind, name in _SENSORS.items():
+        a = arrays[kind]
+        if len(a):
+            setattr(trace, name, make_series(name, (a[:, 0] - t0_ms) / 1000.0, a[:, 1:4], issues))
+    w = arrays["TYPE_WAYPOINT"]
+    if len(w):
+        t = (w[:, 0] - t0_ms) / 1000.0
+        order = np.argsort(t, kind="stable")
+        dup = np.concatenate([[False], (np.diff(t[order]) == 0)
+                              & (np.abs(np.diff(w[order, 1])) + np.abs(np.diff(w[order, 2])) == 0)])
+        if dup.any():
+            issues.append(TraceIssue("duplicate", "reference", f"{int(dup.sum())} repeated TYPE_WAYPOINT line(s) "
+                                     "(same time and position) dropped", int(dup.sum())))
+        w, t = w[order][~dup], t[order][~dup]
+        trace.meta["local_xy"] = w[:, 1:3].copy()
+        geojson = _find(path, "geojson_map.json", floor_geojson)
+        level = np.full(len(t), floor_level(header.get("FloorName")))
+        if geojson is not None:
+            frame = local_frame(geojson, _find(path, "floor_info.json", floor_info))
+            lon, lat = local_to_lonlat(frame, w[:, 1], w[:, 2])
+            trace.meta["local_frame"] = frame
+            trace.reference = Reference(t=t, x=lon, y=lat, level=level, crs="EPSG:4326", kind="landmarks")
+        else:
+            issues.append(TraceIssue("no_georeference", "reference", "no floor GeoJSON found: waypoints stay "
+                                     "in the floor's local metres (no CRS)"))
+            trace.reference = Reference(t=t, x=w[:, 1], y=w[:, 2], level=level, crs=None, kind="landmarks")
+    trace.issues = issues + errors.issues()
+    report_missing(trace)
+    return trace

@@ -1,0 +1,291 @@
+"""PedNav's own trace CSV schema (see docs/traces.md), read and written.
+
+Folder form (what the simulator writes)::
+
+    trace.json      {"format": "pednav-trace", "version": 1, "name", "t0_unix", "simulated",
+                     "step_count", "reference_crs", "reference_kind", "labels": [[t0, t1, class], ...], "meta"}
+    acc.csv         t,x,y,z          (s, m/s²)
+    gyro.csv        t,x,y,z          (s, rad/s)
+    mag.csv         t,x,y,z          (s, µT)
+    pressure.csv    t,pressure       (s, hPa)
+    gnss.csv        t,lat,lon,altitude,accuracy,hdop,snr,satellites   (empty cell = unknown)
+    reference.csv   t,x,y,level,height                                (reference_crs)
+    labels.csv      t_start,t_end,class
+    true_steps.csv  t,length,heading,level       (simulated traces: the steps actually walked)
+
+Single-file form: ``# pednav-trace v1`` first line, optional ``# key=value``
+lines (name, t0_unix, simulated, step_count, reference_crs, reference_kind),
+then a header over any of the columns ``t, acc_x..z, gyro_x..z, mag_x..z,
+pressure, gnss_<field>, ref_<field>``; a row fills the columns of the sensors
+sampled at that time and leaves the others empty."""
+
+import json
+from pathlib import Path
+
+import numpy as np
+from pyproj import CRS
+
+from ..errors import InputError
+from ..trace import Reference, Trace
+from .common import BadLines, make_gnss, make_series, read_table, report_missing
+
+MAGIC = "# pednav-trace"
+XYZ = ("x", "y", "z")
+GNSS_FIELDS = ("lat", "lon", "altitude", "accuracy", "hdop", "snr", "satellites")
+REF_FIELDS = ("x", "y", "level", "height")
+FOLDER_FILES = {"acc": XYZ, "gyro": XYZ, "mag": XYZ, "pressure": ("pressure",), "gnss": GNSS_FIELDS,
+                "reference": REF_FIELDS}
+_PREFIX = {"acc": "acc_", "gyro": "gyro_", "mag": "mag_", "pressure": "", "gnss": "gnss_", "reference": "ref_"}
+
+
+def sniff(head):
+    return head.startswith(MAGIC)
+
+
+def sniff_folder(folder):
+    meta = Path(folder) / "trace.json"
+    if meta.exists():
+        return True
+    acc = Path(folder) / "acc.csv"
+    if acc.exists():
+        with open(acc, encoding="utf-8", errors="replace") as fh:
+            return fh.readline().strip().replace(" ", "") == "t,x,y,z"
+    return False
+
+
+def _header_table(path, errors, allow_empty):
+    """(column names, table) of a CSV whose first non-comment line is its header."""
+    skip, names, comments = 0, None, {}
+    with open(path, encoding="utf-8", errors="replace") as fh:
+        for line in fh:
+            skip += 1
+            text = line.strip()
+            if text.startswith("#"):
+                key, sep, value = text.lstrip("#").partition("=")
+                if sep:
+                    comments[key.strip()] = value.strip()
+                continue
+            if text:
+                names = [n.strip() for n in text.split(",")]
+                break
+    if not names or "t" not in names and "t_start" not in names:
+        raise InputError(f"expected a header line naming the columns (t,...), found {names}", source=path, line=skip)
+    table = read_table(path, len(names), errors, delimiter=",", skip_header=skip, allow_empty=allow_empty,
+                       min_cols=1 if allow_empty else None)
+    return names, table, comments
+
+
+def _columns(names, table, wanted, prefix, path):
+    """Columns ``prefix+wanted`` (NaN when absent) and the rows where the first one is set."""
+    cols = []
+    for w in wanted:
+        key = prefix + w
+        cols.append(table[:, names.index(key)] if key in names else np.full(len(table), np.nan))
+    cols = np.column_stack(cols) if cols else np.empty((len(table), 0))
+    return cols
+
+
+def _fill(trace, parts, crs, kind, issues):
+    """Put per-sensor (t, columns) tables into ``trace``."""
+    for name in ("acc", "gyro", "mag", "pressure"):
+        if name in parts:
+            t, v = parts[name]
+            setattr(trace, name, make_series(name, t, v[:, 0] if name == "pressure" else v, issues))
+    if "gnss" in parts:
+        t, v = parts["gnss"]
+        trace.gnss = make_gnss(t, *v.T, issues=issues)
+    if "reference" in parts:
+        t, v = parts["reference"]
+        height = v[:, 3] if np.isfinite(v[:, 3]).any() else None
+        trace.reference = Reference(t=t, x=v[:, 0], y=v[:, 1], level=v[:, 2], crs=crs, kind=kind, height=height)
+
+
+def _bool(text):
+    return str(text).strip().lower() in ("1", "true", "yes")
+
+
+def read_pednav_folder(folder, skip_bad_lines=False):
+    folder = Path(folder)
+    errors = BadLines(skip_bad_lines)
+    meta = {}
+    if (folder / "trace.json").exists():
+        try:
+            meta = json.loads((folder / "trace.json").read_text(encoding="utf-8"))
+        except ValueError as exc:
+            raise InputError(f"not valid JSON: {exc}", source=folder / "trace.json") from exc
+    trace = Trace(name=meta.get("name", folder.name), source=str(folder), simulated=bool(meta.get("simulated")),
+                  step_count=meta.get("step_count"))
+    issues = []
+    parts = {}
+    for name, wanted in FOLDER_FILES.items():
+        path = folder / f"{name}.csv"
+        if path.exists():
+            names, table, _ = _header_table(path, errors, allow_empty=name in ("gnss", "reference"))
+            parts[name] = (table[:, names.index("t")], _columns(names, table, wanted, "", path))
+    _fill(trace, parts, meta.get("reference_crs"), meta.get("reference_kind", "track"), issues)
+    labels_path = folder / "labels.csv"
+    labels = meta.get("labels", [])
+    if labels_path.exists():
+        labels = _read_labels(labels_path, errors)
+    trace.meta.update(meta.get("meta", {}))
+    trace.meta.update({"format": "pednav", "t0_unix": meta.get("t0_unix"), "labels": [tuple(x) for x in labels]})
+    steps_path = folder / "true_steps.csv"
+    if steps_path.exists():
+        names, table, _ = _header_table(steps_path, errors, allow_empty=True)
+        trace.meta["true_steps"] = {n: table[:, i] for i, n in enumerate(names)}
+    trace.issues = issues + errors.issues()
+    report_missing(trace)
+    return trace
+
+
+def _read_labels(path, errors):
+    labels = []
+    with open(path, encoding="utf-8", errors="replace") as fh:
+        for lineno, line in enumerate(fh, start=1):
+            parts = [p.strip() for p in line.strip().split(",")]
+            if lineno == 1 or not line.strip():
+                continue
+            try:
+                labels.append((float(parts[0]), float(parts[1]), parts[2]))
+            except (ValueError, IndexError):
+                errors.bad(path, lineno, "expected t_start,t_end,class")
+    return labels
+
+
+def read_pednav_file(path, skip_bad_lines=False):
+    path = Path(path)
+    errors = BadLines(skip_bad_lines)
+    names, table, comments = _header_table(path, errors, allow_empty=True)
+    trace = Trace(name=comments.get("name", path.stem), source=str(path), simulated=_bool(comments.get("simulated")),
+                  step_count=int(comments["step_count"]) if comments.get("step_count", "").isdigit() else None)
+    t = table[:, names.index("t")]
+    parts = {}
+    for name, wanted in FOLDER_FILES.items():
+        cols = _columns(names, table, wanted, _PREFIX[name], path)
+        rows = np.isfinite(cols[:, 0])
+        if rows.any():
+            parts[name] = (t[rows], cols[rows])
+    issues = []
+    _fill(trace, parts, comments.get("reference_crs"), comments.get("reference_kind", "track"), issues)
+    t0 = comments.get("t0_unix")
+    trace.meta.update({"format": "pednav", "t0_unix": float(t0) if t0 else None, "labels": []})
+    trace.issues = issues + errors.issues()
+    report_missing(trace)
+    return trace
+
+
+def _crs_text(crs):
+    if crs is None or isinstance(crs, str):
+        return crs
+    return CRS.from_user_input(crs).to_wkt()
+
+
+def _save(path, header, columns, fmt):
+    """CSV with a header; NaN cells are written empty (never 'nan')."""
+    data = np.column_stack(columns)
+    with open(path, "w", encoding="utf-8", newline="\n") as fh:
+        fh.write(",".join(header) + "\n")
+        if not np.isnan(data).any():
+            np.savetxt(fh, data, delimiter=",", fmt=fmt)
+            return
+        for row in data:
+            fh.write(",".join("" if not np.isfinite(v) else f % v for v, f in zip(row, fmt)) + "\n")
+
+
+def _json_safe(value):
+    if isinstance(value, dict):
+        return {str(k): _json_safe(v) for k, v in value.items()}
+    if isinstance(value, (list, tuple)):
+        return [_json_safe(v) for v in value]
+    if isinstance(value, np.ndarray):
+        return _json_safe(value.tolist())
+    if isinstance(value, np.generic):
+        value = value.item()
+    if isinstance(value, float) and not np.isfinite(value):
+        return None
+    return value if isinstance(value, (str, int, float, bool)) or value is None else str(value)
+
+
+def write_pednav_csv(trace, folder_or_file):
+    """Write ``trace`` in PedNav's schema: a folder (default) or, for a ``*.csv`` path, one wide file.
+
+    The folder form also writes the ground truth (reference.csv, labels.csv,
+    true_steps.csv when the trace has them).  Returns the path written."""
+    out = Path(folder_or_file)
+    if out.suffix.lower() == ".csv":
+        _write_single(trace, out)
+        return out
+    out.mkdir(parents=True, exist_ok=True)
+    for name in ("acc", "gyro", "mag"):
+        s = getattr(trace, name)
+        if s is not None:
+            _save(out / f"{name}.csv", ("t",) + XYZ, [s.t, s.values], ["%.5f", "%.6f", "%.6f", "%.6f"])
+    if trace.pressure is not None:
+        _save(out / "pressure.csv", ("t", "pressure"), [trace.pressure.t, trace.pressure.values], ["%.5f", "%.4f"])
+    g = trace.gnss
+    if g is not None:
+        _save(out / "gnss.csv", ("t",) + GNSS_FIELDS,
+              [g.t, g.lat, g.lon, g.altitude, g.accuracy, g.hdop, g.snr, g.satellites],
+              ["%.3f", "%.8f", "%.8f", "%.2f", "%.2f", "%.2f", "%.1f", "%.0f"])
+    r = trace.reference
+    if r is not None:
+        height = r.height if r.height is not None else np.full(len(r), np.nan)
+        _save(out / "reference.csv", ("t",) + REF_FIELDS, [r.t, r.x, r.y, r.level, height],
+              ["%.3f", "%.3f", "%.3f", "%g", "%.3f"])
+    labels = trace.meta.get("labels") or []
+    with open(out / "labels.csv", "w", encoding="utf-8", newline="\n") as fh:
+        fh.write("t_start,t_end,class\n")
+        fh.writelines(f"{a:.3f},{b:.3f},{c}\n" for a, b, c in labels)
+    steps = trace.meta.get("true_steps")
+    if steps:
+        keys = list(steps)
+        _save(out / "true_steps.csv", keys, [np.asarray(steps[k], dtype=float) for k in keys],
+              ["%.4f"] * len(keys))
+    extra = {k: v for k, v in trace.meta.items() if k not in ("labels", "true_steps", "format", "t0_unix")}
+    meta = {"format": "pednav-trace", "version": 1, "name": trace.name, "t0_unix": trace.meta.get("t0_unix"),
+            "simulated": bool(trace.simulated), "step_count": trace.step_count,
+            "reference_crs": _crs_text(r.crs) if r is not None else None,
+            "reference_kind": r.kind if r is not None else None, "labels": [list(x) for x in labels],
+            "meta": extra}
+    (out / "trace.json").write_text(json.dumps(_json_safe(meta), indent=1), encoding="utf-8")
+    return out
+
+
+def _write_single(trace, path):
+    """One wide CSV over the union of all timestamps."""
+    groups = []
+    for name, wanted in FOLDER_FILES.items():
+        obj = getattr(trace, name)
+        if obj is None or not len(obj):
+            continue
+        if name == "gnss":
+            cols = np.column_stack([getattr(obj, f) for f in GNSS_FIELDS])
+        elif name == "reference":
+            h = obj.height if obj.height is not None else np.full(len(obj), np.nan)
+            cols = np.column_stack([obj.x, obj.y, obj.level, h])
+        else:
+            cols = obj.values.reshape(len(obj), -1)
+        groups.append(([_PREFIX[name] + w if name != "pressure" else "pressure" for w in wanted], obj.t, cols))
+    times = np.unique(np.concatenate([g[1] for g in groups])) if groups else np.empty(0)
+    header, columns = ["t"], [times]
+    for names, t, cols in groups:
+        full = np.full((len(times), cols.shape[1]), np.nan)
+        full[np.searchsorted(times, t)] = cols
+        header += names
+        columns.append(full)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    r = trace.reference
+    lines = [f"{MAGIC} v1", f"# name={trace.name}", f"# simulated={str(bool(trace.simulated)).lower()}"]
+    if trace.meta.get("t0_unix") is not None:
+        lines.append(f"# t0_unix={trace.meta['t0_unix']}")
+    if trace.step_count is not None:
+        lines.append(f"# step_count={trace.step_count}")
+    if r is not None:
+        lines += [f"# reference_crs={_crs_text(r.crs)}", f"# reference_kind={r.kind}"]
+    tmp = path.with_suffix(".tmp")
+    _save(tmp, header, columns, ["%.5f"] + ["%.8f"] * (len(header) - 1))
+    with open(path, "w", encoding="utf-8", newline="\n") as fh:
+        fh.write("\n".join(lines) + "\n")
+        with open(tmp, encoding="utf-8") as src:
+            fh.writelines(src)
+    tmp.unlink()
