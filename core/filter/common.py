@@ -1,0 +1,144 @@
+"""Pieces shared by the graph and surface filters: GNSS selection (rejection
+test §V.3.3.2.1), systematic resampling, weights, per-step output arrays."""
+
+from dataclasses import dataclass, field
+
+import numpy as np
+from pyproj import Transformer
+
+from ..crs import WGS84, parse_crs
+
+
+@dataclass
+class GnssObservations:
+    """GNSS fixes in the metric CRS with the outcome of the rejection test.
+
+    ``indicators`` says, per fix, which quality indicators the test used:
+    ``"snr+hdop"``, ``"snr"``, ``"hdop"``, ``"accuracy+satellites"``,
+    ``"accuracy"``, ``"satellites"`` or ``"none"`` (then the fix is rejected)."""
+
+    t: np.ndarray
+    x: np.ndarray
+    y: np.ndarray
+    sigma: np.ndarray  # m, σ of Σ_GNSS (E. 128)
+    accepted: np.ndarray  # bool
+    indicators: np.ndarray  # object array of str
+    reason: np.ndarray  # object array of str: why a fix was rejected ("" when accepted)
+
+    def __len__(self):
+        return len(self.t)
+
+    @classmethod
+    def empty(cls):
+        e = np.zeros(0)
+        return cls(e, e, e, e, np.zeros(0, bool), np.zeros(0, object), np.zeros(0, object))
+
+    @classmethod
+    def from_fixes(cls, fixes, metric_crs, params):
+        """Project ``fixes`` (a :class:`~pednav.core.trace.GnssFixes`, WGS 84) and run the rejection test."""
+        if fixes is None or len(fixes) == 0:
+            return cls.empty()
+        lat = np.asarray(fixes.lat, dtype=float)
+        lon = np.asarray(fixes.lon, dtype=float)
+        to_metric = Transformer.from_crs(WGS84, parse_crs(metric_crs, "graph"), always_xy=True)
+        x, y = to_metric.transform(lon, lat)
+        x, y = np.asarray(x, dtype=float), np.asarray(y, dtype=float)
+        n = len(lat)
+
+        def col(name):
+            v = getattr(fixes, name, None)
+            return np.full(n, np.nan) if v is None else np.asarray(v, dtype=float)
+
+        snr, hdop, acc, sats = col("snr"), col("hdop"), col("accuracy"), col("satellites")
+        accepted = np.zeros(n, bool)
+        indicators = np.full(n, "none", dtype=object)
+        reason = np.full(n, "", dtype=object)
+        for i in range(n):  # a handful of fixes per trace: clarity over vectorisation
+            tests = {}
+            if np.isfinite(snr[i]) or np.isfinite(hdop[i]):
+                if np.isfinite(snr[i]):
+                    tests["snr"] = (snr[i] >= params.gnss_snr_min, f"SNR {snr[i]:.1f} < {params.gnss_snr_min:g}")
+                if np.isfinite(hdop[i]):
+                    tests["hdop"] = (hdop[i] <= params.gnss_hdop_max, f"HDOP {hdop[i]:.1f} > {params.gnss_hdop_max:g}")
+            else:
+                if np.isfinite(acc[i]):
+                    tests["accuracy"] = (acc[i] <= params.gnss_accuracy_max,
+                                         f"accuracy {acc[i]:.1f} m > {params.gnss_accuracy_max:g} m")
+                if np.isfinite(sats[i]):
+                    tests["satellites"] = (sats[i] >= params.gnss_satellites_min,
+                                           f"{sats[i]:.0f} satellites < {params.gnss_satellites_min}")
+            if not (np.isfinite(x[i]) and np.isfinite(y[i])):
+                reason[i] = "no position"
+                continue
+            if not tests:
+                reason[i] = "no quality indicator"
+                continue
+            indicators[i] = "+".join(tests)
+            failed = [msg for ok, msg in tests.values() if not ok]
+            accepted[i] = not failed
+            reason[i] = "; ".join(failed)
+        sigma = np.where(np.isfinite(acc) & (acc > 0), acc, params.gnss_sigma)
+        return cls(np.asarray(fixes.t, dtype=float), x, y, sigma, accepted, indicators, reason)
+
+    def at_steps(self, step_t):
+        """Index of the last accepted fix in (t[i-1], t[i]] for every step (−1 when none)."""
+        out = np.full(len(step_t), -1, dtype=np.int64)
+        ok = np.flatnonzero(self.accepted)
+        if ok.size == 0 or len(step_t) == 0:
+            return out
+        ft = self.t[ok]
+        hi = np.searchsorted(ft, step_t, side="right") - 1
+        lo_t = np.concatenate([[-np.inf], step_t[:-1]])
+        has = (hi >= 0) & (ft[np.maximum(hi, 0)] > lo_t)
+        out[has] = ok[hi[has]]
+        return out
+
+
+def systematic_resample(weights, rng):
+    """Indices of a systematic resampling of normalised ``weights`` (one uniform draw)."""
+    n = len(weights)
+    cum = np.cumsum(weights)
+    cum[-1] = 1.0
+    u = (rng.random() + np.arange(n)) / n
+    return np.minimum(np.searchsorted(cum, u, side="right"), n - 1)
+
+
+def normalise_log(logw):
+    """(normalised weights, log weights shifted so that they sum to 1)."""
+    m = np.max(logw)
+    w = np.exp(logw - m)
+    s = w.sum()
+    w /= s
+    return w, logw - m - np.log(s)
+
+
+def sigma_heading_pdr(t, t1, sigma1, sigma_max):
+    """σθ_PDR(t) = σ1·√(t − t1) (E. 125), capped at ``sigma_max``."""
+    return min(sigma1 * np.sqrt(max(t - t1, 0.0)), sigma_max)
+
+
+@dataclass
+class StepRecords:
+    """Per-step outputs of a filter run (one entry per step)."""
+
+    n: int
+    cloud_size: int
+    fields: dict = field(default_factory=dict)
+
+    FLOAT = ("x", "y", "spread", "best_x", "best_y", "level", "k", "beta", "heading_offset", "neff")
+    INT = ("edge", "alpha", "observations", "gnss_fix")
+    BOOL = ("resampled", "recovered")
+
+    def __post_init__(self):
+        for name in self.FLOAT:
+            self.fields[name] = np.zeros(self.n)
+        for name in self.INT:
+            self.fields[name] = np.full(self.n, -1, dtype=np.int64)
+        for name in self.BOOL:
+            self.fields[name] = np.zeros(self.n, dtype=bool)
+        self.fields["cloud_xy"] = np.zeros((self.n, self.cloud_size, 2), dtype=np.float32)
+        self.fields["cloud_w"] = np.zeros((self.n, self.cloud_size), dtype=np.float32)
+
+    def set(self, i, **values):
+        for name, value in values.items():
+            self.fields[name][i] = value

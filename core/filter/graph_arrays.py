@@ -1,0 +1,148 @@
+"""A :class:`~pednav.core.navgraph.NavGraph` as flat straight-segment arrays for the filter.
+
+Every edge polyline is split at its vertices into straight segments (the
+intermediate vertices become extra nodes), so that a particle on a segment
+has one azimuth.  Node ``i < graph.n_nodes`` is row ``i`` of the graph's
+nodes; extra nodes follow.  Adjacency node → incident segments is CSR
+(``indptr``, ``indices``).  Levels are interpolated along vertical
+(stairs/elevator) edges by curvilinear abscissa.
+"""
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from ..angles import azimuth
+from ..errors import InputError
+from ..navgraph import VERTICAL_KINDS
+
+_EPS = 1e-9
+
+
+@dataclass
+class GraphArrays:
+    """Straight segments of a navigation graph (all metric, angles in radians)."""
+
+    node_xy: np.ndarray  # (n_nodes, 2)
+    node_level: np.ndarray  # (n_nodes,)
+    seg_a: np.ndarray  # (n_seg,) node index of end A
+    seg_b: np.ndarray  # node index of end B
+    ax: np.ndarray
+    ay: np.ndarray
+    bx: np.ndarray
+    by: np.ndarray
+    length: np.ndarray  # metres (0 for a purely vertical elevator segment)
+    azimuth: np.ndarray  # A→B, radians clockwise from grid north
+    sin_az: np.ndarray
+    cos_az: np.ndarray
+    level_a: np.ndarray
+    level_b: np.ndarray
+    sigma_heading: np.ndarray  # radians
+    sigma_pos: np.ndarray  # metres
+    vertical: np.ndarray  # bool: stairs / elevator
+    edge_row: np.ndarray  # row of the source edge in the NavGraph
+    edge_id: np.ndarray  # id of the source edge
+    indptr: np.ndarray  # CSR: segments incident to node n are indices[indptr[n]:indptr[n+1]]
+    indices: np.ndarray
+    levels: np.ndarray  # sorted distinct levels of the graph
+
+    @property
+    def n_segments(self):
+        return len(self.seg_a)
+
+    @property
+    def max_degree(self):
+        return int(np.max(np.diff(self.indptr))) if len(self.indptr) > 1 else 0
+
+    @classmethod
+    def from_navgraph(cls, graph):
+        """Split ``graph``'s edges into straight segments (see module doc)."""
+        if graph.n_edges == 0:
+            raise InputError("the navigation graph has no edge")
+        index = graph.node_index()
+        node_xy = [np.asarray(graph.node_xy, dtype=float).reshape(-1, 2)]
+        node_level = [np.asarray(graph.node_level, dtype=float)]
+        n_nodes = graph.n_nodes
+        seg_a, seg_b, coords_a, coords_b, lev_a, lev_b, rows = [], [], [], [], [], [], []
+        for j, geom in enumerate(graph.edge_geometry):
+            xy = np.asarray(geom.coords, dtype=float)[:, :2]
+            a, b = int(graph.edge_a[j]), int(graph.edge_b[j])
+            if a not in index or b not in index:
+                raise InputError(f"edge {int(graph.edge_id[j])} joins node(s) absent from the node list",
+                                 feature=int(graph.edge_id[j]))
+            steps = np.hypot(*np.diff(xy, axis=0).T)
+            keep = np.concatenate([[True], steps > _EPS])  # drop repeated vertices
+            xy = xy[keep]
+            if len(xy) < 2:  # a purely vertical edge (elevator shaft): one zero-length segment
+                xy = np.vstack([xy[0], xy[0]])
+            cum = np.concatenate([[0.0], np.cumsum(np.hypot(*np.diff(xy, axis=0).T))])
+            frac = cum / cum[-1] if cum[-1] > 0 else np.linspace(0.0, 1.0, len(cum))
+            lv = graph.edge_level_from[j] + (graph.edge_level_to[j] - graph.edge_level_from[j]) * frac
+            inner = len(xy) - 2
+            ids = [index[a]] + list(range(n_nodes, n_nodes + inner)) + [index[b]]
+            if inner:
+                node_xy.append(xy[1:-1])
+                node_level.append(lv[1:-1])
+                n_nodes += inner
+            seg_a.extend(ids[:-1])
+            seg_b.extend(ids[1:])
+            coords_a.append(xy[:-1])
+            coords_b.append(xy[1:])
+            lev_a.append(lv[:-1])
+            lev_b.append(lv[1:])
+            rows.extend([j] * (len(xy) - 1))
+        node_xy = np.vstack(node_xy)
+        node_level = np.concatenate(node_level)
+        seg_a = np.asarray(seg_a, dtype=np.int64)
+        seg_b = np.asarray(seg_b, dtype=np.int64)
+        pa, pb = np.vstack(coords_a), np.vstack(coords_b)
+        rows = np.asarray(rows, dtype=np.int64)
+        length = np.hypot(pb[:, 0] - pa[:, 0], pb[:, 1] - pa[:, 1])
+        az = azimuth(pb[:, 0] - pa[:, 0], pb[:, 1] - pa[:, 1])
+        kinds = np.asarray(graph.edge_kind, dtype=object)[rows]
+        sloped = graph.edge_level_from[rows] != graph.edge_level_to[rows]
+        vertical = np.isin(kinds.astype(str), VERTICAL_KINDS) | sloped
+        sigma_h = np.radians(np.asarray(graph.edge_sigma_heading, dtype=float)[rows])
+        sigma_p = np.asarray(graph.edge_sigma_pos, dtype=float)[rows]
+        # CSR adjacency: each segment appears under both of its end nodes (once for a self-loop)
+        ends = np.concatenate([seg_a, seg_b])
+        segs = np.concatenate([np.arange(len(seg_a)), np.arange(len(seg_a))])
+        loop = np.concatenate([np.zeros(len(seg_a), bool), seg_a == seg_b])
+        ends, segs = ends[~loop], segs[~loop]
+        order = np.lexsort((segs, ends))
+        indices = segs[order]
+        indptr = np.zeros(n_nodes + 1, dtype=np.int64)
+        np.add.at(indptr, ends + 1, 1)
+        indptr = np.cumsum(indptr)
+        levels = np.unique(np.concatenate([graph.edge_level_from, graph.edge_level_to]))
+        return cls(node_xy=node_xy, node_level=node_level, seg_a=seg_a, seg_b=seg_b,
+                   ax=pa[:, 0].copy(), ay=pa[:, 1].copy(), bx=pb[:, 0].copy(), by=pb[:, 1].copy(),
+                   length=length, azimuth=az, sin_az=np.sin(az), cos_az=np.cos(az),
+                   level_a=np.concatenate(lev_a), level_b=np.concatenate(lev_b),
+                   sigma_heading=sigma_h, sigma_pos=sigma_p, vertical=vertical, edge_row=rows,
+                   edge_id=np.asarray(graph.edge_id, dtype=np.int64)[rows],
+                   indptr=indptr, indices=indices.astype(np.int64), levels=levels[np.isfinite(levels)])
+
+    def positions(self, seg, dp):
+        """(x, y, level) of particles at abscissa ``dp`` on segments ``seg``."""
+        length = self.length[seg]
+        f = np.divide(dp, length, out=np.zeros_like(dp, dtype=float), where=length > 0)
+        x = self.ax[seg] + f * (self.bx[seg] - self.ax[seg])
+        y = self.ay[seg] + f * (self.by[seg] - self.ay[seg])
+        level = self.level_a[seg] + f * (self.level_b[seg] - self.level_a[seg])
+        return x, y, level
+
+    def project(self, x, y):
+        """Project one point on every segment: (distance, abscissa) arrays over segments."""
+        dx, dy = self.bx - self.ax, self.by - self.ay
+        l2 = dx * dx + dy * dy
+        t = np.divide((x - self.ax) * dx + (y - self.ay) * dy, l2, out=np.zeros_like(l2), where=l2 > 0)
+        t = np.clip(t, 0.0, 1.0)
+        px, py = self.ax + t * dx, self.ay + t * dy
+        return np.hypot(px - x, py - y), t * self.length
+
+    def segments_on_level(self, level, tolerance=0.5):
+        """Mask of segments whose level span comes within ``tolerance`` of ``level``."""
+        lo = np.minimum(self.level_a, self.level_b) - tolerance
+        hi = np.maximum(self.level_a, self.level_b) + tolerance
+        return (level >= lo) & (level <= hi)

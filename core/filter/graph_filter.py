@@ -1,0 +1,367 @@
+"""The particle filter on the navigation graph (thesis §V.3, E. 116–131).
+
+Particle state ``[seg, Dp, δ, k, α, β, γ, ω]``: straight segment of the graph
+(see :mod:`.graph_arrays`), abscissa on it from end A, travel direction δ
+(+1 = A→B), step-length scale k, step-detection correction α, misalignment β,
+heading offset γ of the magnetometer (addition), log weight.  Everything is
+vectorised over particles; the only Python loops are over steps and over the
+few node-overrun passes of one step.  Each particle also carries the level
+the barometer says it should be on (its start level plus the level changes
+seen since), so an unknown start level is never a problem.
+"""
+
+import networkx as nx
+import numpy as np
+
+from ..errors import InputError
+from ..log import get_logger
+from ..progress import no_progress
+from .common import StepRecords, normalise_log, sigma_heading_pdr, systematic_resample
+
+LOG = get_logger("filter")
+MAX_PASSES = 64  # node transitions per particle and step (a step never crosses more in a real graph)
+
+
+class GraphParticleFilter:
+    """Particles on a :class:`~pednav.core.filter.graph_arrays.GraphArrays`."""
+
+    def __init__(self, arrays, params, n_particles, rng):
+        if n_particles < 1:
+            raise InputError(f"the number of particles must be ≥ 1 (got {n_particles})", field="PARTICLES")
+        self.g = arrays
+        self.p = params.validate()
+        self.n = int(n_particles)
+        self.rng = rng
+        self.beta_max = np.radians(params.beta_max_deg)
+        self.alpha_cum = np.cumsum(np.asarray(params.alpha_probs, dtype=float) / np.sum(params.alpha_probs))
+        self.use_levels = True
+        self._build_connectors()
+
+    # ----------------------------------------------------------------- set-up
+    def _build_connectors(self):
+        """Nodes touching stairs/lift segments, and for each the node reached on every level."""
+        g = self.g
+        vert = np.flatnonzero(g.vertical)
+        if vert.size == 0:
+            self.conn_node = np.zeros(0, dtype=np.int64)
+            self.conn_reach = np.zeros((0, len(g.levels)), dtype=np.int64)
+            return
+        vg = nx.Graph()
+        vg.add_edges_from(zip(g.seg_a[vert].tolist(), g.seg_b[vert].tolist()))
+        nodes = np.array(sorted(vg.nodes), dtype=np.int64)
+        reach = np.full((len(nodes), len(g.levels)), -1, dtype=np.int64)
+        row = {int(n): i for i, n in enumerate(nodes)}
+        for comp in nx.connected_components(vg):  # few stairs/lifts: a Python loop at set-up only
+            comp = np.array(sorted(comp), dtype=np.int64)
+            for li, level in enumerate(g.levels):
+                on = comp[np.abs(g.node_level[comp] - level) < 0.25]
+                if on.size == 0:
+                    continue
+                for c in comp:
+                    d = np.hypot(*(g.node_xy[on] - g.node_xy[c]).T)
+                    reach[row[int(c)], li] = on[np.argmin(d)]
+        self.conn_node = nodes
+        self.conn_reach = reach
+
+    # ----------------------------------------------------------- init / reset
+    def candidates(self, x, y, radius, level=np.nan):
+        """Segments within ``radius`` of (x, y) (on ``level`` if finite): (segments, abscissae, distances)."""
+        dist, dp = self.g.project(x, y)
+        mask = dist <= radius
+        if np.isfinite(level):
+            mask &= self.g.segments_on_level(level)
+        idx = np.flatnonzero(mask)
+        return idx, dp[idx], dist[idx]
+
+    def nearest_distance(self, x, y, level=np.nan):
+        dist, _ = self.g.project(x, y)
+        if np.isfinite(level):
+            on = self.g.segments_on_level(level)
+            if on.any():
+                dist = dist[on]
+        return float(np.min(dist))
+
+    def _place(self, x, y, radius, level, idx):
+        """Put the particles ``idx`` on the graph around (x, y); False when no edge is in reach."""
+        segs, dps, _ = self.candidates(x, y, radius, level)
+        if segs.size == 0:
+            return False
+        m = len(idx)
+        pick = np.arange(m) % segs.size  # spread equally over the map-matched positions (Figure 78)
+        seg = segs[pick]
+        dp = np.clip(dps[pick] + self.p.init_spread * self.rng.standard_normal(m), 0.0, self.g.length[seg])
+        self.seg[idx] = seg
+        self.dp[idx] = dp
+        self.delta[idx] = np.where(self.rng.random(m) < 0.5, -1.0, 1.0)  # E. 117
+        _, _, lv = self.g.positions(seg, dp)
+        self.target[idx] = level if np.isfinite(level) else self._snap_level(lv)
+        return True
+
+    def initialise(self, x, y, level=np.nan):
+        """Map-matched initialisation around (x, y) (§V.3.1); InputError when no edge is near."""
+        n, p = self.n, self.p
+        self.seg = np.zeros(n, dtype=np.int64)
+        self.dp = np.zeros(n)
+        self.delta = np.ones(n)
+        self.target = np.zeros(n)
+        if not self._place(x, y, p.init_radius, level, np.arange(n)):
+            where = f" on level {level:g}" if np.isfinite(level) else ""
+            raise InputError(f"no graph edge within {p.init_radius:g} m of the start ({x:.1f}, {y:.1f}){where}: "
+                             f"the nearest is {self.nearest_distance(x, y, level):.1f} m away "
+                             "(check the start point, the graph and their CRS, or raise init_radius)")
+        self.k = np.clip(1.0 + p.sigma_k_init * self.rng.standard_normal(n), p.k_min, p.k_max)  # E. 120
+        self.alpha = np.ones(n, dtype=np.int64)
+        self.beta = np.zeros(n)
+        self.gamma = np.radians(p.heading_offset_deg) * (2.0 * self.rng.random(n) - 1.0)
+        self.logw = np.full(n, -np.log(n))
+
+    def _resample_to_uniform(self):
+        w, _ = normalise_log(self.logw)
+        keep = systematic_resample(w, self.rng)
+        for name in ("seg", "dp", "delta", "k", "alpha", "beta", "gamma", "target"):
+            setattr(self, name, getattr(self, name)[keep])
+        self.logw = np.full(self.n, -np.log(self.n))
+
+    def reset_at(self, x, y, radius, level=np.nan):
+        """Re-initialise every particle around (x, y), keeping the k and γ statistics (POI reset, recovery)."""
+        self._resample_to_uniform()
+        saved = (self.seg.copy(), self.dp.copy(), self.delta.copy(), self.target.copy())
+        if not self._place(x, y, radius, level, np.arange(self.n)):
+            self.seg, self.dp, self.delta, self.target = saved
+            return False
+        return True
+
+    # ------------------------------------------------------------ propagation
+    def _snap_level(self, level):
+        """Nearest graph level of each value."""
+        levels = self.g.levels
+        if levels.size == 0:
+            return np.asarray(level, dtype=float)
+        i = np.clip(np.searchsorted(levels, level), 1, max(len(levels) - 1, 1))
+        lo, hi = levels[i - 1], levels[np.minimum(i, len(levels) - 1)]
+        return np.where(np.abs(level - lo) <= np.abs(hi - level), lo, hi)
+
+    def apply_level_change(self, change):
+        """Move every particle's barometric target level by ``change`` levels, snapped onto the graph's
+        levels in that direction (floor numbering of the graph need not match the barometer's count)."""
+        levels = self.g.levels
+        if change == 0 or levels.size == 0:
+            return
+        want = self.target + change
+        ahead = (levels[None, :] - self.target[:, None]) * np.sign(change) > 0.25
+        cost = np.where(ahead, np.abs(levels[None, :] - want[:, None]), np.inf)
+        best = np.argmin(cost, axis=1)
+        self.target = np.where(np.isfinite(cost[np.arange(self.n), best]), levels[best], self.target)
+
+    def _choose(self, node, cur, target):
+        """Next segment at ``node`` for particles arriving on ``cur`` (−1: dead end, bounce back).
+
+        Uniform among the other incident segments (Figure 80), except that stairs/lift segments
+        leading away from the barometric target level are ``vertical_wrong_weight`` times as likely."""
+        g = self.g
+        start = g.indptr[node]
+        deg = g.indptr[node + 1] - start
+        width = max(g.max_degree, 1)
+        cols = np.arange(width)
+        pos = np.minimum(start[:, None] + cols[None, :], len(g.indices) - 1)
+        cand = g.indices[pos]
+        w = ((cols[None, :] < deg[:, None]) & (cand != cur[:, None])).astype(float)
+        if self.use_levels and g.vertical.any():
+            vert = g.vertical[cand]
+            far = np.where(g.seg_a[cand] == node[:, None], g.level_b[cand], g.level_a[cand])
+            here = g.node_level[node][:, None]
+            toward = np.abs(far - target[:, None]) < np.abs(here - target[:, None]) - 1e-6
+            w *= np.where(vert & ~toward, self.p.vertical_wrong_weight, 1.0)
+        cum = np.cumsum(w, axis=1)
+        total = cum[:, -1]
+        r = self.rng.random(len(node)) * total
+        pick = np.minimum((cum <= r[:, None]).sum(axis=1), width - 1)
+        return np.where(total > 0, cand[np.arange(len(node)), pick], -1)
+
+    def _transitions(self, du):
+        """Carry every particle whose DU left its segment over the nodes (remainder carried, repeated)."""
+        g = self.g
+        seg, delta = self.seg, self.delta
+        idx = np.flatnonzero((du < 0.0) | (du > g.length[seg]))
+        passes = 0
+        while idx.size and passes < MAX_PASSES:
+            s, u = seg[idx], du[idx]
+            at_b = u > g.length[s]
+            node = np.where(at_b, g.seg_b[s], g.seg_a[s])
+            rem = np.where(at_b, u - g.length[s], -u)
+            new = self._choose(node, s, self.target[idx])
+            new = np.where(new < 0, s, new)  # dead end: turn back on the same segment
+            from_a = g.seg_a[new] == node
+            seg[idx] = new
+            delta[idx] = np.where(from_a, 1.0, -1.0)
+            du[idx] = np.where(from_a, rem, g.length[new] - rem)
+            still = (du[idx] < 0.0) | (du[idx] > g.length[new])
+            idx = idx[still]
+            passes += 1
+        if idx.size:
+            du[idx] = np.clip(du[idx], 0.0, g.length[seg[idx]])
+        self.dp = du
+
+    def propagate(self, step_length):
+        """One detected step (§V.3.2): U-turn, β, k, α, DU (E. 124), node transitions, γ walk."""
+        p, n, rng = self.p, self.n, self.rng
+        u = rng.random((3, n))
+        self.delta = np.where(u[0] < p.p_uturn, -self.delta, self.delta)
+        self.beta = self.beta_max * (2.0 * u[1] - 1.0)  # E. 118
+        self.alpha = np.searchsorted(self.alpha_cum, u[2], side="right").clip(0, 2)  # E. 123
+        z = rng.standard_normal((3, n))
+        k = self.k + p.sigma_k_walk * z[0]  # E. 121–122
+        k = np.where(k < p.k_min, 2 * p.k_min - k, k)
+        self.k = np.clip(np.where(k > p.k_max, 2 * p.k_max - k, k), p.k_min, p.k_max)
+        du = self.k * step_length * self.delta * self.alpha + p.graph_noise * z[1] + self.dp  # E. 124
+        self._transitions(du)
+        if p.heading_offset_walk_deg > 0:
+            self.gamma = self.gamma + np.radians(p.heading_offset_walk_deg) * z[2]
+
+    def transfer_vertically(self, x, y, level):
+        """Particles on another level than their barometric target, near a stairs/lift node of their
+        level that leads to the target, go through it (the walker stood in a lift: no step moved them)."""
+        g = self.g
+        if self.conn_node.size == 0 or g.levels.size == 0:
+            return 0
+        wrong = np.flatnonzero(np.abs(level - self.target) > self.p.level_deadzone)
+        if wrong.size == 0:
+            return 0
+        tli = np.searchsorted(g.levels, self.target[wrong]).clip(0, len(g.levels) - 1)
+        dest = self.conn_reach[:, tli].T  # (wrong, connectors): node reached on the target level
+        cxy = g.node_xy[self.conn_node]
+        d = np.hypot(x[wrong, None] - cxy[None, :, 0], y[wrong, None] - cxy[None, :, 1])
+        same_level = np.abs(g.node_level[self.conn_node][None, :] - level[wrong, None]) < 0.5
+        d = np.where(same_level & (dest >= 0), d, np.inf)
+        best = np.argmin(d, axis=1)
+        ok = d[np.arange(wrong.size), best] <= self.p.vertical_transfer_radius
+        if not ok.any():
+            return 0
+        moved = wrong[ok]
+        node = dest[ok, best[ok]]
+        new = self._choose(node, np.full(moved.size, -1), self.target[moved])
+        valid = new >= 0
+        moved, node, new = moved[valid], node[valid], new[valid]
+        from_a = g.seg_a[new] == node
+        self.seg[moved] = new
+        self.delta[moved] = np.where(from_a, 1.0, -1.0)
+        self.dp[moved] = np.where(from_a, 0.0, g.length[new])
+        return int(moved.size)
+
+    # ----------------------------------------------------------------- update
+    def log_likelihood(self, heading, sigma_pdr, x, y, level, fix=None):
+        """Heading (E. 126), GNSS (E. 129–130) and barometric-level log-likelihood of every particle."""
+        g, seg = self.g, self.seg
+        theta_id = g.azimuth[seg] + np.where(self.delta < 0, np.pi, 0.0)
+        r = np.mod(heading - theta_id - self.beta - self.gamma + np.pi, 2 * np.pi) - np.pi  # wrapped
+        var = g.sigma_heading[seg] ** 2 + sigma_pdr ** 2
+        ll = np.where(g.length[seg] > 0, -0.5 * r * r / var, 0.0)  # no heading in a lift shaft
+        if fix is not None:
+            fx, fy, fs = fix
+            ll -= 0.5 * ((x - fx) ** 2 + (y - fy) ** 2) / (fs * fs)
+        if self.use_levels:
+            excess = np.maximum(np.abs(level - self.target) - self.p.level_deadzone, 0.0)
+            ll -= 0.5 * (excess / self.p.level_sigma) ** 2
+        return ll
+
+    # -------------------------------------------------------------- estimates
+    def estimate(self, w, x, y, level):
+        """Weighted estimates of one step (see :class:`StepRecords`)."""
+        g = self.g
+        mx, my = float(w @ x), float(w @ y)
+        spread = float(np.sqrt(max(w @ ((x - mx) ** 2 + (y - my) ** 2), 0.0)))
+        rows = g.edge_row[self.seg]
+        mass = np.bincount(rows, weights=w, minlength=int(g.edge_row.max()) + 1)
+        best = int(np.argmax(mass))
+        on = rows == best
+        wb = w[on] / max(w[on].sum(), 1e-300)
+        levels = self._snap_level(level)
+        if g.levels.size:
+            li = np.searchsorted(g.levels, levels).clip(0, len(g.levels) - 1)
+            lvl = float(g.levels[np.argmax(np.bincount(li, weights=w, minlength=len(g.levels)))])
+        else:
+            lvl = 0.0
+        return {"x": mx, "y": my, "spread": spread, "best_x": float(wb @ x[on]), "best_y": float(wb @ y[on]),
+                    "edge": int(g.edge_id[np.flatnonzero(g.edge_row == best)[0]]), "level": lvl,
+                    "k": float(w @ self.k), "beta": float(w @ self.beta),
+                    "heading_offset": float(np.arctan2(w @ np.sin(self.gamma), w @ np.cos(self.gamma))),
+                    "alpha": int(np.argmax(np.bincount(self.alpha, weights=w, minlength=3)))}
+
+    # -------------------------------------------------------------------- run
+    def run(self, steps, start_xy, start_level=np.nan, gnss=None, observer=None, cloud_size=200,
+            progress=None, use_levels=None):
+        """Filter every step of ``steps`` from ``start_xy``; returns :class:`StepRecords` fields.
+
+        ``gnss`` is a :class:`~pednav.core.filter.common.GnssObservations` in the graph CRS;
+        ``observer`` follows :class:`~pednav.core.filter.observations.Observer`."""
+        progress = progress or no_progress
+        n_steps = len(steps)
+        if n_steps == 0:
+            raise InputError("the trace has no detected step: nothing to filter")
+        t = np.asarray(steps.t, dtype=float)
+        length = np.nan_to_num(np.asarray(steps.length, dtype=float), nan=0.0)
+        heading = np.asarray(steps.heading, dtype=float)
+        if not np.isfinite(heading).all():
+            raise InputError(f"{int((~np.isfinite(heading)).sum())} step heading(s) are not finite",
+                             field="heading")
+        level_change = np.nan_to_num(np.asarray(steps.level_change, dtype=float), nan=0.0)
+        has_baro = np.isfinite(np.asarray(steps.height, dtype=float)).any() or np.any(level_change != 0)
+        self.use_levels = has_baro if use_levels is None else bool(use_levels)
+        sigma1 = steps.sigma_heading if self.p.sigma_heading_drift_deg < 0 else np.radians(
+            self.p.sigma_heading_drift_deg)
+        sigma_max = np.radians(self.p.sigma_heading_max_deg)
+        fix_at = gnss.at_steps(t) if gnss is not None else np.full(n_steps, -1)
+        self.initialise(float(start_xy[0]), float(start_xy[1]), start_level)
+        cloud_size = min(cloud_size, self.n)
+        cloud = np.random.default_rng(0).choice(self.n, cloud_size, replace=False)  # fixed subsample slots
+        rec = StepRecords(n_steps, cloud_size)
+        vanish = np.log(self.p.vanish_likelihood) if self.p.vanish_likelihood > 0 else -np.inf
+        last = {"x": float(start_xy[0]), "y": float(start_xy[1]), "level": start_level}
+        for i in range(n_steps):
+            self.propagate(length[i])
+            if self.use_levels:
+                self.apply_level_change(level_change[i])
+                x, y, lv = self.g.positions(self.seg, self.dp)
+                if self.transfer_vertically(x, y, lv):
+                    x, y, lv = self.g.positions(self.seg, self.dp)
+            else:
+                x, y, lv = self.g.positions(self.seg, self.dp)
+            n_obs = 0
+            if observer is not None:
+                w, _ = normalise_log(self.logw)
+                lvl = float(self._snap_level(np.array([w @ lv]))[0])
+                for ob in observer.observe(i, float(t[i]), (float(w @ x), float(w @ y)), lvl) or ():
+                    if self.reset_at(ob.x, ob.y, ob.radius, ob.level):
+                        n_obs += 1
+                    else:
+                        LOG.info("step %d: observation %s has no graph edge within %.1f m; ignored",
+                                 i, ob.source, ob.radius)
+                if n_obs:
+                    x, y, lv = self.g.positions(self.seg, self.dp)
+            fi = int(fix_at[i])
+            fix = (gnss.x[fi], gnss.y[fi], gnss.sigma[fi]) if fi >= 0 else None
+            sig = sigma_heading_pdr(t[i], t[0], sigma1, sigma_max)
+            ll = self.log_likelihood(heading[i], sig, x, y, lv, fix)
+            recovered = bool(ll.max() < vanish)
+            if recovered:  # every particle contradicts the measurements: re-spread around the last estimate
+                radius = self.p.recovery_radius
+                if not self.reset_at(last["x"], last["y"], radius, last["level"]):
+                    radius = self.nearest_distance(last["x"], last["y"], last["level"]) + self.p.init_spread
+                    self.reset_at(last["x"], last["y"], radius, last["level"])
+                x, y, lv = self.g.positions(self.seg, self.dp)
+                ll = self.log_likelihood(heading[i], sig, x, y, lv, fix)
+                if ll.max() < vanish:
+                    ll = np.zeros(self.n)
+            w, self.logw = normalise_log(self.logw + ll)
+            neff = float(1.0 / np.sum(w * w))
+            est = self.estimate(w, x, y, lv)
+            rec.fields["cloud_xy"][i, :, 0] = x[cloud]
+            rec.fields["cloud_xy"][i, :, 1] = y[cloud]
+            rec.fields["cloud_w"][i] = w[cloud] * self.n
+            resampled = neff < self.p.resample_threshold * self.n
+            if resampled:
+                self._resample_to_uniform()
+            rec.set(i, neff=neff, resampled=resampled, recovered=recovered, observations=n_obs, gnss_fix=fi, **est)
+            last = est
+            progress((i + 1) / n_steps)
+        return rec.fields

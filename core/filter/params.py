@@ -1,0 +1,78 @@
+"""Parameters of the particle filters, with thesis-like defaults (§V.3).
+
+Angles are given in degrees here (what a user types) and converted inside
+the filters.  Every field is documented; docs/filter.md lists them too.
+"""
+
+from dataclasses import dataclass, fields
+
+from ..errors import InputError
+
+
+@dataclass
+class FilterParams:
+    """Particle-filter parameters (graph filter; the surface filter uses the shared ones)."""
+
+    # --- initialisation (§V.3.1) ---
+    init_radius: float = 10.0  # m: edges within this distance of the start are candidates (map matching)
+    init_spread: float = 1.5  # m: σ of the along-edge scatter of the particles around each projection
+    sigma_k_init: float = 0.10  # σk of k¹ ~ N(1, σk) (E. 120)
+    # --- propagation (§V.3.2) ---
+    p_uturn: float = 0.02  # p(demi-tour): probability that a particle turns back at a step
+    beta_max_deg: float = 15.0  # βmax of β ~ U(−βmax, βmax), redrawn at each step (E. 118)
+    sigma_k_walk: float = 0.01  # σ of the k random walk k ← k + N(0, σ) (E. 121–122; the thesis reuses σk)
+    k_min: float = 0.5  # k is kept in [k_min, k_max] (reflected)
+    k_max: float = 1.6
+    alpha_probs: tuple = (0.15, 0.70, 0.15)  # P(α = 0, 1, 2) (E. 123)
+    graph_noise: float = 0.15  # m: σ of the graph noise n_G in DU (E. 124)
+    # --- heading update (§V.3.3.1) ---
+    sigma_heading_drift_deg: float = -1.0  # σθ_PDR(t1) in °/√s of E. 125; negative: use Steps.sigma_heading
+    sigma_heading_max_deg: float = 30.0  # cap of σθ_PDR(t) (addition: E. 125 grows without bound)
+    heading_offset_deg: float = 30.0  # addition: initial magnetometer offset γ ~ U(−x, x) per particle (0: off)
+    heading_offset_walk_deg: float = 0.5  # addition: σ of the per-step random walk of γ (tracks slow drift)
+    # --- GNSS update (§V.3.3.2) ---
+    gnss_snr_min: float = 25.0  # dB-Hz: mean SNR must be ≥ this (E. 127)
+    gnss_hdop_max: float = 3.0  # HDOP must be ≤ this
+    gnss_accuracy_max: float = 15.0  # m: used when the log has no SNR/HDOP: accuracy must be ≤ this
+    gnss_satellites_min: int = 4  # used when the log has no SNR/HDOP: satellites in use must be ≥ this
+    gnss_sigma: float = 5.0  # m: σ of Σ_GNSS (E. 128) when the fix has no accuracy estimate
+    gnss_init_window: float = 5.0  # s: a fix initialises the filter only within this time of the first step
+    # --- levels (barometer) ---
+    level_sigma: float = 0.35  # levels: σ of the level likelihood beyond the dead zone
+    level_deadzone: float = 0.5  # levels: level differences up to this are not penalised (stairs in progress)
+    vertical_wrong_weight: float = 0.1  # relative chance of taking a stairs/lift edge away from the barometric level
+    vertical_transfer_radius: float = 15.0  # m: off-level particles this near a stairs/lift go through
+    # --- resampling, recovery (§V.3.4) ---
+    resample_threshold: float = 0.5  # resample when Neff < this × Np (systematic resampling)
+    vanish_likelihood: float = 1e-8  # all weights "vanish" when no particle's step likelihood exceeds this
+    recovery_radius: float = 10.0  # m: re-spread radius around the last estimate after a vanishing
+    # --- surface filter baseline (§V.2.4, E. 114) ---
+    surface_sigma_step: float = 0.10  # m: n_s
+    surface_sigma_heading_deg: float = 8.0  # n_θ
+    surface_init_sigma: float = 1.5  # m: σ of the initial scatter around the start
+
+    def validate(self):
+        """Raise ``InputError`` naming the first out-of-range parameter."""
+        checks = {
+            "init_radius": self.init_radius > 0, "init_spread": self.init_spread >= 0,
+            "sigma_k_init": self.sigma_k_init >= 0, "p_uturn": 0 <= self.p_uturn <= 1,
+            "beta_max_deg": 0 <= self.beta_max_deg < 90, "sigma_k_walk": self.sigma_k_walk >= 0,
+            "k_min": 0 < self.k_min < self.k_max, "graph_noise": self.graph_noise >= 0,
+            "sigma_heading_max_deg": self.sigma_heading_max_deg > 0,
+            "heading_offset_deg": 0 <= self.heading_offset_deg <= 180,
+            "heading_offset_walk_deg": self.heading_offset_walk_deg >= 0,
+            "gnss_sigma": self.gnss_sigma > 0, "level_sigma": self.level_sigma > 0,
+            "level_deadzone": self.level_deadzone >= 0, "vertical_wrong_weight": self.vertical_wrong_weight >= 0,
+            "resample_threshold": 0 <= self.resample_threshold <= 1,
+            "vanish_likelihood": 0 <= self.vanish_likelihood < 1, "recovery_radius": self.recovery_radius > 0,
+            "alpha_probs": len(self.alpha_probs) == 3 and min(self.alpha_probs) >= 0 and sum(self.alpha_probs) > 0,
+        }
+        for name, ok in checks.items():
+            if not ok:
+                raise InputError(f"filter parameter {name}={getattr(self, name)!r} is out of range", field=name)
+        return self
+
+
+def param_names():
+    """Names of the :class:`FilterParams` fields, in declaration order."""
+    return [f.name for f in fields(FilterParams)]
