@@ -1,0 +1,128 @@
+"""Portal-based navigation graph (SPEC §3; thesis §III.3.3, Figure 35).
+
+Nodes are the portals.  Inside every scene, every pair of its portals on a
+level is joined by the shortest route inside the scene polygon (straight
+when the portals see each other, else A* on the visibility graph of the
+polygon's reflex vertices).  Stairs and elevators add vertical edges between
+consecutive levels (:func:`~pednav.core.graphs.common.vertical_links`), routed
+through the shaft or flight.  Each edge gets per-profile costs from the
+profile table.
+"""
+
+import networkx as nx
+import numpy as np
+
+from ..maps.scenes import MapIssue
+from ..progress import no_progress
+from .common import GraphAssembly, ScenePaths, edge_obstacles, edge_width, join_routes, vertical_links
+
+
+def build_portal_graph(scene_set, profiles, progress=None):
+    """Build the portal graph of a :class:`~pednav.core.maps.scenes.SceneSet`.
+
+    Returns ``(graph, extras, issues)``: the :class:`NavGraph` (metric CRS of
+    the scene set), per-edge ``width``/``obstacles`` and a list of
+    :class:`MapIssue` (scenes with ≤ 1 portal, portal pairs with no route
+    inside their scene, portals in no scene)."""
+    progress = progress or no_progress
+    asm = GraphAssembly(scene_set.frame.metric.to_wkt(), "portal")
+    issues = []
+    node_of = {}
+    for i, p in enumerate(scene_set.portals):
+        node_of[i] = asm.add_node((p.point.x, p.point.y), p.level, p.kind, p.portal_id)
+        if not p.scenes:
+            issues.append(MapIssue("portal_without_scene", "portal joins no scene: isolated node", p.portal_id))
+    in_scene = {s.scene_id: [] for s in scene_set.scenes}
+    for i, p in enumerate(scene_set.portals):
+        for sid in p.scenes:
+            if sid in in_scene:
+                in_scene[sid].append(i)
+    links = vertical_links(scene_set)
+    link_points = {}
+    for k, link in enumerate(links):
+        link_points.setdefault(link.lower.scene_id, []).append(("link", k))
+        if link.upper is not link.lower:
+            link_points.setdefault(link.upper.scene_id, []).append(("link", k))
+    paths = {}
+    n_scenes = len(scene_set.scenes)
+    for n, scene in enumerate(scene_set.scenes):
+        if n % 20 == 0:
+            progress(0.9 * n / max(n_scenes, 1), None)
+        members = in_scene[scene.scene_id]
+        extra = sorted(set(link_points.get(scene.scene_id, [])))
+        if len(members) < 2 and not extra:
+            issues.append(MapIssue("few_portals", f"{scene.kind} scene has {len(members)} portal(s): no edge",
+                                   scene.scene_id))
+            continue
+        terminals = [scene_set.portals[i].point.coords[0] for i in members] + \
+                    [links[k].point.coords[0] for _, k in extra]
+        sp = ScenePaths(scene.geometry, terminals)
+        paths[scene.scene_id] = (sp, {i: t for t, i in enumerate(members)},
+                                 {k: len(members) + t for t, (_, k) in enumerate(extra)})
+        for x in range(len(members)):
+            for y in range(x + 1, len(members)):
+                pa, pb = scene_set.portals[members[x]], scene_set.portals[members[y]]
+                if abs(pa.level - pb.level) > 1e-6:
+                    continue
+                coords = sp.route(x, y)
+                if coords is None:
+                    issues.append(MapIssue("no_route_in_scene", f"no route inside the scene between "
+                                           f"{pa.portal_id} and {pb.portal_id}", scene.scene_id))
+                    continue
+                asm.add_edge(node_of[members[x]], node_of[members[y]], coords, scene.scene_id, scene.kind,
+                             scene.indoor, pa.level, pb.level, edge_width(scene, (pa, pb)),
+                             edge_obstacles(scene, (pa, pb), True))
+    progress(0.9, "vertical links")
+    for k, link in enumerate(links):
+        _add_vertical(asm, scene_set, link, k, paths, node_of, issues)
+    graph, extras = asm.finish(profiles)
+    _report_levels(graph, issues)
+    progress(1.0, f"{graph.n_nodes} nodes, {graph.n_edges} edges")
+    return graph, extras, issues
+
+
+def _add_vertical(asm, scene_set, link, k, paths, node_of, issues):
+    """Edges of one vertical link: each portal of the lower level to each of the upper level through the
+    link point (multi-level scene), or the nearest portal pair of two stacked scenes."""
+    lower = paths.get(link.lower.scene_id)
+    upper = paths.get(link.upper.scene_id)
+    if lower is None or upper is None:
+        return
+    portals = scene_set.portals
+
+    def at(entry, level):
+        return [i for i in entry[1] if abs(portals[i].level - level) < 1e-6]
+
+    below, above = at(lower, link.level_lower), at(upper, link.level_upper)
+    if link.upper is not link.lower:  # stacked scenes: the portals nearest the overlap
+        below = sorted(below, key=lambda i: portals[i].point.distance(link.point))[:1]
+        above = sorted(above, key=lambda i: portals[i].point.distance(link.point))[:1]
+    made = 0
+    for i in below:
+        first = lower[0].route(lower[1][i], lower[2][k])
+        for j in above:
+            second = upper[0].route(upper[2][k], upper[1][j])
+            if first is None or second is None:
+                continue
+            pa, pb = portals[i], portals[j]
+            scene = link.lower
+            asm.add_edge(node_of[i], node_of[j], join_routes(first, second), scene.scene_id, link.kind,
+                         scene.indoor, pa.level, pb.level, edge_width(scene, (pa, pb)),
+                         edge_obstacles(scene, (pa, pb), False))
+            made += 1
+    if not made:
+        issues.append(MapIssue("vertical_link_unused", f"{link.kind} between levels {link.level_lower:g} and "
+                               f"{link.level_upper:g} has no portal on one side", link.lower.scene_id))
+
+
+def _report_levels(graph, issues):
+    """Report levels whose graph falls apart into several components."""
+    g = graph.to_networkx()
+    for level in np.unique(graph.node_level):
+        nodes = [int(n) for n, lv in zip(graph.node_id, graph.node_level) if lv == level]
+        sub = g.subgraph(nodes)
+        parts = [c for c in nx.connected_components(sub) if len(c) > 1]
+        if len(parts) > 1:
+            sizes = sorted((len(c) for c in parts), reverse=True)
+            issues.append(MapIssue("level_split", f"level {level:g}: {len(parts)} connected parts "
+                                   f"(sizes {', '.join(map(str, sizes[:8]))}{'…' if len(sizes) > 8 else ''})"))

@@ -1,0 +1,73 @@
+"""Checks of a built graph against its scenes: the figures the tests and the bench report.
+
+- every edge lies inside walkable space (its scene, or for vertical edges the
+  union of the scenes of its levels) within ``tolerance``;
+- no edge crosses a wall (optional wall polygons per level);
+- every portal belongs to at least one scene;
+- every door of a room is reachable from every other door of that room;
+- connected components per level (ignoring isolated nodes).
+"""
+
+from dataclasses import dataclass, field
+
+import networkx as nx
+import numpy as np
+import shapely
+
+
+@dataclass
+class GraphCheck:
+    """Findings of :func:`check_graph` (empty lists = all good)."""
+
+    edges_outside: list = field(default_factory=list)  # edge ids
+    edges_crossing_walls: list = field(default_factory=list)
+    portals_without_scene: list = field(default_factory=list)
+    rooms_with_unreachable_doors: list = field(default_factory=list)
+    components_per_level: dict = field(default_factory=dict)  # level -> sizes (nodes) of parts with ≥ 1 edge
+    vertical_levels: set = field(default_factory=set)  # (level_from, level_to) pairs joined by vertical edges
+
+
+def check_graph(graph, scene_set, walls=None, tolerance=0.01, profile=None):
+    """Check ``graph`` (metric, as built from ``scene_set``); ``walls``: optional {level: polygon}."""
+    out = GraphCheck()
+    scenes = scene_set.scene_index()
+    grown = {sid: s.geometry.buffer(tolerance) for sid, s in scenes.items()}
+    by_level = {}
+    for s in scene_set.scenes:
+        for lv in s.levels:
+            by_level.setdefault(lv, []).append(s.geometry)
+    level_union = {lv: shapely.union_all(g).buffer(tolerance) for lv, g in by_level.items()}
+    for j, geom in enumerate(graph.edge_geometry):
+        sid = graph.edge_scene[j]
+        lf, lt = graph.edge_level_from[j], graph.edge_level_to[j]
+        inside = sid in grown and grown[sid].covers(geom)
+        if not inside and lf != lt:
+            inside = any(lv in level_union and level_union[lv].covers(geom) for lv in (lf, lt))
+        if not inside:
+            out.edges_outside.append(int(graph.edge_id[j]))
+        if walls:
+            for lv in {lf, lt}:
+                wall = walls.get(lv)
+                if wall is not None and geom.intersects(wall.buffer(-tolerance)):
+                    out.edges_crossing_walls.append(int(graph.edge_id[j]))
+                    break
+    out.portals_without_scene = [p.portal_id for p in scene_set.portals if not p.scenes]
+    g = graph.to_networkx(profile)
+    node_of = {str(r): int(n) for n, r in zip(graph.node_id, graph.node_ref)}
+    for s in scene_set.scenes:
+        if s.kind != "room":
+            continue
+        doors = [node_of[p.portal_id] for p in scene_set.portals if s.scene_id in p.scenes
+                 and p.portal_id in node_of]
+        if len(doors) >= 2 and not all(nx.has_path(g, doors[0], d) for d in doors[1:] if d in g):
+            out.rooms_with_unreachable_doors.append(s.scene_id)
+    for level in np.unique(graph.node_level):
+        horizontal = [(int(a), int(b)) for a, b, lf, lt in zip(graph.edge_a, graph.edge_b, graph.edge_level_from,
+                                                                graph.edge_level_to) if lf == lt == level]
+        sub = nx.Graph(horizontal)
+        out.components_per_level[float(level)] = sorted((len(c) for c in nx.connected_components(sub)),
+                                                         reverse=True)
+    vertical = graph.edge_level_from != graph.edge_level_to
+    out.vertical_levels = {(float(a), float(b)) for a, b in zip(graph.edge_level_from[vertical],
+                                                                 graph.edge_level_to[vertical])}
+    return out
