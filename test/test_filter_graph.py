@@ -52,7 +52,7 @@ def test_graph_arrays_split_polylines_and_csr():
     n = int(ga.seg_b[1])
     assert sorted(ga.indices[ga.indptr[n]:ga.indptr[n + 1]].tolist()) == [1, 2, 3]
     assert ga.level_b[3] == 2.0 and ga.levels.tolist() == [0.0, 2.0]
-    x, y, lv = ga.positions(np.array([0, 2]), np.array([5.0, 2.5]))
+    x, y, lv, _ = ga.positions(np.array([0, 2]), np.array([5.0, 2.5]))
     np.testing.assert_allclose(np.column_stack([x, y]), [[5, 0], [12.5, 5]])
 
 

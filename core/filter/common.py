@@ -5,6 +5,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 from pyproj import Transformer
+from scipy.special import ndtri
 
 from ..crs import WGS84, parse_crs
 
@@ -92,6 +93,30 @@ class GnssObservations:
         has = (hi >= 0) & (ft[np.maximum(hi, 0)] > lo_t)
         out[has] = ok[hi[has]]
         return out
+
+
+class Draws16:
+    """Per-particle random numbers from raw 64-bit draws split into four 16-bit fields.
+
+    numpy's Gaussian sampler costs ~20 ns a value on the target machine, more than the rest of a
+    filter step; here a Gaussian is drawn by inverse transform through a 65 536-entry quantile table
+    (resolution 1/65 536, tails cut at 4.3 σ) and a uniform is (u + ½)/65 536.  Seeded through ``rng``."""
+
+    SCALE = 1.0 / 65536.0
+    GAUSS = ndtri((np.arange(65536) + 0.5) / 65536.0).astype(np.float32)
+
+    def __init__(self, rng):
+        self.rng = rng
+
+    def fields(self, n):
+        """(4, n) uint16 fields of n raw draws."""
+        return self.rng.bit_generator.random_raw(n).view(np.uint16).reshape(n, 4).T
+
+    def uniform(self, field):
+        return (field.astype(np.float32) + np.float32(0.5)) * np.float32(self.SCALE)
+
+    def gauss(self, field):
+        return self.GAUSS.take(field)
 
 
 def systematic_resample(weights, rng):

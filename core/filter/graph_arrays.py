@@ -45,6 +45,31 @@ class GraphArrays:
     indptr: np.ndarray  # CSR: segments incident to node n are indices[indptr[n]:indptr[n+1]]
     indices: np.ndarray
     levels: np.ndarray  # sorted distinct levels of the graph
+    table: np.ndarray = None  # (n_seg, 8) packed per-segment values for one gather per step (see _pack)
+
+    def __post_init__(self):
+        self.table = self._pack()
+        # position of each segment in the adjacency slice of its end A / end B (−1 for a self-loop's B)
+        slot = np.arange(len(self.indices)) - np.repeat(self.indptr[:-1], np.diff(self.indptr))
+        owner = np.repeat(np.arange(len(self.indptr) - 1), np.diff(self.indptr))
+        self.slot_a = np.full(len(self.seg_a), -1, dtype=np.int64)
+        self.slot_b = np.full(len(self.seg_a), -1, dtype=np.int64)
+        at_a = owner == self.seg_a[self.indices]
+        self.slot_a[self.indices[at_a]] = slot[at_a]
+        at_b = ~at_a
+        self.slot_b[self.indices[at_b]] = slot[at_b]
+        touches = np.zeros(len(self.indptr) - 1, dtype=bool)
+        touches[self.seg_a[self.vertical]] = True
+        touches[self.seg_b[self.vertical]] = True
+        self.node_vertical = touches  # node touches a stairs/lift segment
+
+    def _pack(self):
+        """Columns: ax, ay, ux, uy (A→B unit vector, 0 for a lift shaft), level_a, level slope per metre,
+        azimuth, heading variance σθ² (infinite in a lift shaft: no heading there)."""
+        inv = np.divide(1.0, self.length, out=np.zeros_like(self.length), where=self.length > 0)
+        var = np.where(self.length > 0, self.sigma_heading ** 2, np.inf)
+        return np.column_stack([self.ax, self.ay, (self.bx - self.ax) * inv, (self.by - self.ay) * inv,
+                                self.level_a, (self.level_b - self.level_a) * inv, self.azimuth, var])
 
     @property
     def n_segments(self):
@@ -124,13 +149,19 @@ class GraphArrays:
                    indptr=indptr, indices=indices.astype(np.int64), levels=levels[np.isfinite(levels)])
 
     def positions(self, seg, dp):
-        """(x, y, level) of particles at abscissa ``dp`` on segments ``seg``."""
-        length = self.length[seg]
-        f = np.divide(dp, length, out=np.zeros_like(dp, dtype=float), where=length > 0)
-        x = self.ax[seg] + f * (self.bx[seg] - self.ax[seg])
-        y = self.ay[seg] + f * (self.by[seg] - self.ay[seg])
-        level = self.level_a[seg] + f * (self.level_b[seg] - self.level_a[seg])
-        return x, y, level
+        """(x, y, level, rows) of particles at abscissa ``dp`` on segments ``seg``; ``rows`` is the
+        gathered ``table`` of their segments."""
+        rows = self.table.take(seg, axis=0)
+        x = rows[:, 0] + dp * rows[:, 2]
+        y = rows[:, 1] + dp * rows[:, 3]
+        level = rows[:, 4] + dp * rows[:, 5]
+        return x, y, level, rows
+
+    def level_index(self, level):
+        """Index into ``levels`` of the nearest graph level of each value."""
+        if len(self.levels) < 2:
+            return np.zeros(np.shape(level), dtype=np.int64)
+        return np.searchsorted((self.levels[1:] + self.levels[:-1]) / 2.0, level)
 
     def project(self, x, y):
         """Project one point on every segment: (distance, abscissa) arrays over segments."""

@@ -16,7 +16,7 @@ import numpy as np
 from ..errors import InputError
 from ..log import get_logger
 from ..progress import no_progress
-from .common import StepRecords, normalise_log, sigma_heading_pdr, systematic_resample
+from .common import Draws16, StepRecords, normalise_log, sigma_heading_pdr, systematic_resample
 
 LOG = get_logger("filter")
 MAX_PASSES = 64  # node transitions per particle and step (a step never crosses more in a real graph)
@@ -32,9 +32,13 @@ class GraphParticleFilter:
         self.p = params.validate()
         self.n = int(n_particles)
         self.rng = rng
+        self.draws = Draws16(rng)
         self.beta_max = np.radians(params.beta_max_deg)
         self.alpha_cum = np.cumsum(np.asarray(params.alpha_probs, dtype=float) / np.sum(params.alpha_probs))
         self.use_levels = True
+        self.n_edges = int(arrays.edge_row.max()) + 1
+        self.edge_ids = np.zeros(self.n_edges, dtype=np.int64)
+        self.edge_ids[arrays.edge_row] = arrays.edge_id
         self._build_connectors()
 
     # ----------------------------------------------------------------- set-up
@@ -93,7 +97,7 @@ class GraphParticleFilter:
         self.seg[idx] = seg
         self.dp[idx] = dp
         self.delta[idx] = np.where(self.rng.random(m) < 0.5, -1.0, 1.0)  # E. 117
-        _, _, lv = self.g.positions(seg, dp)
+        _, _, lv, _ = self.g.positions(seg, dp)
         self.target[idx] = level if np.isfinite(level) else self._snap_level(lv)
         return True
 
@@ -134,12 +138,9 @@ class GraphParticleFilter:
     # ------------------------------------------------------------ propagation
     def _snap_level(self, level):
         """Nearest graph level of each value."""
-        levels = self.g.levels
-        if levels.size == 0:
+        if self.g.levels.size == 0:
             return np.asarray(level, dtype=float)
-        i = np.clip(np.searchsorted(levels, level), 1, max(len(levels) - 1, 1))
-        lo, hi = levels[i - 1], levels[np.minimum(i, len(levels) - 1)]
-        return np.where(np.abs(level - lo) <= np.abs(hi - level), lo, hi)
+        return self.g.levels[self.g.level_index(level)]
 
     def apply_level_change(self, change):
         """Move every particle's barometric target level by ``change`` levels, snapped onto the graph's
@@ -153,11 +154,29 @@ class GraphParticleFilter:
         best = np.argmin(cost, axis=1)
         self.target = np.where(np.isfinite(cost[np.arange(self.n), best]), levels[best], self.target)
 
-    def _choose(self, node, cur, target):
+    def _choose(self, node, cur, target, cur_slot):
         """Next segment at ``node`` for particles arriving on ``cur`` (−1: dead end, bounce back).
 
         Uniform among the other incident segments (Figure 80), except that stairs/lift segments
-        leading away from the barometric target level are ``vertical_wrong_weight`` times as likely."""
+        leading away from the barometric target level are ``vertical_wrong_weight`` times as likely.
+        ``cur_slot``: position of ``cur`` in the node's adjacency slice (−1 when none)."""
+        g = self.g
+        weighted = g.node_vertical[node] if self.use_levels else np.zeros(len(node), dtype=bool)
+        out = np.empty(len(node), dtype=np.int64)
+        if weighted.any():
+            out[weighted] = self._choose_weighted(node[weighted], cur[weighted], target[weighted])
+        plain = ~weighted
+        if plain.any():  # uniform among the other segments: draw a slot, skip the arrival slot
+            nd, cs = node[plain], cur_slot[plain]
+            start = g.indptr[nd]
+            others = g.indptr[nd + 1] - start - (cs >= 0)
+            j = np.floor(self.rng.random(nd.size) * others).astype(np.int64)
+            j += (cs >= 0) & (j >= cs)
+            out[plain] = np.where(others > 0, g.indices[np.minimum(start + j, len(g.indices) - 1)], -1)
+        return out
+
+    def _choose_weighted(self, node, cur, target):
+        """:meth:`_choose` at nodes touching stairs/lifts (padded candidate matrix)."""
         g = self.g
         start = g.indptr[node]
         deg = g.indptr[node + 1] - start
@@ -189,7 +208,7 @@ class GraphParticleFilter:
             at_b = u > g.length[s]
             node = np.where(at_b, g.seg_b[s], g.seg_a[s])
             rem = np.where(at_b, u - g.length[s], -u)
-            new = self._choose(node, s, self.target[idx])
+            new = self._choose(node, s, self.target[idx], np.where(at_b, g.slot_b[s], g.slot_a[s]))
             new = np.where(new < 0, s, new)  # dead end: turn back on the same segment
             from_a = g.seg_a[new] == node
             seg[idx] = new
@@ -204,19 +223,18 @@ class GraphParticleFilter:
 
     def propagate(self, step_length):
         """One detected step (§V.3.2): U-turn, β, k, α, DU (E. 124), node transitions, γ walk."""
-        p, n, rng = self.p, self.n, self.rng
-        u = rng.random((3, n))
-        self.delta = np.where(u[0] < p.p_uturn, -self.delta, self.delta)
-        self.beta = self.beta_max * (2.0 * u[1] - 1.0)  # E. 118
-        self.alpha = np.searchsorted(self.alpha_cum, u[2], side="right").clip(0, 2)  # E. 123
-        z = rng.standard_normal((3, n))
-        k = self.k + p.sigma_k_walk * z[0]  # E. 121–122
-        k = np.where(k < p.k_min, 2 * p.k_min - k, k)
-        self.k = np.clip(np.where(k > p.k_max, 2 * p.k_max - k, k), p.k_min, p.k_max)
-        du = self.k * step_length * self.delta * self.alpha + p.graph_noise * z[1] + self.dp  # E. 124
+        p, n, d = self.p, self.n, self.draws
+        u, z = d.fields(n), d.fields(n)
+        self.delta = np.where(u[0] < p.p_uturn * 65536.0, -self.delta, self.delta)
+        self.beta = self.beta_max * (2.0 * d.uniform(u[1]) - 1.0)  # E. 118
+        self.alpha = (u[2] >= self.alpha_cum[0] * 65536.0).astype(np.int64) + (u[2] >= self.alpha_cum[1] * 65536.0)
+        k = self.k + p.sigma_k_walk * d.gauss(z[0])  # E. 121–122
+        self.k = np.minimum(np.maximum(k, p.k_min), p.k_max)
+        du = self.k * step_length * self.delta * self.alpha + p.graph_noise * d.gauss(z[1]) + self.dp  # E. 124
         self._transitions(du)
         if p.heading_offset_walk_deg > 0:
-            self.gamma = self.gamma + np.radians(p.heading_offset_walk_deg) * z[2]
+            self.gamma = self.gamma + np.radians(p.heading_offset_walk_deg) * d.gauss(z[2])
+            self.gamma = np.mod(self.gamma + np.pi, 2 * np.pi) - np.pi
 
     def transfer_vertically(self, x, y, level):
         """Particles on another level than their barometric target, near a stairs/lift node of their
@@ -239,7 +257,8 @@ class GraphParticleFilter:
             return 0
         moved = wrong[ok]
         node = dest[ok, best[ok]]
-        new = self._choose(node, np.full(moved.size, -1), self.target[moved])
+        none = np.full(moved.size, -1)
+        new = self._choose(node, none, self.target[moved], none)
         valid = new >= 0
         moved, node, new = moved[valid], node[valid], new[valid]
         from_a = g.seg_a[new] == node
@@ -249,13 +268,14 @@ class GraphParticleFilter:
         return int(moved.size)
 
     # ----------------------------------------------------------------- update
-    def log_likelihood(self, heading, sigma_pdr, x, y, level, fix=None):
-        """Heading (E. 126), GNSS (E. 129–130) and barometric-level log-likelihood of every particle."""
-        g, seg = self.g, self.seg
-        theta_id = g.azimuth[seg] + np.where(self.delta < 0, np.pi, 0.0)
-        r = np.mod(heading - theta_id - self.beta - self.gamma + np.pi, 2 * np.pi) - np.pi  # wrapped
-        var = g.sigma_heading[seg] ** 2 + sigma_pdr ** 2
-        ll = np.where(g.length[seg] > 0, -0.5 * r * r / var, 0.0)  # no heading in a lift shaft
+    def log_likelihood(self, heading, sigma_pdr, x, y, level, rows, fix=None):
+        """Heading (E. 126), GNSS (E. 129–130) and barometric-level log-likelihood of every particle
+        (``rows``: the gathered segment table of :meth:`GraphArrays.positions`)."""
+        theta_id = rows[:, 6] + (1.0 - self.delta) * (np.pi / 2)  # azimuth of the edge taken in direction δ
+        r = heading + np.pi - theta_id - self.beta - self.gamma
+        r -= (2 * np.pi) * np.floor(r / (2 * np.pi))  # wrapped to (−π, π] (shifted by π)
+        r -= np.pi
+        ll = -0.5 * r * r / (rows[:, 7] + sigma_pdr ** 2)  # infinite variance in a lift shaft: no heading
         if fix is not None:
             fx, fy, fs = fix
             ll -= 0.5 * ((x - fx) ** 2 + (y - fy) ** 2) / (fs * fs)
@@ -271,21 +291,18 @@ class GraphParticleFilter:
         mx, my = float(w @ x), float(w @ y)
         spread = float(np.sqrt(max(w @ ((x - mx) ** 2 + (y - my) ** 2), 0.0)))
         rows = g.edge_row[self.seg]
-        mass = np.bincount(rows, weights=w, minlength=int(g.edge_row.max()) + 1)
+        mass = np.bincount(rows, weights=w, minlength=self.n_edges)
         best = int(np.argmax(mass))
-        on = rows == best
-        wb = w[on] / max(w[on].sum(), 1e-300)
-        levels = self._snap_level(level)
-        if g.levels.size:
-            li = np.searchsorted(g.levels, levels).clip(0, len(g.levels) - 1)
-            lvl = float(g.levels[np.argmax(np.bincount(li, weights=w, minlength=len(g.levels)))])
+        bx = np.bincount(rows, weights=w * x, minlength=self.n_edges)[best] / max(mass[best], 1e-300)
+        by = np.bincount(rows, weights=w * y, minlength=self.n_edges)[best] / max(mass[best], 1e-300)
+        if len(g.levels) > 1:
+            lvl = float(g.levels[np.argmax(np.bincount(g.level_index(level), weights=w, minlength=len(g.levels)))])
         else:
-            lvl = 0.0
-        return {"x": mx, "y": my, "spread": spread, "best_x": float(wb @ x[on]), "best_y": float(wb @ y[on]),
-                    "edge": int(g.edge_id[np.flatnonzero(g.edge_row == best)[0]]), "level": lvl,
-                    "k": float(w @ self.k), "beta": float(w @ self.beta),
-                    "heading_offset": float(np.arctan2(w @ np.sin(self.gamma), w @ np.cos(self.gamma))),
-                    "alpha": int(np.argmax(np.bincount(self.alpha, weights=w, minlength=3)))}
+            lvl = float(g.levels[0]) if g.levels.size else 0.0
+        return {"x": mx, "y": my, "spread": spread, "best_x": float(bx), "best_y": float(by),
+                "edge": int(self.edge_ids[best]), "level": lvl, "k": float(w @ self.k), "beta": float(w @ self.beta),
+                "heading_offset": float(w @ self.gamma),  # γ is kept in (−π, π] and stays far from ±π
+                "alpha": int(np.argmax(np.bincount(self.alpha, weights=w, minlength=3)))}
 
     # -------------------------------------------------------------------- run
     def run(self, steps, start_xy, start_level=np.nan, gnss=None, observer=None, cloud_size=200,
@@ -321,11 +338,11 @@ class GraphParticleFilter:
             self.propagate(length[i])
             if self.use_levels:
                 self.apply_level_change(level_change[i])
-                x, y, lv = self.g.positions(self.seg, self.dp)
+                x, y, lv, rows = self.g.positions(self.seg, self.dp)
                 if self.transfer_vertically(x, y, lv):
-                    x, y, lv = self.g.positions(self.seg, self.dp)
+                    x, y, lv, rows = self.g.positions(self.seg, self.dp)
             else:
-                x, y, lv = self.g.positions(self.seg, self.dp)
+                x, y, lv, rows = self.g.positions(self.seg, self.dp)
             n_obs = 0
             if observer is not None:
                 w, _ = normalise_log(self.logw)
@@ -337,19 +354,19 @@ class GraphParticleFilter:
                         LOG.info("step %d: observation %s has no graph edge within %.1f m; ignored",
                                  i, ob.source, ob.radius)
                 if n_obs:
-                    x, y, lv = self.g.positions(self.seg, self.dp)
+                    x, y, lv, rows = self.g.positions(self.seg, self.dp)
             fi = int(fix_at[i])
             fix = (gnss.x[fi], gnss.y[fi], gnss.sigma[fi]) if fi >= 0 else None
             sig = sigma_heading_pdr(t[i], t[0], sigma1, sigma_max)
-            ll = self.log_likelihood(heading[i], sig, x, y, lv, fix)
+            ll = self.log_likelihood(heading[i], sig, x, y, lv, rows, fix)
             recovered = bool(ll.max() < vanish)
             if recovered:  # every particle contradicts the measurements: re-spread around the last estimate
                 radius = self.p.recovery_radius
                 if not self.reset_at(last["x"], last["y"], radius, last["level"]):
                     radius = self.nearest_distance(last["x"], last["y"], last["level"]) + self.p.init_spread
                     self.reset_at(last["x"], last["y"], radius, last["level"])
-                x, y, lv = self.g.positions(self.seg, self.dp)
-                ll = self.log_likelihood(heading[i], sig, x, y, lv, fix)
+                x, y, lv, rows = self.g.positions(self.seg, self.dp)
+                ll = self.log_likelihood(heading[i], sig, x, y, lv, rows, fix)
                 if ll.max() < vanish:
                     ll = np.zeros(self.n)
             w, self.logw = normalise_log(self.logw + ll)

@@ -28,7 +28,7 @@ class FilterParams:
     # --- heading update (§V.3.3.1) ---
     sigma_heading_drift_deg: float = -1.0  # σθ_PDR(t1) in °/√s of E. 125; negative: use Steps.sigma_heading
     sigma_heading_max_deg: float = 30.0  # cap of σθ_PDR(t) (addition: E. 125 grows without bound)
-    heading_offset_deg: float = 30.0  # addition: initial magnetometer offset γ ~ U(−x, x) per particle (0: off)
+    heading_offset_deg: float = 30.0  # addition: magnetometer offset γ ~ U(−x, x) at init, x ≤ 90 (0: off)
     heading_offset_walk_deg: float = 0.5  # addition: σ of the per-step random walk of γ (tracks slow drift)
     # --- GNSS update (§V.3.3.2) ---
     gnss_snr_min: float = 25.0  # dB-Hz: mean SNR must be ≥ this (E. 127)
@@ -59,7 +59,7 @@ class FilterParams:
             "beta_max_deg": 0 <= self.beta_max_deg < 90, "sigma_k_walk": self.sigma_k_walk >= 0,
             "k_min": 0 < self.k_min < self.k_max, "graph_noise": self.graph_noise >= 0,
             "sigma_heading_max_deg": self.sigma_heading_max_deg > 0,
-            "heading_offset_deg": 0 <= self.heading_offset_deg <= 180,
+            "heading_offset_deg": 0 <= self.heading_offset_deg <= 90,
             "heading_offset_walk_deg": self.heading_offset_walk_deg >= 0,
             "gnss_sigma": self.gnss_sigma > 0, "level_sigma": self.level_sigma > 0,
             "level_deadzone": self.level_deadzone >= 0, "vertical_wrong_weight": self.vertical_wrong_weight >= 0,

@@ -1,0 +1,165 @@
+"""Throughput of the graph particle filter: vectorised (numpy) vs a per-particle Python loop.
+
+    .venv/bin/python bench/particle_filter.py [--steps 60] [--graph hcu|synthetic]
+
+Prints particle-steps per second for 1 000, 10 000 and 100 000 particles,
+for ``GraphParticleFilter`` (propagation with node transitions, heading
+likelihood, estimates, resampling) and for a straightforward loop over
+particles of the same model (the thesis's pseudo-algorithm), their ratio and
+the peak memory (tracemalloc) of the vectorised run.  The graph is the HCU
+portal graph built from its floor plans when the builders and the data are
+there, else a synthetic square mesh of similar size (it says which).
+"""
+
+import argparse
+import math
+import sys
+import tempfile
+import time
+import tracemalloc
+from pathlib import Path
+
+import numpy as np
+
+HERE = Path(__file__).resolve().parent
+_PARENT = Path(tempfile.mkdtemp(prefix="pednav-bench-"))
+(_PARENT / "pednav").symlink_to(HERE.parent, target_is_directory=True)
+sys.path.insert(0, str(_PARENT))
+
+from pednav.core.filter.common import normalise_log, systematic_resample  # noqa: E402
+from pednav.core.filter.graph_arrays import GraphArrays  # noqa: E402
+from pednav.core.filter.graph_filter import GraphParticleFilter  # noqa: E402
+from pednav.core.filter.params import FilterParams  # noqa: E402
+from pednav.core.filter.synthetic import grid_graph, walk  # noqa: E402
+
+DATA = HERE.parent.parent / "shared" / "data" / "ipin21data-hcu-hamburg"
+
+
+def hcu_graph():
+    """The HCU portal graph from its floor plans, or None when the builders/data are missing."""
+    try:
+        from pednav.core.replay_data import hcu_portal_graph  # noqa: PLC0415 - optional, other engineers' code
+    except ImportError:
+        return None
+    try:
+        return hcu_portal_graph(DATA)
+    except Exception as exc:  # noqa: BLE001 - the bench falls back on the synthetic graph
+        print(f"(HCU graph unavailable: {exc})")
+        return None
+
+
+class LoopFilter:
+    """The same model as GraphParticleFilter, one particle at a time (no numpy over particles)."""
+
+    def __init__(self, ga, params, n, seed):
+        self.g, self.p, self.n = ga, params, n
+        self.rng = np.random.default_rng(seed)
+        self.r = __import__("random").Random(seed)
+
+    def init(self, seg, dp):
+        n = self.n
+        self.seg = [int(seg[i % len(seg)]) for i in range(n)]
+        self.dp = [float(dp[i % len(dp)]) for i in range(n)]
+        self.delta = [1.0 if self.r.random() < 0.5 else -1.0 for _ in range(n)]
+        self.k = [1.0 + self.p.sigma_k_init * self.r.gauss(0, 1) for _ in range(n)]
+        self.w = [1.0 / n] * n
+
+    def step(self, s, heading, sigma_pdr):
+        g, p, r = self.g, self.p, self.r
+        bmax = math.radians(p.beta_max_deg)
+        c0, c1 = p.alpha_probs[0], p.alpha_probs[0] + p.alpha_probs[1]
+        for i in range(self.n):
+            if r.random() < p.p_uturn:
+                self.delta[i] = -self.delta[i]
+            beta = bmax * (2 * r.random() - 1)
+            u = r.random()
+            alpha = 0 if u < c0 else (1 if u < c1 else 2)
+            self.k[i] = min(max(self.k[i] + p.sigma_k_walk * r.gauss(0, 1), p.k_min), p.k_max)
+            seg = self.seg[i]
+            du = self.k[i] * s * self.delta[i] * alpha + p.graph_noise * r.gauss(0, 1) + self.dp[i]
+            delta = self.delta[i]
+            for _ in range(64):
+                length = g.length[seg]
+                if 0.0 <= du <= length:
+                    break
+                node = g.seg_b[seg] if du > length else g.seg_a[seg]
+                rem = du - length if du > length else -du
+                cands = [c for c in g.indices[g.indptr[node]:g.indptr[node + 1]] if c != seg]
+                new = cands[int(r.random() * len(cands))] if cands else seg
+                if g.seg_a[new] == node:
+                    delta, du = 1.0, rem
+                else:
+                    delta, du = -1.0, g.length[new] - rem
+                seg = new
+            self.seg[i], self.dp[i], self.delta[i] = seg, min(max(du, 0.0), g.length[seg]), delta
+            theta = g.azimuth[seg] + (math.pi if delta < 0 else 0.0)
+            res = (heading - theta - beta + math.pi) % (2 * math.pi) - math.pi
+            self.w[i] *= math.exp(-0.5 * res * res / (g.sigma_heading[seg] ** 2 + sigma_pdr ** 2))
+        total = sum(self.w) or 1.0
+        self.w = [w / total for w in self.w]
+        neff = 1.0 / sum(w * w for w in self.w)
+        if neff < p.resample_threshold * self.n:
+            keep = systematic_resample(np.array(self.w), self.rng)
+            self.seg = [self.seg[j] for j in keep]
+            self.dp = [self.dp[j] for j in keep]
+            self.delta = [self.delta[j] for j in keep]
+            self.k = [self.k[j] for j in keep]
+            self.w = [1.0 / self.n] * self.n
+
+
+def bench_vectorised(graph, ga, steps, start, n):
+    flt = GraphParticleFilter(ga, FilterParams(), n, np.random.default_rng(1))
+    tracemalloc.start()
+    t0 = time.perf_counter()
+    flt.run(steps, start, cloud_size=200)
+    dt = time.perf_counter() - t0
+    peak = tracemalloc.get_traced_memory()[1]
+    tracemalloc.stop()
+    return len(steps) * n / dt, peak
+
+
+def bench_loop(ga, steps, start, n, max_seconds):
+    flt = LoopFilter(ga, FilterParams(), n, 1)
+    dist, dp = ga.project(*start)
+    near = np.flatnonzero(dist <= 10.0)
+    flt.init(near, dp[near])
+    done, t0 = 0, time.perf_counter()
+    for i in range(len(steps)):
+        flt.step(float(steps.length[i]), float(steps.heading[i]), 0.1)
+        done += 1
+        if time.perf_counter() - t0 > max_seconds:
+            break
+    w, _ = normalise_log(np.log(np.maximum(flt.w, 1e-300)))
+    return done * n / (time.perf_counter() - t0)
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--steps", type=int, default=60)
+    ap.add_argument("--graph", choices=("hcu", "synthetic"), default="hcu")
+    ap.add_argument("--loop-seconds", type=float, default=8.0, help="time budget of each loop run")
+    args = ap.parse_args()
+    graph = hcu_graph() if args.graph == "hcu" else None
+    if graph is None:
+        graph = grid_graph(40, 25, spacing=2.0)
+        label = "synthetic square mesh 40×25 cells of 2 m"
+    else:
+        label = "HCU portal graph from its floor plans"
+    ga = GraphArrays.from_navgraph(graph)
+    x0, y0 = ga.node_xy[0]
+    xmax, ymax = ga.node_xy.max(axis=0)
+    path = [(x0, y0), (x0 + 0.8 * (xmax - x0), y0), (x0 + 0.8 * (xmax - x0), y0 + 0.8 * (ymax - y0)), (x0, y0)]
+    steps, _, _ = walk(path, heading_noise=np.radians(4), rng=np.random.default_rng(3))
+    steps = type(steps)(*(getattr(steps, f)[:args.steps] for f in ("t", "length", "frequency", "heading",
+                                                                    "height", "level_change")))
+    print(f"graph: {label}: {graph.n_nodes} nodes, {graph.n_edges} edges, {ga.n_segments} segments, "
+          f"max degree {ga.max_degree}; {len(steps)} steps")
+    print(f"{'particles':>10} {'vectorised p-steps/s':>22} {'loop p-steps/s':>16} {'ratio':>8} {'peak MiB':>9}")
+    for n in (1_000, 10_000, 100_000):
+        vec, peak = bench_vectorised(graph, ga, steps, path[0], n)
+        loop = bench_loop(ga, steps, path[0], n, args.loop_seconds)
+        print(f"{n:>10} {vec:>22.3g} {loop:>16.3g} {vec / loop:>8.0f} {peak / 2**20:>9.1f}")
+
+
+if __name__ == "__main__":
+    main()
