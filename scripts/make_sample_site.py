@@ -17,8 +17,8 @@ The site (Simple Indoor Tagging, levels 0 and 1):
 - building A (two levels): an entrance hall (``indoor=area``), a corridor per
   level, rooms with doors, a U-shaped staircase (``indoor=room`` +
   ``stairs=yes`` and a ``highway=steps`` way, ``level=0;1``, ``incline=up``),
-  an elevator (``indoor=room`` + ``elevator=yes`` and a ``highway=elevator``
-  node, ``level=0;1``), the main entrance on the square and a side door
+  an elevator shaft (``indoor=room`` + ``elevator=yes`` + ``highway=elevator``,
+  ``level=0;1``) with a sliding door on each level, the main entrance on the square and a side door
   towards building B;
 - building B (one level): an L-shaped corridor, three rooms, two entrances.
 
@@ -145,7 +145,6 @@ def building_a(osm):
     osm.node(37, 52, a1, door="hinged", level="1", name="Stairs, first floor")
     osm.node(28, 52, a0, door="sliding", level="0", name="Elevator, ground floor")
     osm.node(28, 52, a1, door="sliding", level="1", name="Elevator, first floor")
-    osm.node(28, 54, a0, highway="elevator", level="0;1", name="Elevator A")
 
     osm.way(rect(0, 40, 40, 60), (a0,), closed=True, building="university", building__levels="2",
             name="Building A", addr__housename="A")
@@ -164,7 +163,7 @@ def building_a(osm):
             name="Staircase A")
     osm.way([(33, 52), (33, 57.5), (37, 57.5), (37, 52)], (a0, a1), highway="steps", indoor="yes",
             level="0;1", incline="up", step_count="20", handrail="yes", name="Stairs A")
-    osm.way(rect(26.5, 52, 29.5, 55.5), (a0, a1), closed=True, indoor="room", elevator="yes",
+    osm.way(rect(26.5, 52, 29.5, 55.5), (a0, a1), closed=True, indoor="room", elevator="yes", highway="elevator",
             level="0;1", name="Elevator A")
 
 
