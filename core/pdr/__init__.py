@@ -60,8 +60,9 @@ class PdrParams:
     baro_cutoff: float = 0.2  # Hz
     vertical_speed_min: float = 0.08  # m/s
     vertical_min_duration: float = 3.0  # s
+    vertical_merge_gap: float = 10.0  # s, pauses (stair landings) shorter than this join two runs
     level_min_dh: float = 1.8  # m
-    floor_height: float = 3.5  # m per level
+    floor_height: float = 4.0  # m per level (storeys of 3–4.5 m all count one)
     elevator_speed: float = 0.7  # m/s: faster is an elevator, slower stairs
     rate: float = 0.0  # Hz of the common clock; 0 = the accelerometer's own rate
 
@@ -161,11 +162,12 @@ def run_pdr(trace, height=1.75, params=None, frame=None, progress=None):
 
 
 def sample_headings(trace, params=None):
-    """(t, θ) per sample of the common clock (magnetic/true north, no grid convergence)."""
+    """(t, θ, details) per sample of the common clock: θ from true north (declination applied, no
+    grid convergence); details hold the attitude quaternions ``quat`` and ``mag_ok``."""
     params = params or PdrParams()
     t, fs = common_clock(trace, params.rate or None)
     acc = resample(trace.acc, t)
     gyro = resample(trace.gyro, t) if trace.gyro is not None else None
     mag = resample(trace.mag, t) if trace.mag is not None else None
-    att = heading_filter(acc, gyro, mag, fs, params)
+    att = heading_filter(acc, gyro, mag, fs, params, quaternions=True)
     return t, wrap_angle(att["theta"] + np.radians(params.declination_deg)), att

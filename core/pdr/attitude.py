@@ -49,13 +49,14 @@ def gyro_bias(gyro, still, fs, min_static=2.0):
     return np.median(gyro[still], axis=0)
 
 
-def heading_filter(acc, gyro, mag, fs, params):
+def heading_filter(acc, gyro, mag, fs, params, quaternions=False):
     """Per-sample results: ``theta`` (rad, clockwise from magnetic north; relative to the
-    start when there is no magnetometer), ``up`` (body), ``quat``, ``mag_ok``, ``absolute``."""
+    start when there is no magnetometer), ``up`` (body), ``mag_ok``, ``absolute``, and with
+    ``quaternions`` the attitude ``quat`` (x, y, z, w; body → east-north-up)."""
     up = _unit(lowpass(acc, fs, params.gravity_cutoff))
     fwd = FORWARD - (up @ FORWARD)[:, None] * up
     fwd = _unit(fwd)
-    right = np.cross(fwd, up)
+    right = np.cross(fwd, up) if quaternions else None
     out = {"up": up}
     theta_mag = mag_ok = None
     if mag is not None:
@@ -91,11 +92,12 @@ def heading_filter(acc, gyro, mag, fs, params):
     else:
         theta = np.full(len(acc), params.initial_heading)
     theta = wrap_angle(theta)
-    s, c = np.sin(theta)[:, None], np.cos(theta)[:, None]
-    east_f, north_f = s * fwd + c * right, c * fwd - s * right
     out.update(theta=theta, absolute=theta_mag is not None,
-               mag_ok=mag_ok if mag_ok is not None else np.zeros(len(acc), bool),
-               quat=Rotation.from_matrix(np.stack([east_f, north_f, up], axis=1)).as_quat())
+               mag_ok=mag_ok if mag_ok is not None else np.zeros(len(acc), bool))
+    if quaternions:
+        s, c = np.sin(theta)[:, None], np.cos(theta)[:, None]
+        east_f, north_f = s * fwd + c * right, c * fwd - s * right
+        out["quat"] = Rotation.from_matrix(np.stack([east_f, north_f, up], axis=1)).as_quat()
     return out
 
 

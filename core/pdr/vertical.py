@@ -27,39 +27,53 @@ def smooth_height(t, pressure_hpa, params):
 def vertical_segments(tg, h, v, params):
     """Sustained climbs/descents: list of dicts (t_start, t_end, dh, speed, mode, levels).
 
-    A segment is a run where |v| > ``vertical_speed_min`` (gaps shorter than
-    1 s bridged) that lasts ``vertical_min_duration`` s and changes height by
-    at least ``level_min_dh`` m.  mode "elevator" when the mean |v| exceeds
-    ``elevator_speed`` m/s, else "stairs"; levels = ±max(1, round(|dh| /
-    ``floor_height``))."""
+    Runs where |v| > ``vertical_speed_min`` (gaps shorter than 1 s bridged)
+    are merged with the next run of the same sense when the pause between
+    them is shorter than ``vertical_merge_gap`` s (stair landings); a merged
+    run that changes height by ``level_min_dh`` m or more is a level change of
+    ±max(1, round(|dh| / ``floor_height``)) levels, "elevator" when its mean
+    vertical speed over the moving time exceeds ``elevator_speed`` m/s, else
+    "stairs"."""
     if len(tg) < 3:
         return []
     fs = 1.0 / (tg[1] - tg[0])
     moving = np.abs(v) > params.vertical_speed_min
     moving = ndimage.binary_closing(moving, structure=np.ones(int(fs) + 1)) | moving
     labels, n = ndimage.label(moving)
+    if n == 0:
+        return []
+    bounds = ndimage.find_objects(labels)
+    runs = [(sl[0].start, sl[0].stop - 1) for sl in bounds]
+    merged = []  # [i0, i1, moving samples]
+    for i0, i1 in runs:
+        sense = np.sign(h[i1] - h[i0])
+        if merged and tg[i0] - tg[merged[-1][1]] < params.vertical_merge_gap and \
+                np.sign(h[merged[-1][1]] - h[merged[-1][0]]) == sense:
+            merged[-1][1] = i1
+            merged[-1][2] += i1 - i0 + 1
+        else:
+            merged.append([i0, i1, i1 - i0 + 1])
     out = []
-    for k in range(1, n + 1):
-        idx = np.nonzero(labels == k)[0]
-        i0, i1 = idx[0], idx[-1]
-        dur = tg[i1] - tg[i0]
-        dh = h[i1] - h[i0]
-        if dur < params.vertical_min_duration or abs(dh) < params.level_min_dh:
+    for i0, i1, count in merged:
+        dh = float(h[i1] - h[i0])
+        if abs(dh) < params.level_min_dh or tg[i1] - tg[i0] < params.vertical_min_duration:
             continue
-        speed = abs(dh) / max(dur, 1e-9)
+        speed = abs(dh) / max(count / fs, 1e-9)
         levels = int(np.sign(dh) * max(1, round(abs(dh) / params.floor_height)))
-        out.append({"t_start": float(tg[i0]), "t_end": float(tg[i1]), "dh": float(dh), "speed": float(speed),
+        half = i0 + int(np.argmax(np.sign(dh) * (h[i0:i1 + 1] - (h[i0] + h[i1]) / 2) >= 0))
+        out.append({"t_start": float(tg[i0]), "t_end": float(tg[i1]), "t_change": float(tg[half]), "dh": dh,
+                    "speed": float(speed),
                     "mode": "elevator" if speed > params.elevator_speed else "stairs", "levels": levels})
     return out
 
 
 def level_changes_at_steps(step_t, segments):
-    """Signed level change per step: each segment's levels go to the first step at or after its end
-    (the last step when the trace ends inside it)."""
+    """Signed level change per step: each segment's levels go to the first step at or after the
+    moment it is half-way up/down (the last step when the trace ends before)."""
     change = np.zeros(len(step_t), dtype=int)
     if not len(step_t):
         return change
     for seg in segments:
-        i = int(np.searchsorted(step_t, seg["t_end"]))
+        i = int(np.searchsorted(step_t, seg["t_change"]))
         change[min(i, len(step_t) - 1)] += seg["levels"]
     return change
