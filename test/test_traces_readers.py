@@ -42,7 +42,7 @@ def test_ipin_trial01(data_dir):
     assert len(ref) == 14 and ref.kind == "landmarks" and np.all(ref.level == 0)
     assert ref.t[0] == pytest.approx(61.4235) and ref.y[0] == pytest.approx(49.461316433032)
     assert np.all(np.abs(ref.x - 11.111) < 0.001)
-    assert 3 <= np.nanmin(tr.gnss.accuracy) and np.nanmax(tr.gnss.accuracy) < 60 and np.nanmax(tr.gnss.satellites) <= 40
+    assert np.nanmin(tr.gnss.accuracy) >= 3 and np.nanmax(tr.gnss.accuracy) < 60 and np.nanmax(tr.gnss.satellites) <= 40
     assert abs(tr.meta["t0_unix"] - 1686729677.0) < 5  # GNSS unix time − app time
 
 
@@ -71,7 +71,7 @@ def test_msilc_trace_and_frame(data_dir):
     az, _, dist = Geod(ellps="WGS84").inv(frame["lon0"], frame["lat0"], ref.x[0], ref.y[0])
     east, north = dist * np.sin(np.radians(az)), dist * np.cos(np.radians(az))
     assert np.hypot(east - 197.70462, north - 82.66885) < 1.0
-    assert 120.07 < ref.x.min() and ref.x.max() < 120.08 and 30.29 < ref.y.min() < 30.295
+    assert ref.x.min() > 120.07 and ref.x.max() < 120.08 and 30.29 < ref.y.min() < 30.295
 
 
 @pytest.mark.realdata
@@ -117,7 +117,8 @@ def _ipin_lines(n=200, rate=50.0, g_units=False):
     acc = (np.array([0.1, 0.2, 1.0]) if g_units else np.array([0.5, 1.0, 9.7]))
     lines = [IPIN_HEAD]
     for k, tk in enumerate(t):
-        lines.append(f"ACCE;{tk + 0.003:.4f};{tk + 100:.4f};{acc[0]:.4f};{acc[1]:.4f};{acc[2] + 0.01 * (k % 3):.4f};3\n")
+        z = acc[2] + 0.01 * (k % 3)
+        lines.append(f"ACCE;{tk + 0.003:.4f};{tk + 100:.4f};{acc[0]:.4f};{acc[1]:.4f};{z:.4f};3\n")
         lines.append(f"GYRO;{tk + 0.003:.4f};{tk + 100:.4f};0.01;0.02;0.0;3\n")
     return lines
 
