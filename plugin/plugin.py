@@ -21,6 +21,7 @@ class PedNavPlugin:
         self.actions = []
         self.toolbar = None
         self.log_handler = None
+        self.replay_dock = None
         self.missing = dependencies.missing()
 
     def initProcessing(self):
@@ -44,6 +45,7 @@ class PedNavPlugin:
         self.toolbar = self.iface.addToolBar("PedNav")
         self.toolbar.setObjectName("PedNavToolbar")
         self._add_action("Check map layers…", self._open_algorithm("pednav:checklayers"))
+        self._add_action("Replay a walk…", self.show_replay_dock)
 
     def _add_action(self, text, callback, icon=ICON):
         action = QAction(QIcon(str(icon)), text, self.iface.mainWindow())
@@ -61,6 +63,19 @@ class PedNavPlugin:
 
         return open_dialog
 
+    def show_replay_dock(self):
+        """Open (or raise) the replay dock."""
+        if self.replay_dock is None:
+            from qgis.PyQt.QtCore import Qt
+
+            from .replay_dock import ReplayDock
+
+            self.replay_dock = ReplayDock(self.iface, self.iface.mainWindow())
+            self.iface.addDockWidget(Qt.RightDockWidgetArea, self.replay_dock)
+        self.replay_dock.show()
+        self.replay_dock.raise_()
+        return self.replay_dock
+
     def _warn_missing(self):
         message = dependencies.install_hint(self.missing)
         from qgis.core import QgsMessageLog
@@ -70,6 +85,11 @@ class PedNavPlugin:
             self.iface.messageBar().pushMessage("PedNav", message, level=Qgis.Critical, duration=0)
 
     def unload(self):
+        if self.replay_dock is not None:
+            self.replay_dock.shutdown()
+            self.iface.removeDockWidget(self.replay_dock)
+            self.replay_dock.deleteLater()
+            self.replay_dock = None
         for action in self.actions:
             if self.iface is not None:
                 self.iface.removePluginMenu(MENU, action)
