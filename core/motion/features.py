@@ -1,0 +1,272 @@
+"""Signal channels (Table 6) and window descriptors (Table 8), vectorised over windows.
+
+The 8 channels are computed once over a whole trace on a uniform time grid,
+then every window is a strided view of them; the 10 descriptors are computed
+along the window axis for all windows of one length at once."""
+
+from dataclasses import asdict, dataclass, field
+
+import numpy as np
+from numpy.lib.stride_tricks import sliding_window_view
+from scipy import fft as sp_fft
+from scipy import signal
+
+from ..errors import InputError
+
+#: Table 6, in the thesis's order, with the prefix it gives each channel.
+CHANNELS = ("Acc", "Mag", "Grad_Mag", "Gyro", "Pres", "Grad_Pres", "AccUpEnv", "Grad_AccUpEnv")
+#: The trace sensor each channel is computed from.
+CHANNEL_SENSOR = {"Acc": "acc", "Mag": "mag", "Grad_Mag": "mag", "Gyro": "gyro", "Pres": "pressure",
+                  "Grad_Pres": "pressure", "AccUpEnv": "acc", "Grad_AccUpEnv": "acc"}
+#: Table 8 suffixes.
+DESCRIPTORS = ("RMS", "Var", "Max", "MaxABS", "Moy", "NRJ", "Height", "Fr", "A", "Time")
+
+#: Table 7 window lengths (s); None = variable (the labelled segment's own length).
+TABLE7_WINDOWS = {"Co": None, "US": 1.5, "DS": 1.5, "NW": 1.5, "Static": 1.5, "EU": 1.0, "ED": 1.0,
+                  "Do_Entry": None, "Do_Exit": None}
+#: Default: §IV.4.6 segments elevators with the 1.5 s window too; with the Time descriptor a class
+#: trained only on 1 s windows would be recognised by its length and never found by that window.
+DEFAULT_WINDOWS = dict(TABLE7_WINDOWS, EU=1.5, ED=1.5)
+
+
+@dataclass(frozen=True)
+class FeatureDefinition:
+    """Everything that fixes the meaning of a feature column; stored in model files."""
+
+    channels: tuple = CHANNELS
+    descriptors: tuple = DESCRIPTORS
+    cutoff_hz: float = 5.0  # zero-phase Butterworth low-pass (§IV.4.4.1)
+    filter_order: int = 2
+    pressure_centre_hz: float = 0.5  # mean envelope of the filtered pressure
+    nfft_min: int = 256  # zero-padding of the Fourier descriptors
+    version: int = 1
+
+    def columns(self):
+        """Feature names ``<channel>_<descriptor>``, channel-major (80 for all channels)."""
+        return [f"{c}_{d}" for c in self.channels for d in self.descriptors]
+
+    def sensors(self):
+        """Trace sensors the channels need."""
+        return sorted({CHANNEL_SENSOR[c] for c in self.channels})
+
+    def to_dict(self):
+        d = asdict(self)
+        d["channels"] = list(self.channels)
+        d["descriptors"] = list(self.descriptors)
+        return d
+
+    @classmethod
+    def from_dict(cls, d):
+        d = dict(d)
+        d["channels"] = tuple(d["channels"])
+        d["descriptors"] = tuple(d["descriptors"])
+        return cls(**d)
+
+    def for_channels(self, channels):
+        """The same definition restricted to ``channels`` (kept in Table 6 order)."""
+        unknown = set(channels) - set(CHANNELS)
+        if unknown:
+            raise InputError(f"unknown channel(s) {sorted(unknown)}; expected some of {list(CHANNELS)}")
+        return FeatureDefinition(tuple(c for c in CHANNELS if c in channels), self.descriptors, self.cutoff_hz,
+                                 self.filter_order, self.pressure_centre_hz, self.nfft_min, self.version)
+
+
+def available_channels(trace):
+    """Channels whose sensor the trace carries."""
+    present = set(trace.sensors())
+    return tuple(c for c in CHANNELS if CHANNEL_SENSOR[c] in present)
+
+
+def channels_for_sensors(sensors):
+    """Channels computable from a set of sensor names."""
+    return tuple(c for c in CHANNELS if CHANNEL_SENSOR[c] in set(sensors))
+
+
+@dataclass
+class ChannelSignals:
+    """The channels of one trace on a uniform grid ``t0 + i/rate``; ``valid`` is False
+    at grid samples that fall in a sensor gap (windows touching them are not used)."""
+
+    trace_name: str
+    t0: float
+    rate: float
+    data: np.ndarray  # (len(rows), n)
+    valid: np.ndarray  # (n,) bool
+    definition: FeatureDefinition = field(default_factory=FeatureDefinition)
+    rows: tuple = ()  # channel held by each row of ``data`` (the envelope channels are made per window)
+
+    @property
+    def n(self):
+        return self.data.shape[1]
+
+    @property
+    def t_end(self):
+        return self.t0 + (self.n - 1) / self.rate
+
+
+def _norm(series):
+    v = np.asarray(series.values, dtype=float)
+    return np.sqrt(np.sum(v * v, axis=1)) if v.ndim == 2 else v
+
+
+def _on_grid(series, t_grid, values):
+    """Values interpolated on the grid, and a mask of grid samples inside gaps of the series."""
+    t = np.asarray(series.t, dtype=float)
+    finite = np.isfinite(values) & np.isfinite(t)
+    t, values = t[finite], values[finite]
+    if len(t) < 2:
+        return np.zeros_like(t_grid), np.zeros(len(t_grid), bool)
+    dt = np.diff(t)
+    max_gap = max(0.5, 5.0 * float(np.median(dt)))
+    nxt = np.clip(np.searchsorted(t, t_grid), 1, len(t) - 1)
+    ok = (t[nxt] - t[nxt - 1] <= max_gap) & (t_grid >= t[0]) & (t_grid <= t[-1])
+    return np.interp(t_grid, t, values), ok
+
+
+def compute_channels(trace, definition=None, rate=None):
+    """The channels of ``definition`` for ``trace`` (InputError when a needed sensor is missing)."""
+    definition = definition or FeatureDefinition()
+    missing = [s for s in definition.sensors() if s not in trace.sensors()]
+    if missing:
+        raise InputError(f"trace '{trace.name}' ({trace.source}) has no {', '.join(missing)} data, "
+                         f"which channels {[c for c in definition.channels if CHANNEL_SENSOR[c] in missing]} need")
+    series = {s: getattr(trace, s) for s in definition.sensors()}
+    base = series.get("acc") or series.get("gyro") or next(iter(series.values()))
+    rate = float(rate or base.rate)
+    if rate < 2.5 * definition.cutoff_hz:
+        raise InputError(f"trace '{trace.name}': sampling rate {rate:.1f} Hz is too low for the "
+                         f"{definition.cutoff_hz} Hz low-pass (need > {2.5 * definition.cutoff_hz} Hz)")
+    t0 = max(float(s.t[0]) for s in series.values())
+    t1 = min(float(s.t[-1]) for s in series.values())
+    n = int(np.floor((t1 - t0) * rate)) + 1
+    if n < 2:
+        raise InputError(f"trace '{trace.name}': its sensors do not overlap in time")
+    t_grid = t0 + np.arange(n) / rate
+    norms, valid = {}, np.ones(n, bool)
+    for name, s in series.items():
+        values = _norm(s)
+        norms[name], ok = _on_grid(s, t_grid, values)
+        valid &= ok
+    sos = signal.butter(definition.filter_order, definition.cutoff_hz, fs=rate, output="sos")
+    out = {}
+    if "acc" in norms:
+        out["Acc"] = norms["acc"]
+    if "gyro" in norms:
+        out["Gyro"] = norms["gyro"]
+    if "mag" in norms:
+        mag = _filtfilt(sos, norms["mag"])
+        out.update(Mag=mag, Grad_Mag=np.gradient(mag) * rate)
+    if "pressure" in norms:
+        # The mean of the upper and lower envelopes is the local centre of the filtered signal;
+        # a second, slower zero-phase low-pass gives it without fitting spline envelopes.
+        centre_sos = signal.butter(definition.filter_order, definition.pressure_centre_hz, fs=rate, output="sos")
+        pres = _filtfilt(centre_sos, _filtfilt(sos, norms["pressure"]))
+        out.update(Pres=pres, Grad_Pres=np.gradient(pres) * rate)
+    rows = tuple(c for c in CHANNELS if c in out and (c in definition.channels or c == "Acc" and any(
+        e in definition.channels for e in _ENVELOPE)))
+    return ChannelSignals(trace.name, t0, rate, np.vstack([out[c] for c in rows]), valid, definition, rows)
+
+
+def _filtfilt(sos, x):
+    padlen = min(3 * (2 * len(sos) + 1), len(x) - 1)
+    return signal.sosfiltfilt(sos, x, padlen=padlen)
+
+
+_ENVELOPE = ("AccUpEnv", "Grad_AccUpEnv")
+
+
+def _window_channels(w, rows, channels, rate):
+    """The channels of ``channels`` for windows ``w`` (len(rows), n_windows, L).
+
+    The upper envelope of the acc norm (E. 75) is taken per window, as the thesis does
+    per segment: over a whole trace the removed mean would depend on what else the
+    trace holds (a walk-heavy trace lifts the envelope of its static windows)."""
+    out = []
+    if any(c in channels for c in _ENVELOPE):
+        acc = w[rows.index("Acc")]
+        mean = acc.mean(axis=-1, keepdims=True)
+        env = mean + np.abs(signal.hilbert(acc - mean, axis=-1))
+    for c in channels:
+        if c == "AccUpEnv":
+            out.append(env)
+        elif c == "Grad_AccUpEnv":
+            out.append(np.gradient(env, axis=-1) * rate)
+        else:
+            out.append(w[rows.index(c)])
+    return np.stack(out)
+
+
+def _descriptors(w, rate, nfft_min):
+    """Table 8 on windows ``w`` (n_channels, n_windows, L) → (n_windows, n_channels * 10)."""
+    length = w.shape[-1]
+    mean = w.mean(axis=-1)
+    sq = np.mean(w * w, axis=-1)
+    wmax, wmin = w.max(axis=-1), w.min(axis=-1)
+    nfft = max(nfft_min, 1 << int(np.ceil(np.log2(length))))
+    spec = np.abs(sp_fft.rfft(w - mean[..., None], n=nfft, axis=-1))
+    spec[..., 0] = 0.0
+    k = np.argmax(spec, axis=-1)
+    amp = 2.0 * np.take_along_axis(spec, k[..., None], axis=-1)[..., 0] / length
+    duration = np.full_like(mean, length / rate)
+    cols = [np.sqrt(sq), w.var(axis=-1), wmax, np.maximum(np.abs(wmax), np.abs(wmin)), mean,
+            sq * duration, wmax - wmin, k * rate / nfft, amp, duration]
+    return np.stack(cols, axis=-1).transpose(1, 0, 2).reshape(w.shape[1], -1)
+
+
+def window_features(ch, t_start, t_end, chunk_values=4_000_000):
+    """Descriptors of the windows [t_start, t_end) of ``ch``.
+
+    Returns ``(X, ok)``: X (n_windows, n_features) with NaN rows where ``ok`` is
+    False (window outside the trace, shorter than 4 samples or in a sensor gap)."""
+    t_start = np.asarray(t_start, dtype=float)
+    t_end = np.asarray(t_end, dtype=float)
+    n_feat = len(ch.definition.channels) * len(ch.definition.descriptors)
+    X = np.full((len(t_start), n_feat), np.nan)
+    i0 = np.round((t_start - ch.t0) * ch.rate).astype(np.int64)
+    length = np.round((t_end - t_start) * ch.rate).astype(np.int64)
+    ok = (i0 >= 0) & (length >= 4) & (i0 + length <= ch.n)
+    if not ok.any():
+        return X, ok
+    invalid_cum = np.concatenate([[0], np.cumsum(~ch.valid)])
+    idx = np.flatnonzero(ok)
+    ok[idx] = invalid_cum[i0[idx] + length[idx]] == invalid_cum[i0[idx]]
+    for L in np.unique(length[ok]):
+        sel = np.flatnonzero(ok & (length == L))
+        view = sliding_window_view(ch.data, int(L), axis=-1)
+        step = max(1, chunk_values // (len(ch.definition.channels) * int(L)))
+        for k in range(0, len(sel), step):
+            part = sel[k:k + step]
+            w = _window_channels(view[:, i0[part], :], ch.rows, ch.definition.channels, ch.rate)
+            X[part] = _descriptors(w, ch.rate, ch.definition.nfft_min)
+    return X, ok
+
+
+def sliding_windows(t0, t1, length, hop):
+    """Starts and ends of windows of ``length`` s every ``hop`` s inside [t0, t1]."""
+    if t1 - t0 < length:
+        return np.empty(0), np.empty(0)
+    starts = t0 + np.arange(int(np.floor((t1 - t0 - length) / hop + 1e-9)) + 1) * hop
+    return starts, starts + length
+
+
+def segment_windows(segments, windows=None, hop=None):
+    """Training windows cut from labelled segments (Table 7 policy).
+
+    A class with a fixed length gives consecutive windows of that length every
+    ``hop`` s (default: the length, no overlap); a variable class one window per
+    segment.  Returns a dict of arrays t_start, t_end, label, segment (row index)."""
+    windows = windows or DEFAULT_WINDOWS
+    starts, ends, labels, rows = [], [], [], []
+    for row, seg in enumerate(segments):
+        length = windows.get(seg.label)
+        if length is None:
+            s, e = np.array([seg.t_start]), np.array([seg.t_end])
+        else:
+            s, e = sliding_windows(seg.t_start, seg.t_end, length, hop or length)
+        starts.append(s)
+        ends.append(e)
+        labels.extend([seg.label] * len(s))
+        rows.extend([row] * len(s))
+    return {"t_start": np.concatenate(starts) if starts else np.empty(0),
+            "t_end": np.concatenate(ends) if ends else np.empty(0), "label": np.array(labels, dtype=object),
+            "segment": np.array(rows, dtype=np.int64)}

@@ -1,0 +1,106 @@
+"""From labelled traces to a feature matrix: one row per training window.
+
+Channels a set lacks are handled explicitly: by default the matrix uses the
+channels *every* trace can give (their intersection); with explicit channels a
+trace lacking one is left out and reported.  No column is ever filled with zeros."""
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from ..errors import InputError
+from . import CLASSES
+from .features import (
+    DEFAULT_WINDOWS,
+    FeatureDefinition,
+    available_channels,
+    compute_channels,
+    segment_windows,
+    window_features,
+)
+
+
+@dataclass
+class Samples:
+    X: np.ndarray
+    y: np.ndarray
+    groups: np.ndarray
+    trace_ids: np.ndarray
+    simulated: np.ndarray
+    t_start: np.ndarray
+    t_end: np.ndarray
+    definition: FeatureDefinition
+    notes: list = field(default_factory=list)
+
+    def __len__(self):
+        return len(self.y)
+
+    @property
+    def columns(self):
+        return self.definition.columns()
+
+    def classes(self):
+        return [c for c in CLASSES if c in set(self.y)]
+
+    def mean_durations(self):
+        """Mean window duration per class (t_moy of E. 76)."""
+        d = self.t_end - self.t_start
+        return {c: float(d[self.y == c].mean()) for c in self.classes()}
+
+    def subset(self, mask):
+        return Samples(self.X[mask], self.y[mask], self.groups[mask], self.trace_ids[mask], self.simulated[mask],
+                       self.t_start[mask], self.t_end[mask], self.definition, list(self.notes))
+
+
+def choose_channels(labelled, channels=None):
+    """The channels to use and the traces that cannot give them: (channels, kept, notes)."""
+    if not labelled:
+        raise InputError("no labelled trace to build samples from")
+    if channels:
+        wanted = FeatureDefinition().for_channels(channels).channels
+        kept, notes = [], []
+        for lt in labelled:
+            lacking = [c for c in wanted if c not in available_channels(lt.trace)]
+            if lacking:
+                notes.append(f"{lt.trace.name}: left out, it cannot give channel(s) {', '.join(lacking)}")
+            else:
+                kept.append(lt)
+        return wanted, kept, notes
+    common = set(available_channels(labelled[0].trace))
+    for lt in labelled[1:]:
+        common &= set(available_channels(lt.trace))
+    wanted = tuple(c for c in FeatureDefinition().channels if c in common)
+    if not wanted:
+        raise InputError("the labelled traces share no signal channel (check their sensors)")
+    dropped = sorted({c for lt in labelled for c in available_channels(lt.trace)} - common)
+    notes = [f"channels {', '.join(dropped)} left out: not every trace has their sensor"] if dropped else []
+    return wanted, list(labelled), notes
+
+
+def build_samples(labelled, channels=None, windows=None, hop=None, progress=None):
+    """Samples for ``labelled`` traces (see :func:`choose_channels` for ``channels``)."""
+    channels, kept, notes = choose_channels(labelled, channels)
+    definition = FeatureDefinition().for_channels(channels)
+    windows = windows or DEFAULT_WINDOWS
+    parts = []
+    for i, lt in enumerate(kept):
+        if progress:
+            progress(i / max(len(kept), 1), None)
+        if not lt.segments:
+            continue
+        ch = compute_channels(lt.trace, definition)
+        w = segment_windows(lt.segments, windows, hop)
+        X, ok = window_features(ch, w["t_start"], w["t_end"])
+        n_bad = int((~ok).sum())
+        if n_bad:
+            notes.append(f"{lt.trace.name}: {n_bad} of {len(ok)} windows outside the sensor data or in a gap")
+        n = int(ok.sum())
+        parts.append((X[ok], w["label"][ok], np.full(n, lt.group, dtype=object),
+                      np.full(n, lt.trace.name, dtype=object), np.full(n, lt.simulated), w["t_start"][ok],
+                      w["t_end"][ok]))
+    if not parts or not sum(len(p[1]) for p in parts):
+        raise InputError("no training window could be cut from the labelled segments")
+    cols = [np.concatenate([p[k] for p in parts]) for k in range(7)]
+    return Samples(cols[0], cols[1].astype(str), cols[2].astype(str), cols[3].astype(str), cols[4].astype(bool),
+                   cols[5], cols[6], definition, notes)
+
