@@ -132,3 +132,29 @@ def error_stats(series):
 def evaluate_runs(runs, ref):
     """``runs``: name → (t, x, y, level).  Returns name → (ErrorSeries, stats)."""
     return {name: (s := evaluate(t, x, y, lv, ref), error_stats(s)) for name, (t, x, y, lv) in runs.items()}
+
+
+def trajectory_from_features(features, crs, time_field="time", level_field="level"):
+    """(t, x, y, level) of a point layer (a FeatureSet) in ``crs``, sorted by time.
+
+    Features without geometry or time raise ``InputError`` naming the feature."""
+    if len(features) == 0:
+        raise InputError("the trajectory layer has no feature", source=features.name)
+    if time_field not in features.features[0].attributes:
+        raise InputError(f"no field '{time_field}' (seconds on the trace's clock)", source=features.name,
+                         field=time_field)
+    rows = []
+    for f in features:
+        g = f.geometry
+        tv = f.attributes.get(time_field)
+        if g is None or g.is_empty or tv is None:
+            raise InputError("point without geometry or time", source=features.name, feature=f.fid)
+        lv = f.attributes.get(level_field) if level_field else None
+        rows.append((float(tv), g.x if g.geom_type == "Point" else g.centroid.x,
+                     g.y if g.geom_type == "Point" else g.centroid.y, np.nan if lv is None else float(lv)))
+    t, x, y, lv = (np.array(c, dtype=float) for c in zip(*rows))
+    src, dst = parse_crs(features.crs, f"layer '{features.name}'"), parse_crs(crs, "reference")
+    if src != dst:
+        x, y = (np.asarray(v, dtype=float) for v in Transformer.from_crs(src, dst, always_xy=True).transform(x, y))
+    order = np.argsort(t, kind="stable")
+    return t[order], x[order], y[order], lv[order]

@@ -150,7 +150,7 @@ class StepRecords:
     cloud_size: int
     fields: dict = field(default_factory=dict)
 
-    FLOAT = ("x", "y", "spread", "best_x", "best_y", "level", "k", "beta", "heading_offset", "neff")
+    FLOAT = ("x", "y", "spread", "best_x", "best_y", "level", "k", "beta", "heading_offset", "neff", "likelihood")
     INT = ("edge", "alpha", "observations", "gnss_fix")
     BOOL = ("resampled", "recovered")
 

@@ -334,6 +334,8 @@ class GraphParticleFilter:
         rec = StepRecords(n_steps, cloud_size)
         vanish = np.log(self.p.vanish_likelihood) if self.p.vanish_likelihood > 0 else -np.inf
         last = {"x": float(start_xy[0]), "y": float(start_xy[1]), "level": start_level}
+        history, window = [], max(int(self.p.lost_window), 1)
+        lost_log = np.log(self.p.lost_likelihood) if self.p.lost_likelihood > 0 else -np.inf
         for i in range(n_steps):
             self.propagate(length[i])
             if self.use_levels:
@@ -359,8 +361,12 @@ class GraphParticleFilter:
             fix = (gnss.x[fi], gnss.y[fi], gnss.sigma[fi]) if fi >= 0 else None
             sig = sigma_heading_pdr(t[i], t[0], sigma1, sigma_max)
             ll = self.log_likelihood(heading[i], sig, x, y, lv, rows, fix)
-            recovered = bool(ll.max() < vanish)
-            if recovered:  # every particle contradicts the measurements: re-spread around the last estimate
+            m = float(np.log(np.sum(np.exp(self.logw + ll))) if ll.max() > -700 else -np.inf)  # log Σ ω·L
+            history.append(m)
+            lost = len(history) >= window and np.mean(history[-window:]) < lost_log
+            recovered = bool(ll.max() < vanish or lost)
+            if recovered:  # the particles contradict the measurements: re-spread around the last estimate
+                history.clear()
                 radius = self.p.recovery_radius
                 if not self.reset_at(last["x"], last["y"], radius, last["level"]):
                     radius = self.nearest_distance(last["x"], last["y"], last["level"]) + self.p.init_spread
@@ -378,7 +384,8 @@ class GraphParticleFilter:
             resampled = neff < self.p.resample_threshold * self.n
             if resampled:
                 self._resample_to_uniform()
-            rec.set(i, neff=neff, resampled=resampled, recovered=recovered, observations=n_obs, gnss_fix=fi, **est)
+            rec.set(i, likelihood=float(np.exp(m)), neff=neff, resampled=resampled, recovered=recovered,
+                    observations=n_obs, gnss_fix=fi, **est)
             last = est
             progress((i + 1) / n_steps)
         return rec.fields

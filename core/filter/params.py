@@ -46,6 +46,8 @@ class FilterParams:
     resample_threshold: float = 0.5  # resample when Neff < this × Np (systematic resampling)
     vanish_likelihood: float = 1e-8  # all weights "vanish" when no particle's step likelihood exceeds this
     recovery_radius: float = 10.0  # m: re-spread radius around the last estimate after a vanishing
+    lost_window: int = 5  # addition: steps over which the mean step likelihood Σω·L is watched
+    lost_likelihood: float = 0.05  # addition: "lost" (recover too) when its geometric mean falls below this
     # --- surface filter baseline (§V.2.4, E. 114) ---
     surface_sigma_step: float = 0.10  # m: n_s
     surface_sigma_heading_deg: float = 8.0  # n_θ
@@ -65,6 +67,7 @@ class FilterParams:
             "level_deadzone": self.level_deadzone >= 0, "vertical_wrong_weight": self.vertical_wrong_weight >= 0,
             "resample_threshold": 0 <= self.resample_threshold <= 1,
             "vanish_likelihood": 0 <= self.vanish_likelihood < 1, "recovery_radius": self.recovery_radius > 0,
+            "lost_window": self.lost_window >= 1, "lost_likelihood": 0 <= self.lost_likelihood < 1,
             "alpha_probs": len(self.alpha_probs) == 3 and min(self.alpha_probs) >= 0 and sum(self.alpha_probs) > 0,
         }
         for name, ok in checks.items():

@@ -1,0 +1,128 @@
+"""pednav:evaluate – compare trajectory layers against a reference."""
+
+from qgis.core import (
+    QgsProcessing,
+    QgsProcessingParameterFeatureSink,
+    QgsProcessingParameterFeatureSource,
+    QgsProcessingParameterField,
+    QgsProcessingParameterFile,
+    QgsProcessingParameterFileDestination,
+    QgsProcessingParameterMultipleLayers,
+    QgsProcessingParameterString,
+    QgsWkbTypes,
+)
+
+from ...core.crs import LocalFrame
+from ...core.errors import InputError
+from ...core.evaluate import (
+    STAT_KEYS,
+    MetricReference,
+    error_stats,
+    errors_at_steps,
+    evaluate,
+    trajectory_from_features,
+)
+from ...core.features import Feature
+from ...core.report import TraceReport, write_report
+from ...core.trace import Reference
+from ..base import PedNavAlgorithm, check_cancelled, feature_set, write_features
+from .replay import load_reference
+
+TABLE_FIELDS = [("layer", str)] + [(k, int if k in ("n", "wrong_floor") else float) for k in STAT_KEYS]
+
+
+class Evaluate(PedNavAlgorithm):
+    INPUT = "INPUT"
+    TIME_FIELD = "TIME_FIELD"
+    LEVEL_FIELD = "LEVEL_FIELD"
+    REFERENCE = "REFERENCE"
+    REFERENCE_LAYER = "REFERENCE_LAYER"
+    REFERENCE_TIME_FIELD = "REFERENCE_TIME_FIELD"
+    OUTPUT_TABLE = "OUTPUT_TABLE"
+    OUTPUT_REPORT = "OUTPUT_REPORT"
+
+    ALG_ID = "evaluate"
+    DISPLAY_NAME = "Evaluate trajectories against a reference"
+    GROUP = "Navigation"
+    GROUP_ID = "navigation"
+    TAGS = ("error", "ground truth", "statistics", "ipin", "trajectory")
+    HELP = (
+        "Compares trajectory point layers (e.g. the OUTPUT_TRAJECTORY of pednav:replay, from several graphs, "
+        "traces or settings) with a reference (thesis §VI.2).\n\n"
+        "INPUT: point layers with a time field (seconds on the trace's clock) and optionally a level field.\n"
+        "TIME_FIELD / LEVEL_FIELD: their names (default 'time' and 'level'; empty LEVEL_FIELD: no floors).\n"
+        "REFERENCE: a file with reference positions (a trace with its reference, e.g. IPIN POSI, or GPX), or "
+        "REFERENCE_LAYER: a point layer with REFERENCE_TIME_FIELD (and 'level' when present).\n"
+        "A dense reference is interpolated at the trajectory times; landmarks (IPIN POSI) are matched at "
+        "their own times. Layers are reprojected to the reference's metric CRS.\n\n"
+        "OUTPUT_TABLE: one row per layer: n, mean, median, RMSE, 75th and 95th percentile, max of the "
+        "planimetric error (m), points on a wrong floor and the IPIN score (75th percentile of error + "
+        "15 m per wrong floor). OUTPUT_REPORT: HTML with the error histograms (Figure 98), box plots "
+        "(Figure 104), errors over time and the map."
+    )
+
+    def initAlgorithm(self, config=None):
+        self.addParameter(QgsProcessingParameterMultipleLayers(
+            self.INPUT, self.tr("Trajectory layers"), QgsProcessing.TypeVectorPoint))
+        self.addParameter(QgsProcessingParameterString(self.TIME_FIELD, self.tr("Time field"), "time"))
+        self.addParameter(QgsProcessingParameterString(self.LEVEL_FIELD, self.tr("Level field"), "level",
+                                                       optional=True))
+        self.addParameter(QgsProcessingParameterFile(self.REFERENCE, self.tr("Reference file"), optional=True))
+        self.addParameter(QgsProcessingParameterFeatureSource(
+            self.REFERENCE_LAYER, self.tr("Reference point layer"), [QgsProcessing.TypeVectorPoint],
+            optional=True))
+        self.addParameter(QgsProcessingParameterField(
+            self.REFERENCE_TIME_FIELD, self.tr("Reference time field"), "time", self.REFERENCE_LAYER,
+            optional=True))
+        self.addParameter(QgsProcessingParameterFeatureSink(
+            self.OUTPUT_TABLE, self.tr("Error statistics"), QgsProcessing.TypeVector))
+        self.addParameter(QgsProcessingParameterFileDestination(
+            self.OUTPUT_REPORT, self.tr("Report"), self.tr("HTML files (*.html)"), optional=True))
+
+    def _reference(self, parameters, context, feedback):
+        path = self.parameterAsFile(parameters, self.REFERENCE, context)
+        if path:
+            return load_reference(path)
+        src = self.parameterAsSource(parameters, self.REFERENCE_LAYER, context)
+        if src is None:
+            raise InputError("give a REFERENCE file or a REFERENCE_LAYER")
+        fs = feature_set(src, feedback=feedback)
+        tf = self.parameterAsString(parameters, self.REFERENCE_TIME_FIELD, context) or "time"
+        level = "level" if fs.features and "level" in fs.features[0].attributes else None
+        t, x, y, lv = trajectory_from_features(fs, fs.crs, tf, level)
+        return Reference(t=t, x=x, y=y, level=lv, crs=fs.crs)
+
+    def process(self, parameters, context, feedback):
+        layers = self.parameterAsLayerList(parameters, self.INPUT, context)
+        if not layers:
+            raise InputError("no trajectory layer given (parameter INPUT)")
+        reference = self._reference(parameters, context, feedback)
+        frame = LocalFrame.for_data(reference.crs, reference.x, reference.y, what="reference")
+        ref = MetricReference.from_reference(reference, frame.metric)
+        time_field = self.parameterAsString(parameters, self.TIME_FIELD, context) or "time"
+        level_field = self.parameterAsString(parameters, self.LEVEL_FIELD, context) or None
+        rows, traces = [], []
+        for i, layer in enumerate(layers):
+            check_cancelled(feedback)
+            fs = feature_set(layer, layer.name(), feedback)
+            if level_field and fs.features and level_field not in fs.features[0].attributes:
+                raise InputError(f"no field '{level_field}'", source=layer.name(), field=level_field)
+            t, x, y, lv = trajectory_from_features(fs, frame.metric, time_field, level_field)
+            series = evaluate(t, x, y, lv, ref)
+            st = error_stats(series)
+            rows.append(Feature(i, None, {"layer": layer.name(), **st}))
+            mean = "–" if st["mean"] is None else f"{st['mean']:.2f} m"
+            feedback.pushInfo(f"{layer.name()}: {st['n']} points evaluated, mean error {mean}")
+            per_step = errors_at_steps(t, x, y, lv, ref).error
+            traces.append(TraceReport(layer.name(), {layer.name(): (t, x, y, lv)},
+                                      {layer.name(): (t, per_step)}, {layer.name(): st}, {}, (ref.x, ref.y)))
+            feedback.setProgress(100.0 * (i + 1) / len(layers))
+        table = write_features(self, parameters, self.OUTPUT_TABLE, context, rows, TABLE_FIELDS,
+                           QgsWkbTypes.NoGeometry, None)
+        outputs = {self.OUTPUT_TABLE: table}
+        report = self.parameterAsFileOutput(parameters, self.OUTPUT_REPORT, context)
+        if report:
+            write_report(report, traces, title="PedNav trajectory evaluation")
+            outputs[self.OUTPUT_REPORT] = report
+        return outputs
+

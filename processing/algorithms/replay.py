@@ -1,0 +1,283 @@
+"""pednav:replay – replay a recorded walk with the map-aided particle filter on a navigation graph."""
+
+from dataclasses import fields
+from pathlib import Path
+
+import numpy as np
+from pyproj import Transformer
+from qgis.core import (
+    QgsProcessing,
+    QgsProcessingParameterDefinition,
+    QgsProcessingParameterFeatureSink,
+    QgsProcessingParameterFeatureSource,
+    QgsProcessingParameterFile,
+    QgsProcessingParameterFileDestination,
+    QgsProcessingParameterNumber,
+    QgsProcessingParameterPoint,
+    QgsWkbTypes,
+)
+from shapely.geometry import LineString, Point
+
+from ...core.crs import parse_crs
+from ...core.errors import InputError
+from ...core.features import Feature
+from ...core.filter.params import FilterParams
+from ...core.navgraph import NavGraph
+from ...core.replay import ReplayConfig, run_replay, transform_point
+from ...core.report import from_replay, write_report
+from ...core.trace import Reference
+from ..base import PedNavAlgorithm, check_cancelled, crs_to_wkt, feature_set, progress_callback, write_features
+
+TRAJECTORY_FIELDS = [
+    ("step", int), ("time", float), ("x", float), ("y", float), ("spread", float), ("best_x", float),
+    ("best_y", float), ("edge", int), ("level", float), ("k", float), ("beta_deg", float), ("alpha", int),
+    ("heading_offset_deg", float), ("neff", float), ("resampled", bool), ("recovered", bool),
+    ("observations", int), ("gnss_used", bool), ("gnss_indicators", str), ("step_length", float),
+    ("heading_pdr_deg", float), ("pdr_x", float), ("pdr_y", float), ("ref_x", float), ("ref_y", float),
+    ("error", float), ("pdr_error", float), ("surface_error", float),
+]
+LINE_FIELDS = [("run", str), ("length", float), ("steps", int), ("mean_error", float), ("p75_error", float),
+               ("ipin_score", float)]
+# filter parameters exposed as advanced numbers (name → Processing parameter name)
+EXPOSED = [f.name for f in fields(FilterParams) if f.type in (float, int, "float", "int")]
+
+
+def load_reference(path):
+    """A Reference from a file: a trace carrying one, or a GPX/GNSS track used as reference."""
+    from ...core.traces import load_trace  # the trace readers
+
+    tr = load_trace(path)
+    if tr.reference is not None and len(tr.reference):
+        return tr.reference
+    if tr.gnss is not None and len(tr.gnss):
+        g = tr.gnss
+        return Reference(t=g.t, x=g.lon, y=g.lat, level=np.full(len(g), np.nan), crs="EPSG:4326")
+    raise InputError("the file carries no reference positions (nor a track to use as one)", source=path)
+
+
+class Replay(PedNavAlgorithm):
+    TRACE = "TRACE"
+    EDGES = "EDGES"
+    REFERENCE = "REFERENCE"
+    START = "START"
+    START_LEVEL = "START_LEVEL"
+    WALKABLE = "WALKABLE"
+    HEIGHT = "HEIGHT"
+    PARTICLES = "PARTICLES"
+    SEED = "SEED"
+    OUTPUT_TRAJECTORY = "OUTPUT_TRAJECTORY"
+    OUTPUT_LINES = "OUTPUT_LINES"
+    OUTPUT_REPORT = "OUTPUT_REPORT"
+
+    ALG_ID = "replay"
+    DISPLAY_NAME = "Replay a walk with the particle filter"
+    GROUP = "Navigation"
+    GROUP_ID = "navigation"
+    TAGS = ("particle filter", "pdr", "map matching", "replay", "trajectory", "evaluation")
+    HELP = (
+        "Replays a recorded walk on a navigation graph with the map-aided particle filter of the thesis "
+        "(§V.3): PDR steps propagate particles along the graph edges; the PDR heading (E. 126), accepted "
+        "GNSS fixes (E. 129) and the barometer weight them. The PDR-only track and, when walkable polygons "
+        "are given, a surface particle filter that kills particles crossing walls (§V.2.4) are computed on "
+        "the same inputs as baselines.\n\n"
+        "TRACE: a trace file any PedNav reader loads (IPIN logfile, Microsoft competition file, a file of an "
+        "HCU-style CSV folder, PedNav CSV, GPX).\n"
+        "EDGES: the edge layer of a PedNav graph (portal, centerline or mesh).\n"
+        "REFERENCE (optional): a file with reference positions (default: the trace's own, e.g. IPIN POSI).\n"
+        "START (optional): the start point, used when no GNSS fix is accepted near the first step; "
+        "START_LEVEL its level. Without both, the first reference position is used.\n"
+        "WALKABLE (optional): walkable polygons with a 'level' field, for the surface-filter baseline.\n"
+        "HEIGHT: walker height (m) for the step length. PARTICLES: number of particles (default 2000). "
+        "SEED: same inputs and seed give the same output.\n"
+        "Advanced: every filter parameter (U-turn probability, βmax, σk, graph noise, heading drift, "
+        "GNSS thresholds...), defaults as in docs/filter.md.\n\n"
+        "Outputs: OUTPUT_TRAJECTORY, one point per step with time (s, trace clock), weighted position and "
+        "spread, best-edge position and edge, level, k, β, α, heading offset, Neff, resampled / recovered "
+        "flags, GNSS use and the indicators of its quality test, PDR and reference positions and the "
+        "errors (m) when a reference is given; OUTPUT_LINES, the filtered, PDR, surface and reference "
+        "tracks as lines with their error statistics; OUTPUT_REPORT, an HTML report with plots."
+    )
+
+    def initAlgorithm(self, config=None):
+        self.addParameter(QgsProcessingParameterFile(self.TRACE, self.tr("Trace file")))
+        self.addParameter(QgsProcessingParameterFeatureSource(
+            self.EDGES, self.tr("Graph edges"), [QgsProcessing.TypeVectorLine]))
+        self.addParameter(QgsProcessingParameterFile(self.REFERENCE, self.tr("Reference file"), optional=True))
+        self.addParameter(QgsProcessingParameterPoint(self.START, self.tr("Start point"), optional=True))
+        self.addParameter(QgsProcessingParameterNumber(
+            self.START_LEVEL, self.tr("Start level"), QgsProcessingParameterNumber.Double, optional=True))
+        self.addParameter(QgsProcessingParameterFeatureSource(
+            self.WALKABLE, self.tr("Walkable polygons (surface-filter baseline)"),
+            [QgsProcessing.TypeVectorPolygon], optional=True))
+        self.addParameter(QgsProcessingParameterNumber(
+            self.HEIGHT, self.tr("Walker height (m)"), QgsProcessingParameterNumber.Double, 1.75, minValue=0.5,
+            maxValue=2.5))
+        self.addParameter(QgsProcessingParameterNumber(
+            self.PARTICLES, self.tr("Particles"), QgsProcessingParameterNumber.Integer, 2000, minValue=1,
+            maxValue=1_000_000))
+        self.addParameter(QgsProcessingParameterNumber(
+            self.SEED, self.tr("Random seed"), QgsProcessingParameterNumber.Integer, 0, minValue=0))
+        defaults = FilterParams()
+        for name in EXPOSED:
+            value = getattr(defaults, name)
+            kind = QgsProcessingParameterNumber.Integer if isinstance(value, int) else \
+                QgsProcessingParameterNumber.Double
+            p = QgsProcessingParameterNumber(name.upper(), self.tr(name.replace("_", " ")), kind, value)
+            p.setFlags(p.flags() | QgsProcessingParameterDefinition.FlagAdvanced)
+            self.addParameter(p)
+        self.add_extra_inputs()
+        self.addParameter(QgsProcessingParameterFeatureSink(
+            self.OUTPUT_TRAJECTORY, self.tr("Filtered trajectory"), QgsProcessing.TypeVectorPoint))
+        self.addParameter(QgsProcessingParameterFeatureSink(
+            self.OUTPUT_LINES, self.tr("Trajectory lines"), QgsProcessing.TypeVectorLine))
+        self.addParameter(QgsProcessingParameterFileDestination(
+            self.OUTPUT_REPORT, self.tr("Report"), self.tr("HTML files (*.html)"), optional=True))
+        self.add_extra_outputs()
+
+    # hooks for the motion-recognition inputs (MODEL, POIS) and OUTPUT_DETECTIONS added later
+    def add_extra_inputs(self):
+        """Declare more inputs (subclass hook)."""
+
+    def add_extra_outputs(self):
+        """Declare more outputs (subclass hook)."""
+
+    def make_observer(self, parameters, context, feedback, graph, trace):
+        """The position-observation hook of the filter (None: no POI resets)."""
+        return None
+
+    def write_extra_outputs(self, parameters, context, observer, result, out_crs):
+        """Write the extra outputs; returns their ids."""
+        return {}
+
+    # ------------------------------------------------------------------ run
+    def config(self, parameters, context):
+        values = {name: self.parameterAsDouble(parameters, name.upper(), context) for name in EXPOSED}
+        for name in EXPOSED:
+            if isinstance(getattr(FilterParams(), name), int):
+                values[name] = int(values[name])
+        return ReplayConfig(particles=self.parameterAsInt(parameters, self.PARTICLES, context),
+                            seed=self.parameterAsInt(parameters, self.SEED, context),
+                            height=self.parameterAsDouble(parameters, self.HEIGHT, context), **values)
+
+    def process(self, parameters, context, feedback):
+        from ...core.traces import load_trace  # the trace readers
+
+        trace_path = self.parameterAsFile(parameters, self.TRACE, context)
+        feedback.pushInfo(f"reading {trace_path}")
+        trace = load_trace(trace_path)
+        for issue in trace.issues[:20]:
+            feedback.pushWarning(f"{issue.sensor}: {issue.kind}: {issue.message}")
+        edges_src = self.parameterAsSource(parameters, self.EDGES, context)
+        if edges_src is None:
+            raise InputError("no edge layer given (parameter EDGES)")
+        edges = feature_set(edges_src, feedback=feedback)
+        graph = NavGraph.from_edge_features(edges)
+        ref_path = self.parameterAsFile(parameters, self.REFERENCE, context)
+        reference = load_reference(ref_path) if ref_path else None
+        config = self.config(parameters, context)
+        start = None
+        if parameters.get(self.START) not in (None, ""):
+            pt = self.parameterAsPoint(parameters, self.START, context)
+            pt_crs = crs_to_wkt(self.parameterAsPointCrs(parameters, self.START, context)) or edges.crs
+            start = (pt.x(), pt.y(), pt_crs)
+        level = parameters.get(self.START_LEVEL)
+        start_level = self.parameterAsDouble(parameters, self.START_LEVEL, context) if level not in (None, "") \
+            else np.nan
+        walkable_src = self.parameterAsSource(parameters, self.WALKABLE, context)
+        walkable = feature_set(walkable_src, feedback=feedback) if walkable_src is not None else None
+        observer = self.make_observer(parameters, context, feedback, graph, trace)
+        check_cancelled(feedback)
+        result = run_replay(trace, graph, config, reference=reference,
+                            start=self._start_in(start, start_level, graph), observer=observer,
+                            walkable=walkable, progress=progress_callback(feedback, 0, 90))
+        self._log_summary(result, feedback)
+        out_crs = edges.crs
+        to_out = self._to_output(result.crs, out_crs)
+        traj = write_features(self, parameters, self.OUTPUT_TRAJECTORY, context, self._points(result, to_out),
+                              TRAJECTORY_FIELDS, QgsWkbTypes.Point, out_crs)
+        lines = write_features(self, parameters, self.OUTPUT_LINES, context, self._lines(result, to_out),
+                               LINE_FIELDS, QgsWkbTypes.LineString, out_crs)
+        outputs = {self.OUTPUT_TRAJECTORY: traj, self.OUTPUT_LINES: lines}
+        report = self.parameterAsFileOutput(parameters, self.OUTPUT_REPORT, context)
+        if report:
+            write_report(report, [from_replay(trace.name or Path(trace_path).stem, result)],
+                         title=f"PedNav replay: {trace.name}", edges=graph.edge_geometry if graph.crs == result.crs
+                         else None)
+            outputs[self.OUTPUT_REPORT] = report
+        outputs.update(self.write_extra_outputs(parameters, context, observer, result, out_crs))
+        feedback.setProgress(100)
+        return outputs
+
+    @staticmethod
+    def _start_in(start, level, graph):
+        if start is None:
+            return None
+        from ...core.replay import metric_graph
+
+        metric = metric_graph(graph).crs
+        x, y = transform_point(start[0], start[1], start[2], metric)
+        return (x, y, level)
+
+    @staticmethod
+    def _to_output(src, dst):
+        if dst is None or parse_crs(src) == parse_crs(dst):
+            return lambda x, y: (np.asarray(x, dtype=float), np.asarray(y, dtype=float))
+        t = Transformer.from_crs(parse_crs(src), parse_crs(dst), always_xy=True)
+        return lambda x, y: tuple(np.asarray(v, dtype=float) for v in t.transform(x, y))
+
+    @staticmethod
+    def _log_summary(result, feedback):
+        f = result.filtered
+        feedback.pushInfo(f"{len(result)} steps; start from {result.start_source}; {int(f['resampled'].sum())} "
+                          f"resamplings, {int(f['recovered'].sum())} recoveries; GNSS: "
+                          f"{int(result.gnss.accepted.sum())}/{len(result.gnss)} fixes accepted")
+        for run, st in result.stats.items():
+            if st["n"]:
+                feedback.pushInfo(f"{run}: mean {st['mean']:.2f} m, p75 {st['p75']:.2f} m, "
+                                  f"max {st['max']:.2f} m, {st['wrong_floor']} on a wrong floor")
+
+    @staticmethod
+    def _points(result, to_out):
+        f, n = result.filtered, len(result)
+        x, y = to_out(f["x"], f["y"])
+        bx, by = to_out(f["best_x"], f["best_y"])
+        px, py = to_out(result.pdr_xy[:, 0], result.pdr_xy[:, 1])
+        nan = np.full(n, np.nan)
+        rx, ry = (to_out(result.reference_xy[:, 0], result.reference_xy[:, 1]) if result.reference_xy is not None
+                  else (nan, nan))
+        err = {k: result.error.get(k, nan) for k in ("graph", "pdr", "surface")}
+        indicators = result.gnss_indicators()
+        steps = result.steps
+        out = []
+        for i in range(n):
+            out.append(Feature(i, Point(x[i], y[i]), {
+                "step": i, "time": float(result.t[i]), "x": x[i], "y": y[i], "spread": f["spread"][i],
+                "best_x": bx[i], "best_y": by[i], "edge": int(f["edge"][i]), "level": f["level"][i],
+                "k": f["k"][i], "beta_deg": np.degrees(f["beta"][i]), "alpha": int(f["alpha"][i]),
+                "heading_offset_deg": np.degrees(f["heading_offset"][i]), "neff": f["neff"][i],
+                "resampled": bool(f["resampled"][i]), "recovered": bool(f["recovered"][i]),
+                "observations": int(f["observations"][i]), "gnss_used": bool(f["gnss_fix"][i] >= 0),
+                "gnss_indicators": indicators[i] or None, "step_length": float(steps.length[i]),
+                "heading_pdr_deg": float(np.degrees(steps.heading[i])), "pdr_x": px[i], "pdr_y": py[i],
+                "ref_x": rx[i], "ref_y": ry[i], "error": err["graph"][i], "pdr_error": err["pdr"][i],
+                "surface_error": err["surface"][i]}))
+        return out
+
+    @staticmethod
+    def _lines(result, to_out):
+        tracks = {"filtered": (result.filtered["x"], result.filtered["y"], "graph"),
+                  "pdr": (result.pdr_xy[:, 0], result.pdr_xy[:, 1], "pdr")}
+        if result.surface is not None:
+            tracks["surface"] = (result.surface["x"], result.surface["y"], "surface")
+        if result.reference is not None:
+            tracks["reference"] = (result.reference.x, result.reference.y, None)
+        out = []
+        for i, (name, (x, y, run)) in enumerate(tracks.items()):
+            if len(x) < 2:
+                continue
+            ox, oy = to_out(x, y)
+            st = result.stats.get(run, {}) if run else {}
+            out.append(Feature(i, LineString(np.column_stack([ox, oy])), {
+                "run": name, "length": float(np.sum(np.hypot(np.diff(x), np.diff(y)))), "steps": len(x),
+                "mean_error": st.get("mean"), "p75_error": st.get("p75"), "ipin_score": st.get("ipin_score")}))
+        return out
