@@ -1,0 +1,78 @@
+"""pednav:replay and pednav:evaluate through Processing, on the sample campus walk and graph."""
+
+from pathlib import Path
+
+import pytest
+
+REPO = Path(__file__).resolve().parent.parent
+SAMPLE = REPO / "resources" / "sample"
+WALK = SAMPLE / "walks" / "campus_tour" / "trace.json"
+EDGES = f"{SAMPLE / 'campus.gpkg'}|layername=edges"
+
+
+@pytest.fixture(scope="module")
+def replayed(provider, tmp_path_factory):
+    import processing
+    from qgis.core import QgsProcessingContext, QgsProcessingFeedback
+
+    out = tmp_path_factory.mktemp("replay")
+    context = QgsProcessingContext()
+    params = {"TRACE": str(WALK), "EDGES": EDGES, "PARTICLES": 1000, "SEED": 4,
+              "OUTPUT_TRAJECTORY": str(out / "trajectory.gpkg"), "OUTPUT_LINES": str(out / "lines.gpkg"),
+              "OUTPUT_REPORT": str(out / "report.html")}
+    res = processing.run("pednav:replay", params, context=context, feedback=QgsProcessingFeedback())
+    return res, out
+
+
+def layer(path):
+    from qgis.core import QgsVectorLayer
+
+    lyr = QgsVectorLayer(str(path), Path(path).stem, "ogr")
+    assert lyr.isValid()
+    return lyr
+
+
+def test_replay_outputs(replayed):
+    res, out = replayed
+    traj = layer(res["OUTPUT_TRAJECTORY"])
+    names = traj.fields().names()
+    for f in ("time", "x", "y", "spread", "best_x", "edge", "level", "k", "beta_deg", "alpha", "neff",
+              "resampled", "recovered", "gnss_used", "gnss_indicators", "error", "pdr_error"):
+        assert f in names, f
+    feats = list(traj.getFeatures())
+    assert len(feats) > 300
+    errors = [f["error"] for f in feats if f["error"] is not None]
+    pdr = [f["pdr_error"] for f in feats if f["pdr_error"] is not None]
+    assert len(errors) > 300
+    assert sum(errors) / len(errors) < 4.0 < sum(pdr) / len(pdr)
+    assert traj.crs().authid() == "EPSG:32630"
+    runs = {f["run"]: f for f in layer(res["OUTPUT_LINES"]).getFeatures()}
+    assert set(runs) == {"filtered", "pdr", "reference"}
+    assert runs["filtered"]["mean_error"] < runs["pdr"]["mean_error"]
+    html = Path(res["OUTPUT_REPORT"]).read_text(encoding="utf-8")
+    assert html.count("data:image/png;base64,") >= 5
+
+
+def test_evaluate_compares_layers(replayed, run_alg, tmp_path):
+    res, _ = replayed
+    ev = run_alg("evaluate", {"INPUT": [res["OUTPUT_TRAJECTORY"]], "REFERENCE": str(WALK),
+                              "OUTPUT_TABLE": str(tmp_path / "stats.gpkg"), "OUTPUT_REPORT": str(tmp_path / "e.html")})
+    rows = list(layer(ev["OUTPUT_TABLE"]).getFeatures())
+    assert len(rows) == 1
+    lines = {f["run"]: f for f in layer(res["OUTPUT_LINES"]).getFeatures()}
+    assert rows[0]["mean"] == pytest.approx(lines["filtered"]["mean_error"], rel=1e-6)  # same error, recomputed
+    assert rows[0]["wrong_floor"] == 0 and rows[0]["ipin_score"] >= rows[0]["median"]
+
+
+def test_replay_graph_far_from_start_is_a_clear_error(provider, tmp_path):
+    import processing
+    from qgis.core import QgsFeature, QgsGeometry, QgsProcessingException, QgsVectorLayer
+
+    far = QgsVectorLayer("LineString?crs=EPSG:32630&field=node_a:integer&field=node_b:integer", "far", "memory")
+    f = QgsFeature(far.fields())
+    f.setGeometry(QgsGeometry.fromWkt("LINESTRING(100000 100000, 100010 100000)"))
+    f.setAttributes([1, 2])
+    far.dataProvider().addFeatures([f])
+    with pytest.raises(QgsProcessingException, match="nearest is .* m away"):
+        processing.run("pednav:replay", {"TRACE": str(WALK), "EDGES": far, "OUTPUT_TRAJECTORY": "TEMPORARY_OUTPUT",
+                                         "OUTPUT_LINES": "TEMPORARY_OUTPUT"})
