@@ -20,6 +20,7 @@ import numpy as np
 import shapely
 from pyproj import CRS, Transformer
 from scipy.ndimage import gaussian_filter1d
+from scipy.signal import lfilter
 from scipy.spatial.transform import Rotation
 from shapely.geometry import LineString, Point
 
@@ -68,8 +69,9 @@ class SimParams:
     end_static: float = 3.0
     door_pause: float = 1.5  # s standing at an indoor/outdoor transition
     corner_angle_deg: float = 30.0  # turns sharper than this are labelled Co
-    misalignment_deg: float = 8.0  # constant hand misalignment β (device vs walking direction)
-    misalignment_walk_deg: float = 1.0  # random walk of β, degrees per √s
+    misalignment_deg: float = 8.0  # mean hand misalignment β (device vs walking direction)
+    misalignment_sd_deg: float = 3.0  # β fluctuates around its mean (Ornstein-Uhlenbeck) with this sd
+    misalignment_tau: float = 20.0  # s, correlation time of those fluctuations
     pitch_deg: float = 35.0  # phone tilted towards the face
     step_impact: float = 2.5  # m/s², vertical impact amplitude
     p_missed: float = 0.01  # probability that a step leaves almost no impact
@@ -299,8 +301,11 @@ def simulate_walk(route_parts, params=None, seed=0, crs=None, buildings=None):
         inside = np.searchsorted(step_start, t, side="right") - 1
         moving = (inside >= 0) & (t <= step_t[np.clip(inside, 0, None)])
     # device attitude: walking direction + hand misalignment, tilted, swaying with the steps
-    beta = np.radians(sp.misalignment_deg) + np.cumsum(rng.standard_normal(len(t))) * \
-        np.radians(sp.misalignment_walk_deg) / np.sqrt(fs)
+    # β wanders (OU, 1 Hz knots, smooth) with the walking time only: a still hand keeps its angle
+    walk_clock = np.cumsum(moving) / fs
+    knots = _ar1(rng.standard_normal(int(walk_clock[-1]) + 3), sp.misalignment_tau)
+    beta = np.radians(sp.misalignment_deg) + np.radians(sp.misalignment_sd_deg) * \
+        gaussian_filter1d(np.interp(walk_clock, np.arange(len(knots)), knots), 0.5 * fs)
     phase = 2 * np.pi * np.interp(t, step_t, np.arange(len(step_t))) if len(step_t) else np.zeros(len(t))
     sway = np.where(moving, 1.0, 0.0)
     yaw = walk_az + beta + np.radians(1.5) * sway * np.sin(phase / 2)
@@ -319,6 +324,10 @@ def simulate_walk(route_parts, params=None, seed=0, crs=None, buildings=None):
     centres = np.concatenate([step_t - 0.05, extra_t])
     all_amps = np.concatenate([amps, np.full(len(extra_t), 0.8 * sp.step_impact)])
     impacts = _pulse_sum(t, centres, all_amps, fs)
+    # body bounce at the step rate (peaks at the steps), scaled like each step's impact
+    if len(step_t):
+        bounce_amp = np.interp(t, step_t, amps) * sway
+        impacts += 0.5 * bounce_amp * np.cos(phase)
     forward = np.column_stack([np.sin(walk_az), np.cos(walk_az), np.zeros(len(t))])
     acc_n[:, 2] += impacts + G
     acc_n += forward * (0.4 * np.gradient(impacts, 1.0 / fs) / (2 * np.pi * 3.0))[:, None]
@@ -326,8 +335,8 @@ def simulate_walk(route_parts, params=None, seed=0, crs=None, buildings=None):
         sp.acc_noise * rng.standard_normal((len(t), 3))
     # gyroscope: body rates from consecutive attitudes
     rel = (rot[:-1].inv() * rot[1:]).as_rotvec() * fs
-    gyro_b = np.vstack([rel, rel[-1:]]) + sp.gyro_bias_sd * rng.standard_normal(3) + \
-        sp.gyro_noise * rng.standard_normal((len(t), 3))
+    gyro_bias = sp.gyro_bias_sd * rng.standard_normal(3)
+    gyro_b = np.vstack([rel, rel[-1:]]) + gyro_bias + sp.gyro_noise * rng.standard_normal((len(t), 3))
     # magnetometer: Earth field (declination) + indoor disturbance correlated along the route
     dec = np.radians(sp.declination_deg)
     m_n = np.tile([sp.mag_horizontal * np.sin(dec), sp.mag_horizontal * np.cos(dec), -sp.mag_vertical], (len(t), 1))
@@ -366,11 +375,19 @@ def simulate_walk(route_parts, params=None, seed=0, crs=None, buildings=None):
         "format": "simulated", "t0_unix": sp.start_unix,
         "labels": [(round(a, 3), round(b, 3), c) for a, b, c in _fill_walking(labels, spans)],
         "true_steps": {"t": step_t, "length": steps[:, 1], "heading": step_az, "level": steps[:, 2],
-                       "missed": missed.astype(float)},
+                       "misalignment": np.interp(step_t, t, beta), "missed": missed.astype(float)},
         "extra_impacts": extra_t, "simulation": {**asdict(sp), "seed": seed},
-        "misalignment_mean_deg": float(np.degrees(np.mean(beta))),
+        "misalignment_mean_deg": float(np.degrees(np.mean(beta))), "gyro_bias": gyro_bias,
     })
     return trace
+
+
+def _ar1(white, tau_samples):
+    """Unit-variance AR(1) (discrete Ornstein-Uhlenbeck) noise along axis 0, correlation time in samples.
+
+    ``white`` has one extra first row: the stationary initial state."""
+    alpha = np.exp(-1.0 / max(tau_samples, 1e-9))
+    return lfilter([np.sqrt(1.0 - alpha ** 2)], [1.0, -alpha], white[1:], axis=0, zi=alpha * white[:1])[0]
 
 
 def _merge_spans(spans, gap=0.3):
@@ -403,12 +420,7 @@ def _gnss(t, xy, z, indoor, route_parts, sp, rng, crs, buildings):
         dist = np.minimum(dist, shapely.distance(pts, b))
     q = np.exp(-dist / sp.building_distance)
     sigma = sp.gnss_sigma * (1.0 + 3.0 * q)
-    alpha = np.exp(-1.0 / (sp.gnss_correlation * sp.gnss_rate))
-    white = rng.standard_normal((len(idx), 2))
-    err = np.empty_like(white)
-    err[0] = white[0]
-    for k in range(1, len(idx)):  # AR(1) over ~1 Hz fixes: short loop, not a hot path
-        err[k] = alpha * err[k - 1] + np.sqrt(1 - alpha ** 2) * white[k]
+    err = _ar1(rng.standard_normal((len(idx) + 1, 2)), sp.gnss_correlation * sp.gnss_rate)
     exy = xy[idx] + err * sigma[:, None]
     to_geo = Transformer.from_crs(CRS.from_user_input(crs), CRS.from_epsg(4326), always_xy=True)
     lon, lat = to_geo.transform(exy[:, 0], exy[:, 1])

@@ -43,8 +43,9 @@ class PdrParams:
     freq_window: float = 4.0  # s
     freq_hop: float = 0.5  # s
     f_min: float = 0.6  # Hz
-    f_max: float = 3.2  # Hz
+    f_max: float = 2.8  # Hz (walking; running is out of scope)
     harmonic_ratio: float = 0.3
+    stride_max: float = 1.2  # Hz: a dominant peak below this is taken for a stride when its harmonic is strong
     # attitude / heading
     gravity_cutoff: float = 0.5  # Hz
     mag_cutoff: float = 2.0  # Hz
@@ -64,6 +65,7 @@ class PdrParams:
     level_min_dh: float = 1.8  # m
     floor_height: float = 4.0  # m per level (storeys of 3–4.5 m all count one)
     elevator_speed: float = 0.7  # m/s: faster is an elevator, slower stairs
+    stairs_step_length: float = 0.30  # m, planimetric length of a step on stairs (0: keep E. 15)
     rate: float = 0.0  # Hz of the common clock; 0 = the accelerometer's own rate
 
     def with_(self, **changes):
@@ -149,7 +151,13 @@ def run_pdr(trace, height=1.75, params=None, frame=None, progress=None):
     else:
         height_at = np.full(len(idx), np.nan)
     progress(0.95)
-    steps = Steps(t=step_t, length=step_length(freq, float(height), params.a, params.b, params.c),
+    length = step_length(freq, float(height), params.a, params.b, params.c)
+    if params.stairs_step_length > 0:
+        for seg in segments:
+            if seg["mode"] == "stairs":
+                on = (step_t >= seg["t_start"]) & (step_t <= seg["t_end"])
+                length[on] = params.stairs_step_length
+    steps = Steps(t=step_t, length=length,
                   frequency=freq, heading=heading, height=height_at,
                   level_change=level_changes_at_steps(step_t, segments),
                   sigma_heading=float(np.radians(params.sigma_heading_deg)))

@@ -20,6 +20,7 @@ upright.  Attitude quaternions (x, y, z, w, body → east-north-up) come out too
 """
 
 import numpy as np
+from scipy import ndimage
 from scipy.spatial.transform import Rotation
 
 from ..angles import wrap_angle
@@ -43,10 +44,15 @@ def static_mask(acc, gyro, fs, acc_std=0.25, gyro_max=0.08, window=1.0):
 
 
 def gyro_bias(gyro, still, fs, min_static=2.0):
-    """Median gyro output while still (zero when the trace is never still for ``min_static`` s)."""
-    if still.sum() < min_static * fs:
+    """Median gyro output over the still runs lasting ``min_static`` s or more (zero when there is none)."""
+    labels, n = ndimage.label(still)
+    if n == 0:
         return np.zeros(3)
-    return np.median(gyro[still], axis=0)
+    sizes = np.bincount(labels)[1:]
+    long_runs = np.nonzero(sizes >= min_static * fs)[0] + 1
+    if not len(long_runs):
+        return np.zeros(3)
+    return np.median(gyro[np.isin(labels, long_runs)], axis=0)
 
 
 def heading_filter(acc, gyro, mag, fs, params, quaternions=False):

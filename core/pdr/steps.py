@@ -45,8 +45,9 @@ def step_frequency(acc_norm, fs, t_query, params):
     Spectrogram of the acceleration norm over ``freq_window`` s windows
     (Hann, hop ``freq_hop`` s, zero-padded to ``0.05`` Hz bins), peak in
     [``f_min``, ``f_max``] refined by parabolic interpolation, then linearly
-    interpolated to the query times.  When the half-frequency peak (stride)
-    is the strongest but its harmonic is strong too, the harmonic is taken."""
+    interpolated to the query times.  When the strongest peak is below
+    ``stride_max`` Hz (a stride, i.e. two steps, as with a phone in a pocket)
+    and its harmonic carries ``harmonic_ratio`` of its power, the harmonic is taken."""
     nper = int(min(len(acc_norm), max(8, round(params.freq_window * fs))))
     hop = max(1, int(round(params.freq_hop * fs)))
     nfft = max(nper, int(2 ** np.ceil(np.log2(fs / 0.05))))
@@ -60,7 +61,7 @@ def step_frequency(acc_norm, fs, t_query, params):
     df = fb[1] - fb[0]
     k2 = np.clip(np.round((2 * fb[k] - fb[0]) / df).astype(int), 0, len(fb) - 1)
     cols = np.arange(Sb.shape[1])
-    harmonic = (2 * fb[k] <= params.f_max) & (Sb[k2, cols] > params.harmonic_ratio * Sb[k, cols])
+    harmonic = (fb[k] < params.stride_max) & (Sb[k2, cols] > params.harmonic_ratio * Sb[k, cols])
     k = np.where(harmonic, k2, k)
     # parabolic refinement of the peak bin
     km = np.clip(k, 1, len(fb) - 2)

@@ -31,9 +31,9 @@ def vertical_segments(tg, h, v, params):
     are merged with the next run of the same sense when the pause between
     them is shorter than ``vertical_merge_gap`` s (stair landings); a merged
     run that changes height by ``level_min_dh`` m or more is a level change of
-    ±max(1, round(|dh| / ``floor_height``)) levels, "elevator" when its mean
-    vertical speed over the moving time exceeds ``elevator_speed`` m/s, else
-    "stairs"."""
+    ±max(1, round(|dh| / ``floor_height``)) levels, "elevator" when its
+    vertical speed (90th percentile of |v| over the run) exceeds
+    ``elevator_speed`` m/s, else "stairs"."""
     if len(tg) < 3:
         return []
     fs = 1.0 / (tg[1] - tg[0])
@@ -44,21 +44,20 @@ def vertical_segments(tg, h, v, params):
         return []
     bounds = ndimage.find_objects(labels)
     runs = [(sl[0].start, sl[0].stop - 1) for sl in bounds]
-    merged = []  # [i0, i1, moving samples]
+    merged = []  # [i0, i1]
     for i0, i1 in runs:
         sense = np.sign(h[i1] - h[i0])
         if merged and tg[i0] - tg[merged[-1][1]] < params.vertical_merge_gap and \
                 np.sign(h[merged[-1][1]] - h[merged[-1][0]]) == sense:
             merged[-1][1] = i1
-            merged[-1][2] += i1 - i0 + 1
         else:
-            merged.append([i0, i1, i1 - i0 + 1])
+            merged.append([i0, i1])
     out = []
-    for i0, i1, count in merged:
+    for i0, i1 in merged:
         dh = float(h[i1] - h[i0])
         if abs(dh) < params.level_min_dh or tg[i1] - tg[i0] < params.vertical_min_duration:
             continue
-        speed = abs(dh) / max(count / fs, 1e-9)
+        speed = float(np.percentile(np.abs(v[i0:i1 + 1]), 90))
         levels = int(np.sign(dh) * max(1, round(abs(dh) / params.floor_height)))
         half = i0 + int(np.argmax(np.sign(dh) * (h[i0:i1 + 1] - (h[i0] + h[i1]) / 2) >= 0))
         out.append({"t_start": float(tg[i0]), "t_end": float(tg[i1]), "t_change": float(tg[half]), "dh": dh,
