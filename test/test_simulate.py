@@ -93,7 +93,8 @@ def test_pednav_csv_round_trip_folder_and_single_file(walk, tmp_path):
     assert back.simulated and back.meta["labels"] == [tuple(x) for x in walk.meta["labels"]]
     assert np.allclose(back.acc.values, walk.acc.values, atol=1e-6) and len(back.gnss) == len(walk.gnss)
     assert np.allclose(back.reference.x, walk.reference.x, atol=1e-3)
-    assert np.isnan(back.gnss.altitude).sum() == 0 and len(back.meta["true_steps"]["t"]) == len(walk.meta["true_steps"]["t"])
+    assert np.isnan(back.gnss.altitude).sum() == 0
+    assert len(back.meta["true_steps"]["t"]) == len(walk.meta["true_steps"]["t"])
     single = write_pednav_csv(walk, tmp_path / "walk.csv")
     one = load_trace(single)
     assert len(one.acc) == len(walk.acc) and len(one.pressure) == len(walk.pressure)
