@@ -47,8 +47,8 @@ def detect_format(path):
                          ("oxford", oxford)):
         if module.sniff(head):
             return name
-    if path.name in ("trace.json",) or (hcu.sniff_folder(path.parent) and path.stem in sum(hcu.FILES.values(), ())):
-        return detect_format(path.parent)
+    if path.name == "trace.json" or pednav_csv.sniff_folder(path.parent) or hcu.sniff_folder(path.parent):
+        return detect_format(path.parent)  # one file of a per-sensor folder: the folder is the trace
     first = head.splitlines()[0][:80] if head else ""
     raise InputError(f"unknown trace format (first line {first!r}); expected an IPIN logfile, a Microsoft "
                      "indoor-competition trace, an Oxford step-counter CSV, a PedNav CSV, a GPX file or a "
@@ -63,13 +63,13 @@ def load_trace(path, format=None, **options):
     (Microsoft competition), ``kind`` ("gnss" / "reference", GPX)."""
     path = Path(path)
     fmt = format or detect_format(path)
+    if path.is_file() and fmt in ("pednav", "hcu") and not (fmt == "pednav" and pednav_csv.sniff(_head(path))):
+        path = path.parent
     if fmt not in READERS:
         raise InputError(f"unknown trace format {fmt!r}; known: {', '.join(FORMATS)}", source=path)
     if fmt == "pednav":
         if path.is_dir():
             reader = pednav_csv.read_pednav_folder
-        elif path.name == "trace.json" or not pednav_csv.sniff(_head(path)):
-            reader, path = pednav_csv.read_pednav_folder, path.parent
         else:
             reader = pednav_csv.read_pednav_file
     else:

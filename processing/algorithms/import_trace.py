@@ -1,0 +1,96 @@
+"""pednav:importtrace – read a sensor trace; GNSS fixes and reference as point layers, plus a summary."""
+
+from pathlib import Path
+
+from qgis.core import (
+    QgsProcessing,
+    QgsProcessingOutputNumber,
+    QgsProcessingOutputString,
+    QgsProcessingParameterBoolean,
+    QgsProcessingParameterFeatureSink,
+    QgsProcessingParameterFile,
+    QgsProcessingParameterFileDestination,
+    QgsWkbTypes,
+)
+
+from ...core.traces import load_trace
+from ...core.traces.summary import (
+    GNSS_FIELDS,
+    REFERENCE_FIELDS,
+    gnss_features,
+    reference_features,
+    summary_html,
+    summary_text,
+)
+from ..base import PedNavAlgorithm, check_cancelled, write_features
+
+
+class ImportTrace(PedNavAlgorithm):
+    INPUT = "INPUT"
+    REFERENCE = "REFERENCE"
+    SKIP_BAD_LINES = "SKIP_BAD_LINES"
+    OUTPUT_GNSS = "OUTPUT_GNSS"
+    OUTPUT_REFERENCE = "OUTPUT_REFERENCE"
+    OUTPUT_SUMMARY = "OUTPUT_SUMMARY"
+
+    ALG_ID = "importtrace"
+    DISPLAY_NAME = "Import sensor trace"
+    GROUP = "Traces and PDR"
+    GROUP_ID = "traces"
+    TAGS = ("trace", "imu", "gnss", "ipin", "gpx", "csv", "import")
+    HELP = (
+        "Reads a recorded (or simulated) handheld walk and shows what it holds.\n\n"
+        "Input trace: a file or folder in any format PedNav reads, recognised from its content: IPIN "
+        "GetSensorData logfiles (ACCE;/GYRO;/MAGN;/PRES;/GNSS;/POSI; lines, POSI = reference landmarks), "
+        "Microsoft Indoor Location Competition 2.0 files (TYPE_* lines, waypoints converted to WGS84 with the "
+        "floor GeoJSON found beside the file), per-sensor CSV folders (acc.csv, gyr.csv, mag.csv, bar.csv, "
+        "ref.csv; give the folder or one file in it), Oxford step-counter CSVs, PedNav's own CSV schema "
+        "(folder or single file, see docs/traces.md) and GPX (as GNSS fixes).\n"
+        "Reference file (optional): a dense ground truth for a per-sensor folder (unix_ms E N, UTM 32N, e.g. "
+        "GroundTruthZero2Four.csv).\n"
+        "Skip malformed lines: off = the first malformed line stops the import with its file and line "
+        "number; on = such lines are skipped, counted and reported in the summary.\n\n"
+        "Outputs: GNSS fixes (WGS84 points: t in seconds from the trace start, time as a UTC date-time for "
+        "the temporal controller, accuracy, hdop, snr, satellites, altitude; NULL where the log has no value), "
+        "reference positions (points in the reference CRS with t, time, level, height, kind), and a summary "
+        "(HTML file; also as text in the log and the SUMMARY output): duration, samples and rate per sensor, "
+        "gaps, duplicate and out-of-order timestamps, unit fixes (e.g. acceleration in g), missing sensors "
+        "and skipped lines. The input is never modified."
+    )
+
+    def initAlgorithm(self, config=None):
+        self.addParameter(QgsProcessingParameterFile(
+            self.INPUT, self.tr("Input trace (file, or a file in a trace folder)")))
+        self.addParameter(QgsProcessingParameterFile(self.REFERENCE, self.tr("Reference file"), optional=True))
+        self.addParameter(QgsProcessingParameterBoolean(self.SKIP_BAD_LINES, self.tr("Skip malformed lines"), False))
+        self.addParameter(QgsProcessingParameterFeatureSink(
+            self.OUTPUT_GNSS, self.tr("GNSS fixes"), QgsProcessing.TypeVectorPoint))
+        self.addParameter(QgsProcessingParameterFeatureSink(
+            self.OUTPUT_REFERENCE, self.tr("Reference positions"), QgsProcessing.TypeVectorPoint))
+        self.addParameter(QgsProcessingParameterFileDestination(
+            self.OUTPUT_SUMMARY, self.tr("Summary"), self.tr("HTML files (*.html)")))
+        self.addOutput(QgsProcessingOutputString("SUMMARY", self.tr("Summary text")))
+        self.addOutput(QgsProcessingOutputNumber("ISSUES", self.tr("Problems found")))
+
+    def process(self, parameters, context, feedback):
+        path = self.parameterAsFile(parameters, self.INPUT, context)
+        reference = self.parameterAsFile(parameters, self.REFERENCE, context) or None
+        options = {"skip_bad_lines": self.parameterAsBool(parameters, self.SKIP_BAD_LINES, context)}
+        if reference:
+            options["reference"] = reference
+        trace = load_trace(path, **options)
+        check_cancelled(feedback)
+        text = summary_text(trace)
+        for line in text.splitlines():
+            feedback.pushInfo(line)
+        gnss, gnss_crs = gnss_features(trace)
+        ref, ref_crs = reference_features(trace)
+        results = {"SUMMARY": text, "ISSUES": len(trace.issues)}
+        results[self.OUTPUT_GNSS] = write_features(self, parameters, self.OUTPUT_GNSS, context, gnss, GNSS_FIELDS,
+                                                   QgsWkbTypes.Point, gnss_crs)
+        results[self.OUTPUT_REFERENCE] = write_features(self, parameters, self.OUTPUT_REFERENCE, context, ref,
+                                                        REFERENCE_FIELDS, QgsWkbTypes.Point, ref_crs)
+        html_path = self.parameterAsFileOutput(parameters, self.OUTPUT_SUMMARY, context)
+        Path(html_path).write_text(summary_html(trace), encoding="utf-8")
+        results[self.OUTPUT_SUMMARY] = html_path
+        return results

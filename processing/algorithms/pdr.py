@@ -1,0 +1,128 @@
+"""pednav:pdr – pedestrian dead reckoning of a trace: one point per step and the PDR track."""
+
+from qgis.core import (
+    QgsProcessing,
+    QgsProcessingOutputNumber,
+    QgsProcessingParameterBoolean,
+    QgsProcessingParameterFeatureSink,
+    QgsProcessingParameterFile,
+    QgsProcessingParameterNumber,
+    QgsProcessingParameterPoint,
+    QgsWkbTypes,
+)
+
+from ...core.features import Feature
+from ...core.pdr import PdrParams, run_pdr
+from ...core.pdr.output import STEP_FIELDS, TRACK_FIELDS, resolve_start, step_features
+from ...core.traces import load_trace
+from ..base import PedNavAlgorithm, check_cancelled, crs_to_wkt, progress_callback, write_features
+
+DEFAULTS = PdrParams()
+
+
+class Pdr(PedNavAlgorithm):
+    TRACE = "TRACE"
+    REFERENCE = "REFERENCE"
+    SKIP_BAD_LINES = "SKIP_BAD_LINES"
+    HEIGHT = "HEIGHT"
+    START = "START"
+    A = "A"
+    B = "B"
+    C = "C"
+    DECLINATION = "DECLINATION"
+    FLOOR_HEIGHT = "FLOOR_HEIGHT"
+    OUTPUT_STEPS = "OUTPUT_STEPS"
+    OUTPUT_TRACK = "OUTPUT_TRACK"
+
+    ALG_ID = "pdr"
+    DISPLAY_NAME = "Pedestrian dead reckoning (PDR)"
+    GROUP = "Traces and PDR"
+    GROUP_ID = "traces"
+    TAGS = ("pdr", "step", "heading", "dead reckoning", "barometer", "imu")
+    HELP = (
+        "Computes the steps of a handheld walk and its point-launched PDR track (thesis §II.2).\n\n"
+        "Steps are peaks of the low-passed acceleration norm (adaptive threshold, minimum step period); the "
+        "step frequency is estimated separately from a sliding spectrum; the step length is "
+        "s = h·(a·f + b) + c (E. 15); the heading comes from a gyro/magnetometer/accelerometer complementary "
+        "filter (declination added, grid convergence applied); the barometer gives the height and the level "
+        "changes (stairs or elevator from the vertical speed).\n\n"
+        "Trace: any trace PedNav reads (see Import sensor trace); for a folder give one file inside it.\n"
+        "Reference file (optional): dense ground truth for a per-sensor folder (only used for its position).\n"
+        "User height (m): h of E. 15.\n"
+        "Start point (optional): where the track starts. Default: the first GNSS fix with an accuracy of 30 m "
+        "or better, else the first reference position, else the origin (0, 0) of a local frame for a trace "
+        "without positions (the steps are computed all the same).\n"
+        f"a, b, c: step-length parameters (defaults {DEFAULTS.a}, {DEFAULTS.b}, {DEFAULTS.c}, calibrated on "
+        "the IPIN 2023, Microsoft competition and HCU landmarks with h = 1.75 m; see docs/traces.md).\n"
+        "Magnetic declination (degrees, east positive): no geomagnetic model is available offline, give it "
+        "for the place and date (default 0).\n"
+        f"Floor height (m): height of one level for counting level changes (default {DEFAULTS.floor_height}).\n\n"
+        "Outputs: PDR steps (one point per step: step, time in seconds on the trace clock, step_length m, "
+        "frequency Hz, heading in degrees clockwise from grid north, height m relative to the start (NULL "
+        "without a barometer), level_change signed levels at that step) and the PDR track (one line), in the "
+        "metric CRS of the trace's positions (UTM zone) or of the start point."
+    )
+
+    def initAlgorithm(self, config=None):
+        self.addParameter(QgsProcessingParameterFile(self.TRACE, self.tr("Trace (file, or a file in a trace folder)")))
+        self.addParameter(QgsProcessingParameterFile(self.REFERENCE, self.tr("Reference file"), optional=True))
+        self.addParameter(QgsProcessingParameterBoolean(self.SKIP_BAD_LINES, self.tr("Skip malformed lines"), False))
+        self.addParameter(QgsProcessingParameterNumber(
+            self.HEIGHT, self.tr("User height (m)"), QgsProcessingParameterNumber.Double, 1.75, minValue=0.5,
+            maxValue=2.5))
+        self.addParameter(QgsProcessingParameterPoint(self.START, self.tr("Start point"), optional=True))
+        for name, value in ((self.A, DEFAULTS.a), (self.B, DEFAULTS.b), (self.C, DEFAULTS.c)):
+            self.addParameter(QgsProcessingParameterNumber(
+                name, self.tr(f"Step-length parameter {name.lower()}"), QgsProcessingParameterNumber.Double, value))
+        self.addParameter(QgsProcessingParameterNumber(
+            self.DECLINATION, self.tr("Magnetic declination (degrees, east positive)"),
+            QgsProcessingParameterNumber.Double, 0.0, minValue=-90, maxValue=90))
+        self.addParameter(QgsProcessingParameterNumber(
+            self.FLOOR_HEIGHT, self.tr("Floor height (m)"), QgsProcessingParameterNumber.Double,
+            DEFAULTS.floor_height, minValue=1.0, maxValue=20.0))
+        self.addParameter(QgsProcessingParameterFeatureSink(
+            self.OUTPUT_STEPS, self.tr("PDR steps"), QgsProcessing.TypeVectorPoint))
+        self.addParameter(QgsProcessingParameterFeatureSink(
+            self.OUTPUT_TRACK, self.tr("PDR track"), QgsProcessing.TypeVectorLine))
+        self.addOutput(QgsProcessingOutputNumber("STEP_COUNT", self.tr("Steps")))
+        self.addOutput(QgsProcessingOutputNumber("DISTANCE", self.tr("Distance (m)")))
+
+    def process(self, parameters, context, feedback):
+        options = {"skip_bad_lines": self.parameterAsBool(parameters, self.SKIP_BAD_LINES, context)}
+        reference = self.parameterAsFile(parameters, self.REFERENCE, context)
+        if reference:
+            options["reference"] = reference
+        trace = load_trace(self.parameterAsFile(parameters, self.TRACE, context), **options)
+        for issue in trace.issues:
+            feedback.pushWarning(f"[{issue.kind}] {issue.sensor}: {issue.message}")
+        params = DEFAULTS.with_(
+            a=self.parameterAsDouble(parameters, self.A, context),
+            b=self.parameterAsDouble(parameters, self.B, context),
+            c=self.parameterAsDouble(parameters, self.C, context),
+            declination_deg=self.parameterAsDouble(parameters, self.DECLINATION, context),
+            floor_height=self.parameterAsDouble(parameters, self.FLOOR_HEIGHT, context))
+        start = start_crs = None
+        if parameters.get(self.START) not in (None, ""):
+            point = self.parameterAsPoint(parameters, self.START, context)
+            start, start_crs = (point.x(), point.y()), crs_to_wkt(self.parameterAsPointCrs(parameters, self.START,
+                                                                                         context))
+        x, y, what, frame = resolve_start(trace, start, start_crs)
+        feedback.pushInfo(f"start: {what} ({x:.2f}, {y:.2f})")
+        check_cancelled(feedback)
+        steps = run_pdr(trace, self.parameterAsDouble(parameters, self.HEIGHT, context), params, frame=frame,
+                        progress=progress_callback(feedback, 0, 90))
+        feats, line = step_features(steps, (x, y))
+        crs = frame.metric.to_wkt() if frame is not None else None
+        distance = float(steps.length.sum())
+        track = [Feature(0, line, {"steps": len(steps), "length": distance, "start": what,
+                                   "duration": float(steps.t[-1] - steps.t[0]) if len(steps) else 0.0})]
+        for seg in steps.meta["vertical_segments"]:
+            feedback.pushInfo(f"{seg['mode']} {seg['levels']:+d} level(s), {seg['dh']:+.1f} m, "
+                              f"{seg['t_start']:.1f}–{seg['t_end']:.1f} s")
+        check_cancelled(feedback)
+        return {
+            self.OUTPUT_STEPS: write_features(self, parameters, self.OUTPUT_STEPS, context, feats, STEP_FIELDS,
+                                              QgsWkbTypes.Point, crs),
+            self.OUTPUT_TRACK: write_features(self, parameters, self.OUTPUT_TRACK, context, track, TRACK_FIELDS,
+                                              QgsWkbTypes.LineString, crs),
+            "STEP_COUNT": len(steps), "DISTANCE": distance}
