@@ -28,8 +28,8 @@ class PdrParams:
     """Every PDR setting (defaults documented and calibrated in docs/traces.md)."""
 
     # step length E. 15, s = h·(a·f + b) + c
-    a: float = 0.1562
-    b: float = 0.1021
+    a: float = 0.1920
+    b: float = 0.0426
     c: float = 0.0
     # step detection
     step_cutoff: float = 3.0  # Hz, low-pass of the acceleration norm
