@@ -68,7 +68,7 @@ def test_labels(walk):
     assert all(a < b for a, b, _ in labels)
     (us0, us1, _), = [x for x in labels if x[2] == "US"]
     ts = walk.meta["true_steps"]
-    on_stairs = ts["t"][(ts["t"] > us0) & (ts["t"] <= us1)]  # a step ends at its time
+    on_stairs = ts["t"][(ts["t"] > us0 + 1e-3) & (ts["t"] <= us1 + 1e-3)]  # steps end at their time; labels in ms
     assert len(on_stairs) == 20  # 6 m of stairs at 0.30 m per step
 
 
