@@ -17,7 +17,7 @@ import numpy as np
 from ..errors import InputError
 from ..trace import SensorSeries, Trace, TraceIssue
 from . import CLASSES
-from .labels import LabelSegment, check_segment, derive_labels, read_labels_csv
+from .labels import LabelSegment, check_segment, derive_labels, read_labels_csv, resolve_overlaps
 
 G = 9.80665
 IPHONE_CLASSES = {"climb": "US", "descend": "DS", "elevator_up": "EU", "elevator_down": "ED", "stay": "Static"}
@@ -211,7 +211,7 @@ def from_simulated(trace):
         check_segment(seg, f"trace '{trace.name}' simulator label {i}")
         segs.append(seg)
     trace_sim = trace if trace.simulated else replace(trace, simulated=True)
-    return LabelledTrace(trace_sim, segs, f"sim:{trace.name}", "simulated")
+    return LabelledTrace(trace_sim, resolve_overlaps(segs), f"sim:{trace.name}", "simulated")
 
 
 def from_reference(trace, buildings=None, doors=None, params=None, group=None, map_crs=None):
@@ -257,3 +257,19 @@ def class_counts(labelled):
             n, secs = per.get(s.label, (0, 0.0))
             per[s.label] = (n + 1, secs + s.duration)
     return {k: {c: v[c] for c in CLASSES if c in v} for k, v in out.items()}
+
+
+def load_many(paths, labels=None):
+    """Labelled traces from several paths (a list, or one string with ';' between paths)."""
+    if isinstance(paths, str):
+        paths = [p.strip() for p in paths.split(";") if p.strip()]
+    if isinstance(labels, (str, Path)) and str(labels):
+        labels = read_labels_csv(labels)
+    out, notes = [], []
+    for p in paths:
+        if not Path(p).exists():
+            raise InputError(f"{p}: no such file or folder")
+        found, more = load_labelled(p, labels or None)
+        out.extend(found)
+        notes.extend(more)
+    return out, notes

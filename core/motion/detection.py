@@ -25,6 +25,12 @@ from .features import compute_channels, sliding_windows, window_features
 
 STEADY = ("NW", "US", "DS")  # regimes whose changes name stairs POIs
 
+#: Fields of a detections layer (one row per candidate, accepted or not).
+DETECTION_FIELDS = [("step", int), ("time", float), ("class", str), ("type", str), ("rho", float),
+                    ("window_s", float), ("kind", str), ("search_x", float), ("search_y", float), ("found", bool),
+                    ("poi_id", str), ("poi_x", float), ("poi_y", float), ("distance", float), ("accepted", bool),
+                    ("jump", float), ("reason", str)]
+
 
 @dataclass
 class DetectionParams:
@@ -35,7 +41,7 @@ class DetectionParams:
     confirm: int = 2  # consecutive windows of one class before it counts
     radius_m: float = 10.0  # R: POI search radius around the propagated position
     reset_radius_m: float = 1.5  # spread of the re-initialised particles around the POI
-    refractory_s: float = 6.0  # one event per POI type within this time
+    refractory_s: float = 6.0  # one event per class (or sequence) within this time
     level_tolerance: float = 1.0  # |level − POI level| allowed for stairs POIs (E: any level)
 
     def validate(self):
@@ -132,13 +138,14 @@ def find_candidates(dec, params=None):
         out.extend(_sequence_candidates(lab, t_end, rho, ok, float(length), params))
     out.sort(key=lambda c: c.t)
     last = {}
-    for c in out:  # one event per POI type within the refractory time (windows of several lengths overlap)
+    for c in out:  # one event per class/sequence within the refractory time (window lengths overlap)
         if c.reason:
             continue
-        if c.poi_type in last and c.t - last[c.poi_type] < params.refractory_s:
-            c.reason = f"repeat of a {c.poi_type} event {c.t - last[c.poi_type]:.1f} s earlier"
+        key = (c.poi_type, c.cls)
+        if key in last and c.t - last[key] < params.refractory_s:
+            c.reason = f"repeat of a {c.cls} event {c.t - last[key]:.1f} s earlier"
         else:
-            last[c.poi_type] = c.t
+            last[key] = c.t
     return out
 
 
@@ -295,3 +302,64 @@ def detect_pois(trace, model, pois, positions, params=None, progress=None):
     if progress:
         progress(1.0, f"{len(cands)} candidates, {sum(r['accepted'] for r in obs.detections)} accepted")
     return obs.detections
+
+
+def detection_records(rows, to_output=None):
+    """Detection rows as (attributes, (x, y) or None) in the output CRS: the point is the POI
+    when one was found, else the searched position.  ``to_output(x, y)`` reprojects."""
+    out = []
+    for r in rows:
+        attrs = {"step": r["step"], "time": r["t"], "class": r["cls"], "type": r["poi_type"], "rho": r["rho"],
+                 "window_s": r["window_s"], "kind": r["kind"], "found": r["found"],
+                 "poi_id": None if r["poi_id"] is None else str(r["poi_id"]), "distance": r["distance"],
+                 "accepted": r["accepted"], "jump": r["jump"], "reason": r["reason"]}
+        for a, b in (("search_x", "search_y"), ("poi_x", "poi_y")):
+            x, y = r[a], r[b]
+            if x is not None and to_output is not None:
+                x, y = (float(v) for v in to_output(x, y))
+            attrs[a], attrs[b] = x, y
+        xy = (attrs["poi_x"], attrs["poi_y"]) if r["found"] else (
+            (attrs["search_x"], attrs["search_y"]) if attrs["search_x"] is not None else None)
+        out.append((attrs, xy))
+    return out
+
+
+def trace_positions(trace, source="auto", height=1.75):
+    """``(positions, metric_crs, used)``: ``positions(t) -> (x, y, level)`` arrays on the trace's
+    reference (``"reference"``) or a point-launched PDR track from the first GNSS fix (``"pdr"``);
+    ``"auto"`` takes the reference when there is one.  NaN outside the track's time span."""
+    ref = trace.reference
+    if source not in ("auto", "reference", "pdr"):
+        raise InputError(f"position source '{source}': expected auto, reference or pdr")
+    if source in ("auto", "reference") and ref is not None and len(ref) >= 2:
+        x, y, frame = ref.to_metric()
+        order = np.argsort(ref.t, kind="stable")
+        rt, rx, ry, rl = np.asarray(ref.t, float)[order], x[order], y[order], np.asarray(ref.level, float)[order]
+        return _interpolator(rt, rx, ry, rl), frame.metric, "reference"
+    if source == "reference":
+        raise InputError(f"trace '{trace.name}' has no reference to search POIs around (use POSITIONS=pdr)")
+    from ..pdr import run_pdr, start_position, trace_frame
+    from ..trace import dead_reckon
+
+    frame = trace_frame(trace)
+    if frame is None:
+        raise InputError(f"trace '{trace.name}' has neither GNSS nor a reference: no frame to place a PDR track in")
+    steps = run_pdr(trace, height, frame=frame)
+    if not len(steps):
+        raise InputError(f"trace '{trace.name}': PDR found no step")
+    sx, sy, _, _ = start_position(trace, frame)
+    xy = dead_reckon(steps, (sx, sy))[1:]
+    level = np.cumsum(np.nan_to_num(np.asarray(steps.level_change, float)))
+    return _interpolator(np.asarray(steps.t, float), xy[:, 0], xy[:, 1], level), frame.metric, "pdr"
+
+
+def _interpolator(t, x, y, level):
+    def positions(q):
+        q = np.asarray(q, dtype=float)
+        inside = (q >= t[0]) & (q <= t[-1])
+        px = np.where(inside, np.interp(q, t, x), np.nan)
+        py = np.where(inside, np.interp(q, t, y), np.nan)
+        lv = level[np.clip(np.searchsorted(t, q, side="right") - 1, 0, len(t) - 1)]
+        return px, py, np.where(inside, lv, np.nan)
+
+    return positions

@@ -188,7 +188,17 @@ def _counts_html(samples, title):
             f"<th>SIMULATED windows</th></tr>{''.join(rows)}</table><p class='small'>groups: {html.escape(groups)}</p>")
 
 
-def html_report(evaluations, train, validation=None, notes=(), title="PedNav motion model evaluation"):
+def evaluate_model(pipeline, samples, selector="", classifier=""):
+    """Scores of an already fitted pipeline on ``samples`` (as a validation)."""
+    ev = Evaluation(selector, classifier)
+    ev.validation = _scores(samples.y, np.asarray(pipeline.predict(samples.X), dtype=object), samples.simulated)
+    ev.selected = selected_columns(pipeline, samples.columns)
+    ev.n_selected = len(ev.selected)
+    return ev
+
+
+def html_report(evaluations, train, validation=None, notes=(), title="PedNav motion model evaluation",
+                train_title="Training (cross-validation grouped by subject/session/trace)"):
     """The evaluation report: data summary, then per selector the sensitivity and precision tables
     (CV and unseen validation) and the confusion matrices."""
     sim_note = ""
@@ -202,7 +212,7 @@ def html_report(evaluations, train, validation=None, notes=(), title="PedNav mot
              f"<h1>{html.escape(title)}</h1>", sim_note,
              f"<p>Channels: {html.escape(', '.join(train.definition.channels))}; "
              f"{len(train.columns)} features before cleaning.</p>",
-             _counts_html(train, "Training (cross-validation grouped by subject/session/trace)"),
+             _counts_html(train, train_title),
              _counts_html(validation, "Validation (traces never seen in training)")]
     if notes:
         parts.append("<h4>Notes</h4><ul>" + "".join(f"<li>{html.escape(str(n))}</li>" for n in notes) + "</ul>")

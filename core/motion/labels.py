@@ -91,6 +91,29 @@ def write_labels_csv(segments, path):
                              s.source])
 
 
+def resolve_overlaps(segments, resolution_s=0.05):
+    """Segments of one trace without overlaps: a shorter segment inside a longer one
+    (a landing corner inside a flight of stairs) cuts it.  Order of the result: by time."""
+    if len(segments) < 2:
+        return list(segments)
+    t0 = min(s.t_start for s in segments)
+    t1 = max(s.t_end for s in segments)
+    grid = t0 + np.arange(int(np.ceil((t1 - t0) / resolution_s)) + 1) * resolution_s
+    owner = np.full(len(grid), -1)
+    for i in sorted(range(len(segments)), key=lambda k: -segments[k].duration):
+        s = segments[i]
+        owner[(grid >= s.t_start) & (grid < s.t_end)] = i
+    out = []
+    change = np.flatnonzero(owner[1:] != owner[:-1]) + 1
+    for a, b in zip(np.concatenate([[0], change]), np.concatenate([change, [len(grid)]])):
+        if owner[a] < 0:
+            continue
+        s = segments[owner[a]]
+        out.append(LabelSegment(s.trace_id, max(s.t_start, float(grid[a])), min(s.t_end, float(grid[b - 1]) +
+                                resolution_s), s.label, s.simulated, s.source))
+    return out
+
+
 def count_by_class(segments):
     """{class: (segments, seconds)} over ``segments``, in Table 4 order."""
     n, secs = Counter(), Counter()

@@ -97,7 +97,7 @@ def load_model(path, definition=None):
                          "retrain it with pednav:trainmotionmodel")
     classes = list(header["classes"])
     unknown = [c for c in classes if c not in CLASSES]
-    if unknown or list(getattr(pipeline, "classes_", classes)) != sorted(classes):
+    if unknown or sorted(getattr(pipeline, "classes_", [])) != sorted(classes):
         raise InputError(f"{path}: the model's classes {classes} differ from this code's {list(CLASSES)}")
     return MotionModel(pipeline, stored, classes, {k: float(v) for k, v in header["mean_durations"].items()},
                        {k: (None if v is None else float(v)) for k, v in header["windows"].items()},

@@ -1,0 +1,143 @@
+"""pednav:detectpois – online POI detection on a trace with a motion model and a POI layer."""
+
+from pyproj import Transformer
+from qgis.core import (
+    QgsProcessing,
+    QgsProcessingParameterEnum,
+    QgsProcessingParameterFeatureSink,
+    QgsProcessingParameterFeatureSource,
+    QgsProcessingParameterFile,
+    QgsProcessingParameterNumber,
+    QgsWkbTypes,
+)
+from shapely.geometry import Point
+
+from ...core.crs import parse_crs
+from ...core.errors import InputError
+from ...core.features import Feature
+from ...core.motion.detection import (
+    DETECTION_FIELDS,
+    DetectionParams,
+    POIDatabase,
+    detect_pois,
+    detection_records,
+    trace_positions,
+)
+from ...core.motion.model import load_model
+from ..base import PedNavAlgorithm, crs_to_wkt, feature_set, progress_callback, write_features
+
+POSITION_SOURCES = ["auto", "reference", "pdr"]
+
+
+def poi_database(source, metric_crs, feedback=None):
+    """The POI layer (poi_id, type, level, source, x, y) as a POIDatabase in ``metric_crs``."""
+    fs = feature_set(source, feedback=feedback)
+    if fs.crs is None:
+        raise InputError("the POI layer has no CRS", field="POIS")
+    t = Transformer.from_crs(parse_crs(fs.crs, "POI layer"), parse_crs(metric_crs), always_xy=True)
+    records = []
+    for f in fs.features:
+        attrs = dict(f.attributes)
+        if f.geometry is not None and not f.geometry.is_empty:
+            c = f.geometry.centroid
+            x, y = t.transform(c.x, c.y)
+            geom = Point(x, y)
+        else:
+            geom = None
+            if attrs.get("x") is not None and attrs.get("y") is not None:
+                attrs["x"], attrs["y"] = t.transform(float(attrs["x"]), float(attrs["y"]))
+        if attrs.get("poi_id") is None:
+            attrs["poi_id"] = f.fid
+        records.append(Feature(f.fid, geom, attrs, fs.name))
+    db = POIDatabase.from_records(records, where=f"POI layer {fs.name}")
+    if not len(db):
+        raise InputError("the POI layer holds no POI", field="POIS")
+    return db
+
+
+def detection_features(rows, metric_crs, out_crs):
+    """Detection rows as core Features in ``out_crs``."""
+    to_out = None
+    if out_crs is not None and parse_crs(out_crs) != parse_crs(metric_crs):
+        tr = Transformer.from_crs(parse_crs(metric_crs), parse_crs(out_crs), always_xy=True)
+        to_out = tr.transform
+    return [Feature(i, Point(xy) if xy is not None else None, attrs)
+            for i, (attrs, xy) in enumerate(detection_records(rows, to_out))]
+
+
+class DetectPois(PedNavAlgorithm):
+    INPUT = "INPUT"
+    MODEL = "MODEL"
+    POIS = "POIS"
+    POSITIONS = "POSITIONS"
+    RADIUS = "RADIUS"
+    RHO_BAND = "RHO_BAND"
+    HOP = "HOP"
+    CONFIRM = "CONFIRM"
+    OUTPUT_DETECTIONS = "OUTPUT_DETECTIONS"
+
+    ALG_ID = "detectpois"
+    DISPLAY_NAME = "Detect POIs along a trace"
+    GROUP = "Motion recognition"
+    GROUP_ID = "motion"
+    TAGS = ("poi", "stairs", "elevator", "door", "corner", "detection", "motion")
+    HELP = (
+        "Online POI detection (thesis §IV.4.6, §V.3.5, Figure 56) over a whole trace, without the filter.\n\n"
+        "The signal is cut into windows of each length the model was trained with (1.5 s) and of the mean "
+        "duration of its variable classes (corners, doors), every HOP s; each window is classified and weighed "
+        "by ρ = t_window / t_mean(class) (E. 76), rejected outside [1 − RHO_BAND, 1 + RHO_BAND]. A class names a "
+        "POI directly (Co → Co, EU/ED → E, Do_Entry/Do_Exit → Do) after CONFIRM consecutive windows, or a "
+        "sequence does (NW then US = bottom of stairs DS, US then NW = top US, NW then DS = top US, DS then NW = "
+        "bottom DS); Static gives nothing. The nearest POI of that type within RADIUS m (R) of the searched "
+        "position is then looked up.\n\n"
+        "INPUT: a trace file or folder. MODEL: a .skops model from pednav:trainmotionmodel (the trace must carry "
+        "the model's sensors). POIS: the POI layer (fields poi_id, type Co/US/DS/E/Do, level, source, x, y).\n"
+        "POSITIONS: where to search: the trace's reference, a point-launched PDR track from the first GNSS "
+        "fix, or auto (reference when present). In pednav:replay the propagated filter position is used "
+        "instead.\n\n"
+        "OUTPUT_DETECTIONS: one point per candidate, accepted or rejected (at the POI when one was found, else "
+        "at the searched position): time, class, type, ρ, window length, searched position, POI found, poi_id, "
+        "distance, accepted, jump size and the reason — analysts need to see the false positives."
+    )
+
+    def initAlgorithm(self, config=None):
+        d = DetectionParams()
+        self.addParameter(QgsProcessingParameterFile(self.INPUT, self.tr("Trace file or folder")))
+        self.addParameter(QgsProcessingParameterFile(self.MODEL, self.tr("Motion model"), extension="skops"))
+        self.addParameter(QgsProcessingParameterFeatureSource(self.POIS, self.tr("POI layer"),
+                                                              [QgsProcessing.TypeVectorPoint]))
+        self.addParameter(QgsProcessingParameterEnum(self.POSITIONS, self.tr("Searched positions"),
+                                                     POSITION_SOURCES, defaultValue=0))
+        for name, label, value, kind in (
+                (self.RADIUS, "Search radius R (m)", d.radius_m, QgsProcessingParameterNumber.Double),
+                (self.RHO_BAND, "ρ rejection band", d.rho_band, QgsProcessingParameterNumber.Double),
+                (self.HOP, "Hop between windows (s)", d.hop_s, QgsProcessingParameterNumber.Double),
+                (self.CONFIRM, "Windows to confirm", d.confirm, QgsProcessingParameterNumber.Integer)):
+            self.addParameter(QgsProcessingParameterNumber(name, self.tr(label), kind, value, minValue=0))
+        self.addParameter(QgsProcessingParameterFeatureSink(self.OUTPUT_DETECTIONS, self.tr("POI detections"),
+                                                            QgsProcessing.TypeVectorPoint))
+
+    def process(self, parameters, context, feedback):
+        from ...core.traces import load_trace
+
+        trace = load_trace(self.parameterAsFile(parameters, self.INPUT, context))
+        model = load_model(self.parameterAsFile(parameters, self.MODEL, context))
+        params = DetectionParams(hop_s=self.parameterAsDouble(parameters, self.HOP, context),
+                                 rho_band=self.parameterAsDouble(parameters, self.RHO_BAND, context),
+                                 confirm=self.parameterAsInt(parameters, self.CONFIRM, context),
+                                 radius_m=self.parameterAsDouble(parameters, self.RADIUS, context)).validate()
+        source = POSITION_SOURCES[self.parameterAsEnum(parameters, self.POSITIONS, context)]
+        positions, metric, used = trace_positions(trace, source)
+        feedback.pushInfo(f"searching POIs around the {used} positions" +
+                          (" (SIMULATED trace)" if trace.simulated else ""))
+        pois_src = self.parameterAsSource(parameters, self.POIS, context)
+        if pois_src is None:
+            raise InputError("no POI layer given", field="POIS")
+        pois = poi_database(pois_src, metric, feedback)
+        rows = detect_pois(trace, model, pois, positions, params, progress_callback(feedback, 0, 90))
+        n_acc = sum(r["accepted"] for r in rows)
+        feedback.pushInfo(f"{len(rows)} candidates, {n_acc} accepted")
+        out_wkt = crs_to_wkt(pois_src.sourceCrs())
+        feats = detection_features(rows, metric, out_wkt)
+        return {self.OUTPUT_DETECTIONS: write_features(self, parameters, self.OUTPUT_DETECTIONS, context, feats,
+                                                       DETECTION_FIELDS, QgsWkbTypes.Point, out_wkt or metric)}

@@ -1,0 +1,129 @@
+"""pednav:trainmotionmodel – train a motion-recognition model and write its evaluation report."""
+
+from pathlib import Path
+
+from qgis.core import (
+    QgsProcessingParameterBoolean,
+    QgsProcessingParameterEnum,
+    QgsProcessingParameterFile,
+    QgsProcessingParameterFileDestination,
+    QgsProcessingParameterNumber,
+    QgsProcessingParameterString,
+)
+
+from ...core.errors import InputError
+from ...core.motion.classifiers import CLASSIFIERS
+from ...core.motion.datasets import load_many
+from ...core.motion.model import save_model
+from ...core.motion.selection import SELECTORS
+from ...core.motion.training import split_unseen, train_model
+from ..base import PedNavAlgorithm, progress_callback
+
+SELECTOR_NAMES = list(SELECTORS)
+CLASSIFIER_NAMES = list(CLASSIFIERS)
+
+
+class TrainMotionModel(PedNavAlgorithm):
+    TRAINING = "TRAINING"
+    VALIDATION = "VALIDATION"
+    LABELS = "LABELS"
+    HOLDOUT = "HOLDOUT"
+    SELECTOR = "SELECTOR"
+    CLASSIFIER = "CLASSIFIER"
+    CHANNELS = "CHANNELS"
+    TREES = "TREES"
+    SEED = "SEED"
+    EVALUATE_ALL = "EVALUATE_ALL"
+    OUTPUT_MODEL = "OUTPUT_MODEL"
+    OUTPUT_REPORT = "OUTPUT_REPORT"
+
+    ALG_ID = "trainmotionmodel"
+    DISPLAY_NAME = "Train motion model"
+    GROUP = "Motion recognition"
+    GROUP_ID = "motion"
+    TAGS = ("classification", "random forest", "svm", "neural network", "feature selection", "poi")
+    HELP = (
+        "Trains a motion-recognition model (thesis §IV.3–IV.4, §VI.1): 8 signal channels (Table 6) × 10 "
+        "descriptors (Table 8) per window, constant and duplicate columns dropped, standardised, selected by PCA, "
+        "Fisher score or mutual information, classified by Random Forest (TREES trees, 2/3 of the features per "
+        "split), a neural network (one hidden layer of 20) or an SVM.\n\n"
+        "TRAINING: labelled data, paths separated by ';': the iPhone CoreMotion or Galaxy HAR set folders, or "
+        "trace files/folders (labels from LABELS, else the simulator's labels, else derived from their "
+        "reference as pednav:labelsegments does).\n"
+        "VALIDATION (optional): the same, for traces never seen in training; without it, HOLDOUT (fraction) of "
+        "the training groups (subjects / sessions / traces) is held out.\n"
+        "LABELS (optional): a labels CSV (trace_id,t_start,t_end,class).\n"
+        "CHANNELS (optional): comma-separated channels (Acc, Mag, Grad_Mag, Gyro, Pres, Grad_Pres, AccUpEnv, "
+        "Grad_AccUpEnv); a trace lacking one is left out. Empty: the channels every trace can give (a set without "
+        "barometer or magnetometer removes those channels; nothing is ever filled with zeros).\n"
+        "SELECTOR / CLASSIFIER: the model written to OUTPUT_MODEL. EVALUATE_ALL: also cross-validate and "
+        "validate every other selector × classifier for the report.\n\n"
+        "OUTPUT_MODEL: a skops file holding the pipeline, the feature definition, the classes and channels (loaded "
+        "with a type allow-list, never as a plain pickle). OUTPUT_REPORT: HTML with, per selector × classifier, "
+        "the sensitivity and precision tables of grouped cross-validation and of the unseen validation (per class "
+        "and with Do_Entry+Do_Exit, EU+ED merged), overall accuracy, geometric macro-means (E. 62–63) and "
+        "confusion matrices. Simulated traces are marked as such in every table."
+    )
+
+    def initAlgorithm(self, config=None):
+        self.addParameter(QgsProcessingParameterString(self.TRAINING, self.tr("Training data (paths, ';')")))
+        self.addParameter(QgsProcessingParameterString(self.VALIDATION, self.tr("Validation data (paths, ';')"),
+                                                       optional=True))
+        self.addParameter(QgsProcessingParameterFile(self.LABELS, self.tr("Labels CSV"), extension="csv",
+                                                     optional=True))
+        self.addParameter(QgsProcessingParameterNumber(self.HOLDOUT, self.tr("Held-out fraction (no validation)"),
+                                                       QgsProcessingParameterNumber.Double, 0.3, minValue=0.05,
+                                                       maxValue=0.8))
+        self.addParameter(QgsProcessingParameterEnum(self.SELECTOR, self.tr("Feature selection"), SELECTOR_NAMES,
+                                                     defaultValue=SELECTOR_NAMES.index("MI")))
+        self.addParameter(QgsProcessingParameterEnum(self.CLASSIFIER, self.tr("Classifier"), CLASSIFIER_NAMES,
+                                                     defaultValue=CLASSIFIER_NAMES.index("RF")))
+        self.addParameter(QgsProcessingParameterString(self.CHANNELS, self.tr("Channels"), optional=True))
+        self.addParameter(QgsProcessingParameterNumber(self.TREES, self.tr("Random-forest trees"),
+                                                       QgsProcessingParameterNumber.Integer, 500, minValue=1))
+        self.addParameter(QgsProcessingParameterNumber(self.SEED, self.tr("Seed"),
+                                                       QgsProcessingParameterNumber.Integer, 0, minValue=0))
+        self.addParameter(QgsProcessingParameterBoolean(self.EVALUATE_ALL, self.tr("Evaluate every combination"),
+                                                        True))
+        self.addParameter(QgsProcessingParameterFileDestination(self.OUTPUT_MODEL, self.tr("Model file"),
+                                                                self.tr("skops models (*.skops)")))
+        self.addParameter(QgsProcessingParameterFileDestination(self.OUTPUT_REPORT, self.tr("Evaluation report"),
+                                                                self.tr("HTML files (*.html)")))
+
+    def process(self, parameters, context, feedback):
+        labels = self.parameterAsFile(parameters, self.LABELS, context) or None
+        train, notes = load_many(self.parameterAsString(parameters, self.TRAINING, context), labels)
+        if not train:
+            raise InputError("no labelled trace in TRAINING", field="TRAINING")
+        val_text = self.parameterAsString(parameters, self.VALIDATION, context)
+        seed = self.parameterAsInt(parameters, self.SEED, context)
+        if val_text.strip():
+            validation, more = load_many(val_text, labels)
+            notes += more
+        else:
+            train, validation = split_unseen(train, self.parameterAsDouble(parameters, self.HOLDOUT, context), seed)
+            notes.append(f"validation: held out groups {sorted({lt.group for lt in validation})}")
+        for n in notes:
+            feedback.pushInfo(n)
+        selector = SELECTOR_NAMES[self.parameterAsEnum(parameters, self.SELECTOR, context)]
+        classifier = CLASSIFIER_NAMES[self.parameterAsEnum(parameters, self.CLASSIFIER, context)]
+        channels = [c.strip() for c in self.parameterAsString(parameters, self.CHANNELS, context).split(",")
+                    if c.strip()] or None
+        every = self.parameterAsBool(parameters, self.EVALUATE_ALL, context)
+        model, evaluations, S, V, report = train_model(
+            train, validation, selector, classifier, channels, selectors=None if every else [selector],
+            classifiers=None if every else [classifier], seed=seed,
+            n_trees=self.parameterAsInt(parameters, self.TREES, context), progress=progress_callback(feedback, 0, 95))
+        for ev in evaluations:
+            if ev.validation:
+                s, m = ev.validation["classes"], ev.validation["merged"]
+                feedback.pushInfo(f"{ev.selector}-{ev.classifier}: validation OA {100 * s.oa:.2f} %, merged "
+                                  f"{100 * m.oa:.2f} % ({s.n} windows)")
+        if S.simulated.any():
+            feedback.pushWarning(f"{int(S.simulated.sum())} of {len(S)} training windows are SIMULATED")
+        model_path = self.parameterAsFileOutput(parameters, self.OUTPUT_MODEL, context)
+        save_model(model, model_path)
+        report_path = self.parameterAsFileOutput(parameters, self.OUTPUT_REPORT, context)
+        Path(report_path).write_text(report, encoding="utf-8")
+        feedback.setProgress(100)
+        return {self.OUTPUT_MODEL: model_path, self.OUTPUT_REPORT: report_path}
