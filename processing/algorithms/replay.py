@@ -134,20 +134,59 @@ class Replay(PedNavAlgorithm):
             self.OUTPUT_REPORT, self.tr("Report"), self.tr("HTML files (*.html)"), optional=True))
         self.add_extra_outputs()
 
-    # hooks for the motion-recognition inputs (MODEL, POIS) and OUTPUT_DETECTIONS added later
+    # motion-recognition inputs (MODEL, POIS) and OUTPUT_DETECTIONS: POI resets (§V.3.5)
+    MODEL = "MODEL"
+    POIS = "POIS"
+    POI_RADIUS = "POI_RADIUS"
+    OUTPUT_DETECTIONS = "OUTPUT_DETECTIONS"
+
     def add_extra_inputs(self):
-        """Declare more inputs (subclass hook)."""
+        """MODEL (motion model .skops), POIS (POI layer), POI_RADIUS (R, m): POI resets when both are given."""
+        from ...core.motion.detection import DetectionParams
+
+        self.addParameter(QgsProcessingParameterFile(self.MODEL, self.tr("Motion model (POI resets)"),
+                                                     extension="skops", optional=True))
+        self.addParameter(QgsProcessingParameterFeatureSource(self.POIS, self.tr("POI layer (POI resets)"),
+                                                              [QgsProcessing.TypeVectorPoint], optional=True))
+        self.addParameter(QgsProcessingParameterNumber(self.POI_RADIUS, self.tr("POI search radius R (m)"),
+                                                       QgsProcessingParameterNumber.Double,
+                                                       DetectionParams().radius_m, minValue=0.1))
 
     def add_extra_outputs(self):
-        """Declare more outputs (subclass hook)."""
+        self.addParameter(QgsProcessingParameterFeatureSink(self.OUTPUT_DETECTIONS, self.tr("POI detections"),
+                                                            QgsProcessing.TypeVectorPoint, optional=True))
 
     def make_observer(self, parameters, context, feedback, graph, trace):
-        """The position-observation hook of the filter (None: no POI resets)."""
-        return None
+        """The POI observer (core.motion.detection.POIObserver), or None without MODEL and POIS."""
+        from ...core.motion.detection import DetectionParams, POIObserver, candidates_for
+        from ...core.motion.model import load_model
+        from ...core.replay import metric_graph
+        from .detect_pois import poi_database
+
+        model_path = self.parameterAsFile(parameters, self.MODEL, context)
+        pois_src = self.parameterAsSource(parameters, self.POIS, context)
+        if not model_path and pois_src is None:
+            return None
+        if not model_path or pois_src is None:
+            raise InputError("POI resets need both a MODEL and a POIS layer", field="MODEL" if not model_path
+                             else "POIS")
+        params = DetectionParams(radius_m=self.parameterAsDouble(parameters, self.POI_RADIUS, context)).validate()
+        cands = candidates_for(trace, load_model(model_path), params)
+        pois = poi_database(pois_src, metric_graph(graph).crs, feedback)
+        feedback.pushInfo(f"POI resets: {sum(not c.reason for c in cands)} events from {len(cands)} candidates, "
+                          f"{len(pois)} POIs, R = {params.radius_m:g} m")
+        return POIObserver(cands, pois, params)
 
     def write_extra_outputs(self, parameters, context, observer, result, out_crs):
-        """Write the extra outputs; returns their ids."""
-        return {}
+        """The detections layer (one row per candidate, accepted or not)."""
+        from ...core.motion.detection import DETECTION_FIELDS
+        from .detect_pois import detection_features
+
+        if observer is None or parameters.get(self.OUTPUT_DETECTIONS) is None:
+            return {}
+        feats = detection_features(observer.detections, result.crs, out_crs)
+        return {self.OUTPUT_DETECTIONS: write_features(self, parameters, self.OUTPUT_DETECTIONS, context, feats,
+                                                       DETECTION_FIELDS, QgsWkbTypes.Point, out_crs)}
 
     # ------------------------------------------------------------------ run
     def config(self, parameters, context):
