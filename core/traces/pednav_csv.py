@@ -75,8 +75,8 @@ def _header_table(path, errors, allow_empty):
     return names, table, comments
 
 
-def _columns(names, table, wanted, prefix, path):
-    """Columns ``prefix+wanted`` (NaN when absent) and the rows where the first one is set."""
+def _columns(names, table, wanted, prefix):
+    """Columns ``prefix+wanted`` of ``table`` (NaN columns for the absent ones)."""
     cols = []
     for w in wanted:
         key = prefix + w
@@ -121,7 +121,7 @@ def read_pednav_folder(folder, skip_bad_lines=False):
         path = folder / f"{name}.csv"
         if path.exists():
             names, table, _ = _header_table(path, errors, allow_empty=name in ("gnss", "reference"))
-            parts[name] = (table[:, names.index("t")], _columns(names, table, wanted, "", path))
+            parts[name] = (table[:, names.index("t")], _columns(names, table, wanted, ""))
     _fill(trace, parts, meta.get("reference_crs"), meta.get("reference_kind", "track"), issues)
     labels_path = folder / "labels.csv"
     labels = meta.get("labels", [])
@@ -161,7 +161,7 @@ def read_pednav_file(path, skip_bad_lines=False):
     t = table[:, names.index("t")]
     parts = {}
     for name, wanted in FOLDER_FILES.items():
-        cols = _columns(names, table, wanted, _PREFIX[name], path)
+        cols = _columns(names, table, wanted, _PREFIX[name])
         rows = np.isfinite(cols[:, 0])
         if rows.any():
             parts[name] = (t[rows], cols[rows])
