@@ -90,14 +90,29 @@ def _scores(y_true, y_pred, simulated):
     return out
 
 
+def cv_groups(samples, n_blocks=3):
+    """The CV groups: subject / session / trace; with a single group, contiguous time blocks
+    of each trace (so that neighbouring, overlapping windows never straddle train and test)."""
+    if len(set(samples.groups)) >= 2:
+        return samples.groups, None
+    blocks = np.empty(len(samples), dtype=object)
+    for tid in set(samples.trace_ids):
+        m = samples.trace_ids == tid
+        t = samples.t_start[m]
+        edges = np.quantile(t, np.linspace(0, 1, n_blocks + 1)[1:-1])
+        blocks[m] = [f"{tid}#{k}" for k in np.searchsorted(edges, t)]
+    return blocks, f"a single group of traces: cross-validation over {n_blocks} contiguous time blocks per trace"
+
+
 def cross_validate(pipeline, samples, n_splits=5, progress=None):
     """Out-of-fold predictions with GroupKFold (groups = subject / session / trace)."""
-    n_groups = len(set(samples.groups))
+    groups, _ = cv_groups(samples)
+    n_groups = len(set(groups))
     if n_groups < 2:
-        raise InputError(f"cross-validation needs at least 2 groups of training traces, got {n_groups}")
+        raise InputError(f"cross-validation needs at least 2 groups of training windows, got {n_groups}")
     pred = np.empty(len(samples), dtype=object)
     folds = GroupKFold(n_splits=min(n_splits, n_groups))
-    for k, (train, test) in enumerate(folds.split(samples.X, samples.y, samples.groups)):
+    for k, (train, test) in enumerate(folds.split(samples.X, samples.y, groups)):
         if progress:
             progress(k / folds.n_splits, None)
         model = clone(pipeline).fit(samples.X[train], samples.y[train])

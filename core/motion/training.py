@@ -7,7 +7,7 @@ from sklearn.model_selection import GroupShuffleSplit
 from ..errors import InputError
 from .classifiers import CLASSIFIERS
 from .datasets import class_counts
-from .evaluation import evaluate, html_report
+from .evaluation import cv_groups, evaluate, html_report
 from .features import DEFAULT_WINDOWS
 from .model import MotionModel
 from .samples import build_samples
@@ -52,5 +52,8 @@ def train_model(train, validation=None, selector="MI", classifier="RF", channels
     meta["selected_features"] = chosen.selected
     model = MotionModel(fitted[(selector, classifier)], S.definition, S.classes(), S.mean_durations(), windows, meta)
     notes = list(S.notes) + ([f"validation: {n}" for n in V.notes] if V is not None else [])
+    block_note = cv_groups(S)[1]
+    if block_note:
+        notes.append(block_note)
     report = html_report(evaluations, S, V, notes)
     return model, evaluations, S, V, report
