@@ -23,7 +23,7 @@ from .angles import azimuth_deg
 from .crs import LocalFrame, parse_crs
 from .errors import InputError
 from .evaluate import MetricReference, check_overlap, error_stats, errors_at_steps, evaluate
-from .filter.common import GnssObservations
+from .filter.common import GnssObservations, barometric_levels
 from .filter.graph_arrays import GraphArrays
 from .filter.graph_filter import GraphParticleFilter
 from .filter.params import FilterParams
@@ -70,6 +70,7 @@ class ReplayResult:
     cloud_xy: np.ndarray  # (n, m, 2) float32
     cloud_w: np.ndarray  # (n, m) float32, weights × Np (1 = average)
     pdr_xy: np.ndarray  # (n, 2): PDR-only position after each step
+    pdr_level: np.ndarray  # (n,): PDR-only level: start level + barometric changes
     start_xy: tuple
     start_level: float
     start_source: str  # "gnss", "start" or "reference"
@@ -95,7 +96,7 @@ class ReplayResult:
         """Run name → (t, x, y, level) of every trajectory of the replay."""
         f = self.filtered
         out = {"graph": (self.t, f["x"], f["y"], f["level"]),
-               "pdr": (self.t, self.pdr_xy[:, 0], self.pdr_xy[:, 1], np.full(len(self.t), self.start_level))}
+               "pdr": (self.t, self.pdr_xy[:, 0], self.pdr_xy[:, 1], self.pdr_level)}
         if self.surface is not None:
             s = self.surface
             out["surface"] = (self.t, s["x"], s["y"], s["level"])
@@ -189,7 +190,8 @@ def run_replay(trace, graph, config=None, reference=None, start=None, observer=N
     cloud_xy, cloud_w = rec.pop("cloud_xy"), rec.pop("cloud_w")
     pdr_xy = dead_reckon(steps, (sx, sy))[1:]
     result = ReplayResult(crs=crs, t=np.asarray(steps.t, dtype=float), steps=steps, filtered=rec,
-                          cloud_xy=cloud_xy, cloud_w=cloud_w, pdr_xy=pdr_xy, start_xy=(sx, sy),
+                          cloud_xy=cloud_xy, cloud_w=cloud_w, pdr_xy=pdr_xy,
+                          pdr_level=barometric_levels(steps.level_change, slevel, arrays.levels), start_xy=(sx, sy),
                           start_level=slevel, start_source=source, gnss=gnss, config=config)
     if has_surface:
         surf = SurfaceParticleFilter(walkable_by_level(walkable, crs), params, config.particles,

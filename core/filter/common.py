@@ -119,6 +119,29 @@ class Draws16:
         return self.GAUSS.take(field)
 
 
+def snap_level_change(current, change, levels):
+    """Levels reached from ``current`` (array) after a barometric change of ``change`` levels: the graph
+    level in that direction nearest to current + change (the barometer's floor count need not match
+    the map's numbering, e.g. HCU 1OG → 4OG); unchanged when no level lies that way."""
+    current = np.asarray(current, dtype=float)
+    if change == 0 or len(levels) == 0:
+        return current
+    ahead = (levels[None, :] - current[:, None]) * np.sign(change) > 0.25
+    cost = np.where(ahead, np.abs(levels[None, :] - (current + change)[:, None]), np.inf)
+    best = np.argmin(cost, axis=1)
+    return np.where(np.isfinite(cost[np.arange(len(current)), best]), levels[best], current)
+
+
+def barometric_levels(level_change, start_level, levels):
+    """Level after each step following the barometer alone (the PDR-only track's level)."""
+    out = np.empty(len(level_change))
+    cur = np.array([start_level], dtype=float)
+    for i, change in enumerate(np.nan_to_num(np.asarray(level_change, dtype=float))):  # few changes: plain loop
+        cur = snap_level_change(cur, change, levels)
+        out[i] = cur[0]
+    return out
+
+
 def systematic_resample(weights, rng):
     """Indices of a systematic resampling of normalised ``weights`` (one uniform draw)."""
     n = len(weights)

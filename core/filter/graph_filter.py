@@ -16,7 +16,7 @@ import numpy as np
 from ..errors import InputError
 from ..log import get_logger
 from ..progress import no_progress
-from .common import Draws16, StepRecords, normalise_log, sigma_heading_pdr, systematic_resample
+from .common import Draws16, StepRecords, normalise_log, sigma_heading_pdr, snap_level_change, systematic_resample
 
 LOG = get_logger("filter")
 MAX_PASSES = 64  # node transitions per particle and step (a step never crosses more in a real graph)
@@ -145,14 +145,7 @@ class GraphParticleFilter:
     def apply_level_change(self, change):
         """Move every particle's barometric target level by ``change`` levels, snapped onto the graph's
         levels in that direction (floor numbering of the graph need not match the barometer's count)."""
-        levels = self.g.levels
-        if change == 0 or levels.size == 0:
-            return
-        want = self.target + change
-        ahead = (levels[None, :] - self.target[:, None]) * np.sign(change) > 0.25
-        cost = np.where(ahead, np.abs(levels[None, :] - want[:, None]), np.inf)
-        best = np.argmin(cost, axis=1)
-        self.target = np.where(np.isfinite(cost[np.arange(self.n), best]), levels[best], self.target)
+        self.target = snap_level_change(self.target, change, self.g.levels)
 
     def _choose(self, node, cur, target, cur_slot):
         """Next segment at ``node`` for particles arriving on ``cur`` (−1: dead end, bounce back).

@@ -21,7 +21,7 @@ from ..errors import InputError
 from ..features import FeatureSet
 from ..levels import parse_levels
 from ..progress import no_progress
-from .common import normalise_log, systematic_resample
+from .common import normalise_log, snap_level_change, systematic_resample
 
 
 class _Level:
@@ -141,11 +141,7 @@ class SurfaceParticleFilter:
             d = k * length[i] + p.surface_sigma_step * z[1]
             th = heading[i] - gamma + sn * z[2]  # E. 114
             x1, y1 = self.x + d * np.sin(th), self.y + d * np.cos(th)
-            if change[i]:
-                ahead = (self.level_values[None, :] - self.level[:, None]) * np.sign(change[i]) > 0.25
-                cost = np.where(ahead, np.abs(self.level_values[None, :] - (self.level + change[i])[:, None]), np.inf)
-                best = np.argmin(cost, axis=1)
-                self.level = np.where(np.isfinite(cost[np.arange(n), best]), self.level_values[best], self.level)
+            self.level = snap_level_change(self.level, change[i], self.level_values)
             killed = np.zeros(n, bool)
             for lv in np.unique(self.level):  # a few levels: loop over levels, vectorised within
                 on = self.level == lv
