@@ -195,7 +195,8 @@ def write_features(alg, parameters, output_name, context, features, field_spec, 
         qf = QgsFeature(fields)
         if rec.geometry is not None:
             g = QgsGeometry()
-            g.fromWkb(shapely.to_wkb(rec.geometry))
+            # explicit dimension: inside qgis_process shapely may run on the older system GEOS, which rejects 4
+            g.fromWkb(shapely.to_wkb(rec.geometry, output_dimension=3 if shapely.has_z(rec.geometry) else 2))
             qf.setGeometry(g)
         qf.setAttributes([_to_qvariant(rec.attributes.get(n), t) for n, t in field_spec])
         batch.append(qf)
