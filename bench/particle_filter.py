@@ -37,13 +37,14 @@ DATA = HERE.parent.parent / "shared" / "data" / "ipin21data-hcu-hamburg"
 
 def hcu_graph():
     """The HCU portal graph from its floor plans, or None when the builders/data are missing."""
-    try:
-        from pednav.core.replay_data import hcu_portal_graph  # noqa: PLC0415 - optional, other engineers' code
-    except ImportError:
+    if not DATA.is_dir():
         return None
     try:
-        return hcu_portal_graph(DATA)
-    except Exception as exc:  # noqa: BLE001 - the bench falls back on the synthetic graph
+        sys.path.insert(0, str(HERE))
+        from replay_realdata import hcu_portal_graph  # plan importer + portal builder (other engineers' code)
+
+        return hcu_portal_graph()
+    except Exception as exc:  # noqa: BLE001 - any failure there: fall back on the synthetic graph, say why
         print(f"(HCU graph unavailable: {exc})")
         return None
 

@@ -1,0 +1,87 @@
+"""The replay on real walks: HCU Zero2four on the portal graph built from its floor plans, and the
+Microsoft site1 traces on the mall's walkable area (surface filter; no graph builder takes that map yet)."""
+
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+pytestmark = pytest.mark.realdata
+BENCH = Path(__file__).resolve().parent.parent / "bench"
+
+
+@pytest.fixture(scope="module")
+def realdata(data_dir):
+    sys.path.insert(0, str(BENCH))
+    try:
+        import replay_realdata
+    finally:
+        sys.path.remove(str(BENCH))
+    return replay_realdata
+
+
+@pytest.fixture(scope="module")
+def hcu(realdata):
+    from pednav.core.pdr import run_pdr
+    from pednav.core.traces import load_trace
+
+    try:
+        scenes = realdata.hcu_scenes()
+    except ImportError as exc:
+        pytest.skip(f"plan importer not available: {exc}")
+    graph = realdata.build_graph("portal", scenes)
+    trace = load_trace(realdata.HCU / "SensorLog" / "Zero2fourExperiment",
+                       reference=realdata.HCU / "GroundTruthZero2Four.csv")
+    return graph, scenes, trace, run_pdr(trace, 1.75, None)
+
+
+def test_hcu_graph_filter_beats_pdr_and_follows_the_floors(hcu, realdata):
+    from pednav.core.replay import ReplayConfig, run_replay
+
+    graph, scenes, trace, steps = hcu
+    r = run_replay(trace, graph, ReplayConfig(seed=1), steps=steps, walkable=realdata.walkable_of(scenes))
+    g, pdr = r.stats["graph"], r.stats["pdr"]
+    assert g["n"] > 170
+    assert g["mean"] < 0.8 * pdr["mean"] and g["p75"] < 0.85 * pdr["p75"]
+    assert g["mean"] < 6.5
+    # floors: EG, then 1OG after the stairs, then 4OG after the lift, as the barometer says
+    assert r.level[0] == 0 and r.level[-1] == 4
+    assert set(np.unique(r.level)) == {0.0, 1.0, 4.0}
+    # the dense ground truth takes the floor of the last waypoint, which lags the stairs: the "wrong
+    # floor" steps lie between the barometric change and the 1OG waypoint, but for at most 3 steps
+    # (leaving the lift before the particles have all been moved up)
+    waypoints = trace.meta["waypoints"]
+    t_1og = waypoints.t[np.flatnonzero(waypoints.level == 1)[0]]
+    t_change = r.t[np.flatnonzero(steps.level_change)[0]]
+    wrong = r.t[np.abs(r.level - r.reference_level) > 0.5]
+    assert np.count_nonzero((wrong < t_change - 1e-6) | (wrong >= t_1og)) <= 3
+    assert r.stats["surface"]["n"] == g["n"]
+
+
+def test_hcu_landmarks_and_determinism(hcu):
+    from pednav.core.replay import ReplayConfig, run_replay
+
+    graph, _, trace, steps = hcu
+    waypoints = trace.meta["waypoints"]
+    a = run_replay(trace, graph, ReplayConfig(seed=5), reference=waypoints, steps=steps)
+    b = run_replay(trace, graph, ReplayConfig(seed=5), reference=waypoints, steps=steps)
+    np.testing.assert_array_equal(a.x, b.x)
+    assert a.stats["graph"]["n"] >= 6  # landmarks inside the stepping time
+    assert a.stats["graph"]["mean"] < a.stats["pdr"]["mean"]
+
+
+def test_microsoft_site1_surface_baseline(realdata):
+    from pednav.core.pdr import run_pdr
+    from pednav.core.replay import ReplayConfig, run_replay
+    from pednav.core.traces import load_trace
+
+    frame, walk = realdata.ms_walkable()
+    for path in sorted((realdata.MS / "path_data_files").glob("*.txt")):
+        trace = load_trace(path)
+        steps = run_pdr(trace, 1.75, None)
+        r = run_replay(trace, realdata.stand_in_graph(trace, frame), ReplayConfig(seed=2), steps=steps,
+                       walkable={0.0: walk})
+        assert r.stats["pdr"]["n"] == len(trace.reference) - 1 or r.stats["pdr"]["n"] >= 7
+        assert np.isfinite(r.surface["x"]).all()
+        assert r.stats["surface"]["mean"] < 1.5 * r.stats["pdr"]["mean"]
