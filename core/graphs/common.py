@@ -29,7 +29,8 @@ OPEN_SPACES = ("hall", "square", "open_area")
 
 
 def _reflex_vertices(polygon):
-    """Vertices where the free space turns right (concave corners), from every ring of every part."""
+    """Vertices where the free space turns right (concave corners), from every ring of every part,
+    with their previous and next ring vertices: arrays (n, 2), (n, 2), (n, 2)."""
     out = []
     for part in shapely.get_parts(polygon):
         part = orient(part, 1.0)
@@ -39,71 +40,88 @@ def _reflex_vertices(polygon):
                 continue
             prev, nxt = np.roll(c, 1, axis=0), np.roll(c, -1, axis=0)
             cross = (c[:, 0] - prev[:, 0]) * (nxt[:, 1] - c[:, 1]) - (c[:, 1] - prev[:, 1]) * (nxt[:, 0] - c[:, 0])
-            out.append(c[cross < -1e-9])
-    return np.vstack(out) if out else np.empty((0, 2))
+            keep = cross < -1e-9
+            out.append((c[keep], prev[keep], nxt[keep]))
+    if not out:
+        return np.empty((0, 2)), np.empty((0, 2)), np.empty((0, 2))
+    return tuple(np.vstack([o[k] for o in out]) for k in range(3))
+
+
+def _cross(o, a, b):
+    return (a[:, 0] - o[:, 0]) * (b[:, 1] - o[:, 1]) - (a[:, 1] - o[:, 1]) * (b[:, 0] - o[:, 0])
+
+
+def _tangent(u, w, prev, nxt):
+    """Whether the line u→w leaves both ring neighbours of u on one side: only such segments can be on a
+    shortest path bending at u (reduced visibility graph)."""
+    return _cross(u, w, prev) * _cross(u, w, nxt) >= -1e-12
 
 
 class ScenePaths:
-    """Shortest routes between terminal points inside one polygon (visibility graph + A*)."""
+    """Shortest routes between terminal points inside one polygon (visibility graph + A*).
+
+    Each polygon part is handled on its own (terminals go to the part they
+    touch).  The visibility graph first uses the reflex vertices of the part
+    simplified by ``COARSE`` (curved walls drawn with hundreds of vertices);
+    when that finds no route it is rebuilt on every reflex vertex.  Segments
+    are always checked against the exact polygon grown by ``tolerance``."""
+
+    COARSE = 0.05  # m
+    MANY = 4  # hidden partners above which one Dijkstra sweep replaces pairwise A*
 
     def __init__(self, polygon, terminals, tolerance=INSIDE_TOLERANCE):
-        simple = polygon.simplify(tolerance * 0.8)  # keeps original vertices; drops only < 4 mm notches
-        self.polygon = simple if not simple.is_empty and simple.is_valid else polygon
-        self.free = polygon.buffer(tolerance)
-        shapely.prepare(self.free)
         self.tolerance = tolerance
-        pts = [np.asarray(t, dtype=float)[:2] for t in terminals]
-        # terminals off the polygon enter it at their nearest boundary point
-        self.entries = []
-        for p in pts:
-            pt = Point(p)
-            if self.free.covers(pt):
-                self.entries.append(None)
-            else:
-                near = shapely.ops.nearest_points(self.polygon, pt)[0]
-                self.entries.append(np.asarray(near.coords[0]))
-        inner = [p if e is None else e for p, e in zip(pts, self.entries)]
-        self.terminals = pts
-        reflex = _reflex_vertices(self.polygon)
-        self.pos = np.vstack([np.asarray(inner).reshape(-1, 2), reflex]) if len(reflex) else np.asarray(
-            inner).reshape(-1, 2)
-        self.n_terminals = len(pts)
-        self.graph = None
+        self.parts = [p for p in shapely.get_parts(polygon) if p.area > 0] or [polygon]
+        self.free = [p.buffer(tolerance) for p in self.parts]
+        for f in self.free:
+            shapely.prepare(f)
+        self.terminals = [np.asarray(t, dtype=float)[:2] for t in terminals]
+        self.part_of, self.entries = [], []
+        for t in self.terminals:
+            pt = Point(t)
+            k = int(np.argmin([f.distance(pt) for f in self.free]))
+            self.part_of.append(k)
+            # a terminal off the polygon enters it at its nearest boundary point
+            self.entries.append(None if self.free[k].covers(pt) else
+                                np.asarray(shapely.ops.nearest_points(self.parts[k], pt)[0].coords[0]))
+        self.inner = [t if e is None else e for t, e in zip(self.terminals, self.entries)]
+        self._graphs = {}
 
-    def _build(self):
-        n = len(self.pos)
+    def _graph(self, k, fine):
+        key = (k, fine)
+        if key in self._graphs:
+            return self._graphs[key]
+        part = self.parts[k]
+        simple = part.simplify(self.tolerance * 0.8 if fine else self.COARSE)
+        reflex, prev, nxt = _reflex_vertices(simple if not simple.is_empty and simple.is_valid else part)
+        members = [i for i, p in enumerate(self.part_of) if p == k]
+        n_t = len(members)
+        pos = np.vstack([np.asarray([self.inner[i] for i in members]).reshape(-1, 2), reflex.reshape(-1, 2)])
         g = nx.Graph()
-        g.add_nodes_from(range(n))
-        if n >= 2:
-            i, j = np.triu_indices(n, 1)
-            d = np.hypot(*(self.pos[j] - self.pos[i]).T)
-            keep = d > 1e-9
-            i, j, d = i[keep], j[keep], d[keep]
-            segs = shapely.linestrings(np.stack([self.pos[i], self.pos[j]], axis=1))
-            vis = shapely.covers(self.free, segs)
+        g.add_nodes_from(range(len(pos)))
+        if len(pos) >= 2:
+            i, j = np.triu_indices(len(pos), 1)
+            # terminals see anything; a segment from a reflex vertex must be tangent there
+            ok = np.ones(len(i), dtype=bool)
+            ri, rj = i >= n_t, j >= n_t
+            ok[ri] &= _tangent(pos[i[ri]], pos[j[ri]], prev[i[ri] - n_t], nxt[i[ri] - n_t])
+            ok[rj] &= _tangent(pos[j[rj]], pos[i[rj]], prev[j[rj] - n_t], nxt[j[rj] - n_t])
+            i, j = i[ok], j[ok]
+            d = np.hypot(*(pos[j] - pos[i]).T)
+            close = d <= 1e-9
+            vis = close.copy()
+            far = ~close
+            vis[far] = shapely.covers(self.free[k], shapely.linestrings(np.stack([pos[i[far]], pos[j[far]]], axis=1)))
             g.add_weighted_edges_from(zip(i[vis].tolist(), j[vis].tolist(), d[vis].tolist()))
-            same = np.flatnonzero(~keep)
-            g.add_weighted_edges_from((int(a), int(b), 0.0) for a, b in zip(np.triu_indices(n, 1)[0][same],
-                                                                            np.triu_indices(n, 1)[1][same]))
-        self.graph = g
+        entry = (g, pos, {t: n for n, t in enumerate(members)})
+        self._graphs[key] = entry
+        return entry
 
     def visible(self, a, b):
-        return self.free.covers(LineString([self.pos[a], self.pos[b]]))
+        return self.part_of[a] == self.part_of[b] and \
+            self.free[self.part_of[a]].covers(LineString([self.inner[a], self.inner[b]]))
 
-    def route(self, a, b):
-        """Coordinates of the shortest route from terminal ``a`` to terminal ``b`` (None when unreachable)."""
-        if np.hypot(*(self.pos[a] - self.pos[b])) < 1e-9 or (self.graph is None and self.visible(a, b)):
-            core = [self.pos[a], self.pos[b]]
-        else:
-            if self.graph is None:
-                self._build()
-            pos = self.pos
-            try:
-                nodes = nx.astar_path(self.graph, a, b, heuristic=lambda u, v: float(np.hypot(*(pos[u] - pos[v]))),
-                                      weight="weight")
-            except nx.NetworkXNoPath:
-                return None
-            core = [pos[k] for k in nodes]
+    def _wrap(self, a, b, core):
         coords = []
         if self.entries[a] is not None:
             coords.append(self.terminals[a])
@@ -111,6 +129,40 @@ class ScenePaths:
         if self.entries[b] is not None:
             coords.append(self.terminals[b])
         return _dedupe(coords)
+
+    def route(self, a, b):
+        """Coordinates of the shortest route from terminal ``a`` to terminal ``b`` (None when unreachable)."""
+        return self.routes_from(a, [b]).get(b)
+
+    def routes_from(self, a, targets):
+        """{target: coordinates} of the shortest routes from terminal ``a`` (unreachable targets left out)."""
+        out, hidden = {}, []
+        for b in targets:
+            if np.hypot(*(self.inner[a] - self.inner[b])) < 1e-9 or self.visible(a, b):
+                out[b] = self._wrap(a, b, [self.inner[a], self.inner[b]])
+            elif self.part_of[a] == self.part_of[b]:
+                hidden.append(b)
+        for fine in (False, True):
+            if not hidden:
+                break
+            g, pos, node = self._graph(self.part_of[a], fine)
+            src = node[a]
+            if len(hidden) > self.MANY:  # one sweep gives every optimal route from a (A* with h = 0)
+                _, paths = nx.single_source_dijkstra(g, src, weight="weight")
+                found = {b: paths.get(node[b]) for b in hidden}
+            else:
+                found = {}
+                for b in hidden:
+                    try:
+                        found[b] = nx.astar_path(g, src, node[b], weight="weight",
+                                                 heuristic=lambda u, v, pos=pos: float(np.hypot(*(pos[u] - pos[v]))))
+                    except nx.NetworkXNoPath:
+                        found[b] = None
+            for b, nodes in found.items():
+                if nodes is not None:
+                    out[b] = self._wrap(a, b, [pos[n] for n in nodes])
+            hidden = [b for b in hidden if b not in out]
+        return out
 
 
 def _dedupe(coords):
@@ -152,10 +204,10 @@ def vertical_links(scene_set, min_overlap=1.0, min_fraction=0.2):
 
     - a stairs/elevator scene spanning several levels joins each pair of
       consecutive levels where it has portals, through its centre;
-    - single-level stairs/elevator scenes of the same kind that overlap in
-      plan (more than ``min_overlap`` m² and ``min_fraction`` of the smaller)
-      join the next level up where such a scene exists (e.g. one floor-plan
-      file per level)."""
+    - single-level stairs/elevator scenes stacked in plan (overlap above
+      ``min_overlap`` m² and ``min_fraction`` of the smaller) join the
+      nearest level with such a scene (see :func:`_stacked_links`; e.g. one
+      floor-plan file per level)."""
     links = []
     levels_with_portals = {}
     for p in scene_set.portals:
@@ -171,24 +223,50 @@ def vertical_links(scene_set, min_overlap=1.0, min_fraction=0.2):
             links.extend(VerticalLink(s.kind, s, s, lo, hi, centre) for lo, hi in zip(lv[:-1], lv[1:]))
         elif len(s.levels) == 1:
             singles.append(s)
-    if len(singles) >= 2:
-        tree = shapely.STRtree([s.geometry for s in singles])
-        for s in singles:
-            level = next(iter(s.levels))
-            above = {}
-            for j in tree.query(s.geometry, predicate="intersects").tolist():
-                t = singles[j]
-                lt = next(iter(t.levels))
-                if t.kind != s.kind or lt <= level:
-                    continue
-                inter = s.geometry.intersection(t.geometry)
-                if inter.area >= min_overlap and inter.area >= min_fraction * min(s.geometry.area, t.geometry.area):
-                    above.setdefault(lt, []).append((inter.area, j, inter))
-            if above:
-                next_level = min(above)
-                for _, j, inter in sorted(above[next_level], key=lambda r: -r[0]):
-                    links.append(VerticalLink(s.kind, s, singles[j], level, next_level, scene_centre(inter)))
+    if singles:
+        links.extend(_stacked_links(scene_set, singles, min_overlap, min_fraction))
     return links
+
+
+def _stacked_links(scene_set, singles, min_overlap, min_fraction, same_shape=0.6):
+    """Links between single-level stairs/elevator scenes stacked in plan on the nearest levels above and
+    below.  An elevator shaft is the same footprint on every floor, so it also stacks onto a scene of
+    another kind with that footprint (intersection over union ≥ ``same_shape``: a mislabelled shaft)."""
+    flat = [s for s in scene_set.scenes if len(s.levels) == 1]
+    all_levels = sorted({lv for s in scene_set.scenes for lv in s.levels})
+    tree = shapely.STRtree([s.geometry for s in flat])
+    found = {}
+    for s in singles:
+        level = next(iter(s.levels))
+        near = {}
+        for j in tree.query(s.geometry, predicate="intersects").tolist():
+            t = flat[j]
+            lt = next(iter(t.levels))
+            if lt == level or t is s:
+                continue
+            inter = s.geometry.intersection(t.geometry)
+            if inter.area < min_overlap:
+                continue
+            if t.kind == s.kind:
+                ok = inter.area >= min_fraction * min(s.geometry.area, t.geometry.area)
+            else:
+                ok = s.kind == "elevator" and inter.area >= same_shape * s.geometry.union(t.geometry).area
+            if ok:
+                near.setdefault(lt, []).append((t, inter))
+        k = all_levels.index(level)
+        for side in (min((lv for lv in near if lv > level), default=None),
+                     max((lv for lv in near if lv < level), default=None)):
+            if side is None:
+                continue
+            if s.kind == "stairs" and abs(all_levels.index(side) - k) != 1:
+                continue  # a flight climbs one storey; an elevator may skip floors it does not serve
+            for t, inter in near[side]:
+                lo, hi = (s, t) if side > level else (t, s)
+                key = (lo.scene_id, hi.scene_id)
+                if key not in found:
+                    found[key] = VerticalLink(s.kind, lo, hi, next(iter(lo.levels)), next(iter(hi.levels)),
+                                              scene_centre(inter))
+    return list(found.values())
 
 
 @dataclass

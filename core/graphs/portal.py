@@ -60,11 +60,13 @@ def build_portal_graph(scene_set, profiles, progress=None):
         paths[scene.scene_id] = (sp, {i: t for t, i in enumerate(members)},
                                  {k: len(members) + t for t, (_, k) in enumerate(extra)})
         for x in range(len(members)):
-            for y in range(x + 1, len(members)):
-                pa, pb = scene_set.portals[members[x]], scene_set.portals[members[y]]
-                if abs(pa.level - pb.level) > 1e-6:
-                    continue
-                coords = sp.route(x, y)
+            pa = scene_set.portals[members[x]]
+            partners = [y for y in range(x + 1, len(members))
+                        if abs(scene_set.portals[members[y]].level - pa.level) < 1e-6]
+            routes = sp.routes_from(x, partners)
+            for y in partners:
+                pb = scene_set.portals[members[y]]
+                coords = routes.get(y)
                 if coords is None:
                     issues.append(MapIssue("no_route_in_scene", f"no route inside the scene between "
                                            f"{pa.portal_id} and {pb.portal_id}", scene.scene_id))

@@ -37,20 +37,24 @@ def check_graph(graph, scene_set, walls=None, tolerance=0.01, profile=None):
         for lv in s.levels:
             by_level.setdefault(lv, []).append(s.geometry)
     level_union = {lv: shapely.union_all(g).buffer(tolerance) for lv, g in by_level.items()}
+    inner_walls = {lv: w.buffer(-tolerance) for lv, w in (walls or {}).items()}
+    for w in inner_walls.values():
+        shapely.prepare(w)
     for j, geom in enumerate(graph.edge_geometry):
         sid = graph.edge_scene[j]
         lf, lt = graph.edge_level_from[j], graph.edge_level_to[j]
         inside = sid in grown and grown[sid].covers(geom)
         if not inside and lf != lt:
-            inside = any(lv in level_union and level_union[lv].covers(geom) for lv in (lf, lt))
+            both = [level_union[lv] for lv in (lf, lt) if lv in level_union]
+            inside = bool(both) and shapely.union_all(both).covers(geom)
         if not inside:
             out.edges_outside.append(int(graph.edge_id[j]))
-        if walls:
-            for lv in {lf, lt}:
-                wall = walls.get(lv)
-                if wall is not None and geom.intersects(wall.buffer(-tolerance)):
-                    out.edges_crossing_walls.append(int(graph.edge_id[j]))
-                    break
+        if inner_walls:
+            # a vertical edge runs on both levels: only walls standing on both block it
+            blocking = [inner_walls.get(lv) for lv in {lf, lt}]
+            if all(w is not None for w in blocking) and all(geom.intersects(w) for w in blocking) and \
+                    (lf == lt or geom.intersects(shapely.intersection_all(blocking))):
+                out.edges_crossing_walls.append(int(graph.edge_id[j]))
     out.portals_without_scene = [p.portal_id for p in scene_set.portals if not p.scenes]
     g = graph.to_networkx(profile)
     node_of = {str(r): int(n) for n, r in zip(graph.node_id, graph.node_ref)}

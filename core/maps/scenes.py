@@ -103,6 +103,7 @@ class SceneSet:
     scenes: list = field(default_factory=list)
     portals: list = field(default_factory=list)
     issues: list = field(default_factory=list)
+    walls: dict = field(default_factory=dict)  # level -> obstacle polygons (for wall-crossing checks)
 
     def scene_index(self):
         return {s.scene_id: s for s in self.scenes}
@@ -216,7 +217,7 @@ def attach_portals(scene_set, tolerance=PORTAL_TOLERANCE, boundary_only=False):
 
 
 def connect_open_scenes(scene_set, tolerance=0.05, min_opening=MIN_OPENING, min_overlap=MIN_OVERLAP,
-                        prefix="c"):
+                        prefix="c", open_kinds=OPEN_KINDS):
     """Add portals where two open scenes of a level meet with no portal between them.
 
     Open scenes (corridors, halls, footways, stairs...) that share a border of
@@ -224,7 +225,9 @@ def connect_open_scenes(scene_set, tolerance=0.05, min_opening=MIN_OPENING, min_
     (``corridor_end``, or ``stairs_end`` next to stairs); scenes that overlap
     by more than ``min_overlap`` get one ``junction`` inside the overlap.
     Rooms and elevators only open through their doors (a wall shared with a
-    room is not an opening)."""
+    room is not an opening) unless ``open_kinds`` says otherwise (plans that
+    draw walls as polygons: a room touching a corridor with no wall between
+    is open to it)."""
     scenes = scene_set.scenes
     if len(scenes) < 2:
         return
@@ -239,7 +242,7 @@ def connect_open_scenes(scene_set, tolerance=0.05, min_opening=MIN_OPENING, min_
     count = 0
     for i, j in zip(left.tolist(), right.tolist()):
         a, b = scenes[i], scenes[j]
-        if j <= i or not _may_open(a, b):
+        if j <= i or not (a.kind in open_kinds and b.kind in open_kinds):
             continue
         key = tuple(sorted((a.scene_id, b.scene_id)))
         if key in joined:
@@ -267,8 +270,30 @@ def connect_open_scenes(scene_set, tolerance=0.05, min_opening=MIN_OPENING, min_
             joined.add(key)
 
 
-def _may_open(a, b):
-    return a.kind in OPEN_KINDS and b.kind in OPEN_KINDS
+def merge_scene_sets(sets):
+    """One SceneSet from several (e.g. one floor-plan file per level), in the frame of the first; scene and
+    portal ids must not collide."""
+    first = sets[0]
+    out = SceneSet(first.frame, issues=list(first.issues))
+    seen = set()
+    for s in sets:
+        same = s.frame.metric == first.frame.metric
+        move = (lambda g: g) if same else (lambda g, s=s: first.frame.geometry_to_metric(
+            s.frame.geometry_to_source(g)) if first.frame.source == s.frame.source else g)
+        for sc in s.scenes:
+            if sc.scene_id in seen:
+                raise InputError(f"scene id '{sc.scene_id}' appears in two of the merged scene sets")
+            seen.add(sc.scene_id)
+            sc.geometry = move(sc.geometry)
+            out.scenes.append(sc)
+        for p in s.portals:
+            p.point = move(p.point)
+            out.portals.append(p)
+        for lv, w in s.walls.items():
+            out.walls[lv] = move(w) if lv not in out.walls else shapely.union_all([out.walls[lv], move(w)])
+        if s is not first:
+            out.issues.extend(s.issues)
+    return out
 
 
 def _split(text):
@@ -388,7 +413,8 @@ def as_polygon(geometry, min_area=0.0):
 def glue_portals(scene_set, tolerance=INSIDE_GAP, half_width=0.25):
     """Make every portal reachable inside each of its scenes: a portal off a scene's polygon (a door in a
     wall gap, an entrance on a facade a few cm from the square) gets a threshold strip, ``2 × half_width``
-    wide, from the portal to the polygon, added to that scene.  Reported as one issue with the count."""
+    wide with round ends, from the portal into the polygon, added to that scene.  Reported as one issue
+    with the count."""
     index = scene_set.scene_index()
     glued = 0
     for p in scene_set.portals:
@@ -397,8 +423,8 @@ def glue_portals(scene_set, tolerance=INSIDE_GAP, half_width=0.25):
             if s is None or s.geometry.distance(p.point) <= tolerance:
                 continue
             near = shapely.ops.nearest_points(s.geometry, p.point)[0]
-            strip = LineString([p.point, near]).buffer(half_width, cap_style="flat")
-            s.geometry = polygon_parts(shapely.union_all([s.geometry, strip, p.point.buffer(half_width / 5)]))
+            strip = LineString([p.point, near]).buffer(half_width)  # round caps overlap the scene: one piece
+            s.geometry = polygon_parts(shapely.union_all([s.geometry, strip]))
             glued += 1
     if glued:
         scene_set.issues.append(MapIssue("threshold_added", f"{glued} portal(s) lay off their scene; a threshold "
