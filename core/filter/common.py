@@ -103,7 +103,7 @@ class Draws16:
     (resolution 1/65 536, tails cut at 4.3 σ) and a uniform is (u + ½)/65 536.  Seeded through ``rng``."""
 
     SCALE = 1.0 / 65536.0
-    GAUSS = ndtri((np.arange(65536) + 0.5) / 65536.0).astype(np.float32)
+    GAUSS = ndtri((np.arange(65536) + 0.5) / 65536.0)
 
     def __init__(self, rng):
         self.rng = rng
@@ -112,8 +112,10 @@ class Draws16:
         """(4, n) uint16 fields of n raw draws."""
         return self.rng.bit_generator.random_raw(n).view(np.uint16).reshape(n, 4).T
 
-    def uniform(self, field):
-        return (field.astype(np.float32) + np.float32(0.5)) * np.float32(self.SCALE)
+    def uniform(self, field, low=0.0, high=1.0):
+        """U(low, high) from a 16-bit field."""
+        span = (high - low) * self.SCALE
+        return field * span + (low + 0.5 * span)
 
     def gauss(self, field):
         return self.GAUSS.take(field)
@@ -151,13 +153,14 @@ def systematic_resample(weights, rng):
     return np.minimum(np.searchsorted(cum, u, side="right"), n - 1)
 
 
-def normalise_log(logw):
-    """(normalised weights, log weights shifted so that they sum to 1)."""
+def normalise_log(logw, with_total=False):
+    """(normalised weights, log weights shifted so that they sum to 1[, log of the sum before])."""
     m = np.max(logw)
     w = np.exp(logw - m)
     s = w.sum()
     w /= s
-    return w, logw - m - np.log(s)
+    total = m + np.log(s)
+    return (w, logw - total, total) if with_total else (w, logw - total)
 
 
 def sigma_heading_pdr(t, t1, sigma1, sigma_max):

@@ -219,7 +219,7 @@ class GraphParticleFilter:
         p, n, d = self.p, self.n, self.draws
         u, z = d.fields(n), d.fields(n)
         self.delta = np.where(u[0] < p.p_uturn * 65536.0, -self.delta, self.delta)
-        self.beta = self.beta_max * (2.0 * d.uniform(u[1]) - 1.0)  # E. 118
+        self.beta = d.uniform(u[1], -self.beta_max, self.beta_max)  # E. 118
         self.alpha = (u[2] >= self.alpha_cum[0] * 65536.0).astype(np.int64) + (u[2] >= self.alpha_cum[1] * 65536.0)
         k = self.k + p.sigma_k_walk * d.gauss(z[0])  # E. 121–122
         self.k = np.minimum(np.maximum(k, p.k_min), p.k_max)
@@ -286,8 +286,8 @@ class GraphParticleFilter:
         rows = g.edge_row[self.seg]
         mass = np.bincount(rows, weights=w, minlength=self.n_edges)
         best = int(np.argmax(mass))
-        bx = np.bincount(rows, weights=w * x, minlength=self.n_edges)[best] / max(mass[best], 1e-300)
-        by = np.bincount(rows, weights=w * y, minlength=self.n_edges)[best] / max(mass[best], 1e-300)
+        wb = w * (rows == best) / max(mass[best], 1e-300)
+        bx, by = wb @ x, wb @ y
         if len(g.levels) > 1:
             lvl = float(g.levels[np.argmax(np.bincount(g.level_index(level), weights=w, minlength=len(g.levels)))])
         else:
@@ -354,7 +354,7 @@ class GraphParticleFilter:
             fix = (gnss.x[fi], gnss.y[fi], gnss.sigma[fi]) if fi >= 0 else None
             sig = sigma_heading_pdr(t[i], t[0], sigma1, sigma_max)
             ll = self.log_likelihood(heading[i], sig, x, y, lv, rows, fix)
-            m = float(np.log(np.sum(np.exp(self.logw + ll))) if ll.max() > -700 else -np.inf)  # log Σ ω·L
+            w, logw, m = normalise_log(self.logw + ll, with_total=True)  # m = log Σ ω·L (weights sum to 1)
             history.append(m)
             lost = len(history) >= window and np.mean(history[-window:]) < lost_log
             recovered = bool(ll.max() < vanish or lost)
@@ -368,7 +368,8 @@ class GraphParticleFilter:
                 ll = self.log_likelihood(heading[i], sig, x, y, lv, rows, fix)
                 if ll.max() < vanish:
                     ll = np.zeros(self.n)
-            w, self.logw = normalise_log(self.logw + ll)
+                w, logw = normalise_log(self.logw + ll)
+            self.logw = logw
             neff = float(1.0 / np.sum(w * w))
             est = self.estimate(w, x, y, lv)
             rec.fields["cloud_xy"][i, :, 0] = x[cloud]
