@@ -43,7 +43,7 @@ def decisions(labels, length=1.5, hop=0.5, mean=None):
 
 def test_sequences_name_top_and_bottom_of_stairs():
     labels = ["NW"] * 4 + ["US"] * 6 + ["NW"] * 4 + ["Static"] * 3 + ["DS"] * 4 + ["NW"] * 3
-    cands = [c for c in find_candidates(decisions(labels)) if not c.reason]
+    cands = [c for c in find_candidates(decisions(labels), DetectionParams(confirm=2)) if not c.reason]
     assert [(c.cls, c.poi_type) for c in cands] == [("NW>US", "DS"), ("US>NW", "US"), ("NW>DS", "US"),
                                                     ("DS>NW", "DS")]
     assert cands[0].t == pytest.approx(1.5 + 0.5 * 5)  # confirmed by the 2nd US window (causal)
@@ -52,13 +52,14 @@ def test_sequences_name_top_and_bottom_of_stairs():
 def test_direct_classes_rho_band_confirmation_and_repeats():
     mean = {"Co": 1.8, "EU": 1.5}
     labels = ["NW", "Co", "Co", "NW", "EU", "EU", "EU", "EU", "NW", "Co", "NW"]
-    params = DetectionParams(refractory_s=10.0)
+    params = DetectionParams(refractory_s=10.0, confirm=2)
     out = find_candidates(decisions(labels, length=1.8, mean={"NW": 1.5, **mean}), params)
     kinds = [(c.cls, c.reason.split(" ")[0] if c.reason else "event") for c in out]
     assert ("Co", "event") in kinds and ("Co", "unconfirmed") in kinds
     eu = [c for c in out if c.cls == "EU"]
     assert len(eu) == 1 and eu[0].rho == pytest.approx(1.2) and not eu[0].reason  # inside [0.75, 1.25]
-    narrow = find_candidates(decisions(labels, length=1.8, mean={"NW": 1.5, **mean}), DetectionParams(rho_band=0.1))
+    narrow = find_candidates(decisions(labels, length=1.8, mean={"NW": 1.5, **mean}),
+                             DetectionParams(rho_band=0.1, confirm=2))
     assert [c.reason.startswith("rho") for c in narrow if c.cls == "EU"] == [True]
 
 
@@ -189,7 +190,7 @@ def test_detection_on_the_simulated_walk_back(sim_model):
     x, y, _ = positions(t_mid)
     db = POIDatabase.from_records([{"poi_id": i, "type": ty, "level": None, "x": x[i], "y": y[i]}
                                    for i, ty in enumerate(types)])
-    params = DetectionParams(radius_m=8.0)
+    params = DetectionParams(radius_m=8.0, confirm=2, min_probability=0.0)  # a 10-tree model: low votes
     rows = detect_pois(trace, model, db, positions, params)
     accepted = [r for r in rows if r["accepted"]]
     assert accepted, "no POI detected on the simulated walk"

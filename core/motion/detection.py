@@ -38,7 +38,8 @@ class DetectionParams:
 
     hop_s: float = 0.5  # a decision every hop on each window length
     rho_band: float = 0.25  # accept ρ in [1 − band, 1 + band]
-    confirm: int = 2  # consecutive windows of one class before it counts
+    confirm: int = 3  # consecutive windows of one class before it counts
+    min_probability: float = 0.6  # a window's class counts only with this classifier probability (precision first)
     radius_m: float = 10.0  # R: POI search radius around the propagated position
     reset_radius_m: float = 1.5  # spread of the re-initialised particles around the POI
     refractory_s: float = 6.0  # one event per class (or sequence) within this time
@@ -84,12 +85,14 @@ def classify_windows(trace, model, params=None):
         s, e = sliding_windows(ch.t0, ch.t_end, length, params.hop_s)
         X, ok = window_features(ch, s, e)
         if ok.any():
-            parts.append((s[ok], e[ok], np.full(int(ok.sum()), length), model.predict(X[ok])))
+            label, prob = model.predict_with_probability(X[ok])
+            label = np.where(prob >= params.min_probability, label, "uncertain")
+            parts.append((s[ok], e[ok], np.full(int(ok.sum()), length), label))
     if not parts:
         empty = np.empty(0)
         return WindowDecisions(empty, empty, empty, np.empty(0, dtype=object), empty)
     s, e, L, lab = (np.concatenate([p[k] for p in parts]) for k in range(4))
-    mean = np.array([model.mean_durations.get(c, np.nan) for c in lab])
+    mean = np.array([model.mean_durations.get(c, np.nan) for c in lab])  # NaN ρ for "uncertain"
     return WindowDecisions(s, e, L, lab.astype(object), L / mean)
 
 

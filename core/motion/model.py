@@ -57,6 +57,17 @@ class MotionModel:
     def predict(self, X):
         return np.asarray(self.pipeline.predict(X), dtype=object)
 
+    def predict_with_probability(self, X):
+        """Labels and the classifier's probability of each (1 where it gives none, e.g. the SVM)."""
+        if not hasattr(self.pipeline, "predict_proba"):
+            return self.predict(X), np.ones(len(X))
+        try:
+            proba = self.pipeline.predict_proba(X)
+        except AttributeError:  # SVC without probability estimates
+            return self.predict(X), np.ones(len(X))
+        classes = np.asarray(self.pipeline.classes_, dtype=object)
+        return classes[np.argmax(proba, axis=1)], proba.max(axis=1)
+
 
 def save_model(model, path):
     """Write ``model`` to ``path`` (skops format; the metadata as JSON inside)."""
