@@ -17,6 +17,7 @@ from shapely.geometry import LineString, Point
 from shapely.geometry.polygon import orient
 
 from ..angles import azimuth_deg
+from ..maps.scenes import MapIssue
 from ..navgraph import NavGraph
 from ..profiles import NARROW_WIDTH, edge_costs
 
@@ -365,3 +366,72 @@ def graph_layers(graph, extras, crs_out=None, frame=None):
             for f in fs.features:
                 f.geometry = frame.geometry_to_source(f.geometry)
     return nodes, edges
+
+
+def add_vertical_edges(asm, scene_set, link, k, paths, node_of, issues):
+    """Edges of vertical link ``k``: each portal of the lower level to each of the upper level through the
+    link point (multi-level scene), or the portal pair nearest the overlap of two stacked scenes.
+
+    ``paths``: {scene_id: (ScenePaths, {portal index: terminal}, {link index: terminal})}."""
+    lower = paths.get(link.lower.scene_id)
+    upper = paths.get(link.upper.scene_id)
+    if lower is None or upper is None:
+        return
+    portals = scene_set.portals
+
+    def at(entry, level):
+        return [i for i in entry[1] if abs(portals[i].level - level) < 1e-6]
+
+    below, above = at(lower, link.level_lower), at(upper, link.level_upper)
+    if link.upper is not link.lower:  # stacked scenes: the portals nearest the overlap
+        below = sorted(below, key=lambda i: portals[i].point.distance(link.point))[:1]
+        above = sorted(above, key=lambda i: portals[i].point.distance(link.point))[:1]
+    made = 0
+    for i in below:
+        first = lower[0].route(lower[1][i], lower[2][k])
+        for j in above:
+            second = upper[0].route(upper[2][k], upper[1][j])
+            if first is None or second is None:
+                continue
+            pa, pb = portals[i], portals[j]
+            scene = link.lower
+            asm.add_edge(node_of[i], node_of[j], join_routes(first, second), scene.scene_id, link.kind,
+                         scene.indoor, pa.level, pb.level, edge_width(scene, (pa, pb)),
+                         edge_obstacles(scene, (pa, pb), False))
+            made += 1
+    if not made:
+        issues.append(MapIssue("vertical_link_unused", f"{link.kind} between levels {link.level_lower:g} and "
+                               f"{link.level_upper:g} has no portal on one side", link.lower.scene_id))
+
+
+def portal_nodes(asm, scene_set, issues):
+    """One node per portal; returns {portal index: node id} and {scene id: [portal indices]}."""
+    node_of, in_scene = {}, {s.scene_id: [] for s in scene_set.scenes}
+    for i, p in enumerate(scene_set.portals):
+        node_of[i] = asm.add_node((p.point.x, p.point.y), p.level, p.kind, p.portal_id)
+        if not p.scenes:
+            issues.append(MapIssue("portal_without_scene", "portal joins no scene: isolated node", p.portal_id))
+        for sid in p.scenes:
+            if sid in in_scene:
+                in_scene[sid].append(i)
+    return node_of, in_scene
+
+
+def vertical_edges_only(asm, scene_set, node_of, in_scene, issues):
+    """Vertical links for builders that do not route inside every scene (mesh, centerline)."""
+    links = vertical_links(scene_set)
+    need = {}
+    for k, link in enumerate(links):
+        need.setdefault(link.lower.scene_id, []).append(k)
+        if link.upper is not link.lower:
+            need.setdefault(link.upper.scene_id, []).append(k)
+    index = scene_set.scene_index()
+    paths = {}
+    for sid, ks in need.items():
+        members = in_scene.get(sid, [])
+        ks = sorted(set(ks))
+        terminals = [scene_set.portals[i].point.coords[0] for i in members] + [links[k].point.coords[0] for k in ks]
+        paths[sid] = (ScenePaths(index[sid].geometry, terminals), {i: t for t, i in enumerate(members)},
+                      {k: len(members) + t for t, k in enumerate(ks)})
+    for k, link in enumerate(links):
+        add_vertical_edges(asm, scene_set, link, k, paths, node_of, issues)

@@ -14,7 +14,15 @@ import numpy as np
 
 from ..maps.scenes import MapIssue
 from ..progress import no_progress
-from .common import GraphAssembly, ScenePaths, edge_obstacles, edge_width, join_routes, vertical_links
+from .common import (
+    GraphAssembly,
+    ScenePaths,
+    add_vertical_edges,
+    edge_obstacles,
+    edge_width,
+    portal_nodes,
+    vertical_links,
+)
 
 
 def build_portal_graph(scene_set, profiles, progress=None):
@@ -27,16 +35,7 @@ def build_portal_graph(scene_set, profiles, progress=None):
     progress = progress or no_progress
     asm = GraphAssembly(scene_set.frame.metric.to_wkt(), "portal")
     issues = []
-    node_of = {}
-    for i, p in enumerate(scene_set.portals):
-        node_of[i] = asm.add_node((p.point.x, p.point.y), p.level, p.kind, p.portal_id)
-        if not p.scenes:
-            issues.append(MapIssue("portal_without_scene", "portal joins no scene: isolated node", p.portal_id))
-    in_scene = {s.scene_id: [] for s in scene_set.scenes}
-    for i, p in enumerate(scene_set.portals):
-        for sid in p.scenes:
-            if sid in in_scene:
-                in_scene[sid].append(i)
+    node_of, in_scene = portal_nodes(asm, scene_set, issues)
     links = vertical_links(scene_set)
     link_points = {}
     for k, link in enumerate(links):
@@ -76,48 +75,14 @@ def build_portal_graph(scene_set, profiles, progress=None):
                              edge_obstacles(scene, (pa, pb), True))
     progress(0.9, "vertical links")
     for k, link in enumerate(links):
-        _add_vertical(asm, scene_set, link, k, paths, node_of, issues)
+        add_vertical_edges(asm, scene_set, link, k, paths, node_of, issues)
     graph, extras = asm.finish(profiles)
-    _report_levels(graph, issues)
+    report_levels(graph, issues)
     progress(1.0, f"{graph.n_nodes} nodes, {graph.n_edges} edges")
     return graph, extras, issues
 
 
-def _add_vertical(asm, scene_set, link, k, paths, node_of, issues):
-    """Edges of one vertical link: each portal of the lower level to each of the upper level through the
-    link point (multi-level scene), or the nearest portal pair of two stacked scenes."""
-    lower = paths.get(link.lower.scene_id)
-    upper = paths.get(link.upper.scene_id)
-    if lower is None or upper is None:
-        return
-    portals = scene_set.portals
-
-    def at(entry, level):
-        return [i for i in entry[1] if abs(portals[i].level - level) < 1e-6]
-
-    below, above = at(lower, link.level_lower), at(upper, link.level_upper)
-    if link.upper is not link.lower:  # stacked scenes: the portals nearest the overlap
-        below = sorted(below, key=lambda i: portals[i].point.distance(link.point))[:1]
-        above = sorted(above, key=lambda i: portals[i].point.distance(link.point))[:1]
-    made = 0
-    for i in below:
-        first = lower[0].route(lower[1][i], lower[2][k])
-        for j in above:
-            second = upper[0].route(upper[2][k], upper[1][j])
-            if first is None or second is None:
-                continue
-            pa, pb = portals[i], portals[j]
-            scene = link.lower
-            asm.add_edge(node_of[i], node_of[j], join_routes(first, second), scene.scene_id, link.kind,
-                         scene.indoor, pa.level, pb.level, edge_width(scene, (pa, pb)),
-                         edge_obstacles(scene, (pa, pb), False))
-            made += 1
-    if not made:
-        issues.append(MapIssue("vertical_link_unused", f"{link.kind} between levels {link.level_lower:g} and "
-                               f"{link.level_upper:g} has no portal on one side", link.lower.scene_id))
-
-
-def _report_levels(graph, issues):
+def report_levels(graph, issues):
     """Report levels whose graph falls apart into several components."""
     g = graph.to_networkx()
     for level in np.unique(graph.node_level):
