@@ -113,11 +113,12 @@ def stand_in_graph(trace, frame):
 def replay_all(name, trace, steps, graphs, walkable, particles, seeds, rows, stand_in=None):
     """Run every graph with every seed; append (trace, run, mean, p75, wrong_floor, n, seconds)."""
     first = next((g for g in graphs.values() if g is not None), stand_in)
-    base = run_replay(trace, first, ReplayConfig(particles=particles, seed=seeds[0]), steps=steps,
-                      walkable=walkable)
-    for run in ("pdr", "surface"):
-        st = base.stats[run]
-        rows.append((name, run, st["mean"], st["p75"], st["wrong_floor"], st["n"], float("nan")))
+    base = [run_replay(trace, first, ReplayConfig(particles=particles, seed=seed), steps=steps, walkable=walkable)
+            for seed in seeds]
+    for run in ("pdr", "surface"):  # PDR is deterministic; the surface filter is averaged over the seeds
+        stats = [b.stats[run] for b in base]
+        rows.append((name, run, float(np.mean([s["mean"] for s in stats])), float(np.mean([s["p75"] for s in stats])),
+                     int(max(s["wrong_floor"] for s in stats)), stats[0]["n"], float("nan")))
     for kind, graph in graphs.items():
         if graph is None:
             rows.append((name, f"graph-{kind}", None, None, None, 0, float("nan")))

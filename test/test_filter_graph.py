@@ -255,3 +255,18 @@ def test_no_steps_is_an_input_error():
     e = np.zeros(0)
     with pytest.raises(InputError, match="no detected step"):
         run(g, Steps(e, e, e, e, e, e), (X0, Y0))
+
+
+def test_mesh_heading_branch_model_keeps_k_unbiased():
+    """On a 2 m square mesh the uniform branch choice (Figure 80) makes k drift low (every node crossing
+    costs the mean branch likelihood); the heading branch model does not."""
+    from pednav.core.filter.synthetic import grid_graph
+
+    g = grid_graph(20, 20, spacing=2.0, origin=(X0, Y0))
+    path = [(X0 + 2, Y0 + 4), (X0 + 32, Y0 + 4), (X0 + 32, Y0 + 32)]
+    steps, truth, _ = walk(path, heading_noise=np.radians(3), rng=np.random.default_rng(3))
+    heading = run(g, steps, path[0])
+    uniform = run(g, steps, path[0], FilterParams(branch_proposal="uniform"))
+    assert abs(heading["k"][-10:].mean() - 1.0) < 0.1
+    assert uniform["k"][-10:].mean() < heading["k"][-10:].mean() - 0.1
+    assert err(heading, truth).mean() < err(uniform, truth).mean()

@@ -36,6 +36,7 @@ class GraphParticleFilter:
         self.beta_max = np.radians(params.beta_max_deg)
         self.alpha_cum = np.cumsum(np.asarray(params.alpha_probs, dtype=float) / np.sum(params.alpha_probs))
         self.use_levels = True
+        self._aim = None
         self.n_edges = int(arrays.edge_row.max()) + 1
         self.edge_ids = np.zeros(self.n_edges, dtype=np.int64)
         self.edge_ids[arrays.edge_row] = arrays.edge_id
@@ -147,29 +148,38 @@ class GraphParticleFilter:
         levels in that direction (floor numbering of the graph need not match the barometer's count)."""
         self.target = snap_level_change(self.target, change, self.g.levels)
 
-    def _choose(self, node, cur, target, cur_slot):
-        """Next segment at ``node`` for particles arriving on ``cur`` (−1: dead end, bounce back).
+    def _choose(self, node, cur, target, cur_slot, idx=None):
+        """Next segment at ``node`` for particles ``idx`` arriving on ``cur`` (−1: dead end, bounce back).
 
-        Uniform among the other incident segments (Figure 80), except that stairs/lift segments
-        leading away from the barometric target level are ``vertical_wrong_weight`` times as likely.
+        With ``branch_proposal="uniform"`` (Figure 80): uniform among the other incident segments.
+        With ``"heading"`` (default, addition): in proportion to the heading likelihood of leaving
+        along each (the walker follows its heading at junctions).  Under the uniform model every node
+        crossing costs the particle the mean branch likelihood (1/3 at a crossroads), which favours
+        particles that cross fewer nodes: k drifts low on dense graphs (the divergence of k on
+        meshes the thesis reports, §VI.2.2.2.3).  Either way stairs/lift segments leading away from
+        the barometric target level are ``vertical_wrong_weight`` times as likely.
         ``cur_slot``: position of ``cur`` in the node's adjacency slice (−1 when none)."""
         g = self.g
+        others = g.indptr[node + 1] - g.indptr[node] - (cur_slot >= 0)
         weighted = g.node_vertical[node] if self.use_levels else np.zeros(len(node), dtype=bool)
+        guided = self._aim is not None and idx is not None
+        if guided:
+            weighted = weighted | (others > 1)
         out = np.empty(len(node), dtype=np.int64)
         if weighted.any():
-            out[weighted] = self._choose_weighted(node[weighted], cur[weighted], target[weighted])
+            sub = idx[weighted] if guided else None
+            out[weighted] = self._choose_weighted(node[weighted], cur[weighted], target[weighted], sub)
         plain = ~weighted
         if plain.any():  # uniform among the other segments: draw a slot, skip the arrival slot
-            nd, cs = node[plain], cur_slot[plain]
+            nd, cs, k = node[plain], cur_slot[plain], others[plain]
             start = g.indptr[nd]
-            others = g.indptr[nd + 1] - start - (cs >= 0)
-            j = np.floor(self.rng.random(nd.size) * others).astype(np.int64)
+            j = np.floor(self.rng.random(nd.size) * k).astype(np.int64)
             j += (cs >= 0) & (j >= cs)
-            out[plain] = np.where(others > 0, g.indices[np.minimum(start + j, len(g.indices) - 1)], -1)
+            out[plain] = np.where(k > 0, g.indices[np.minimum(start + j, len(g.indices) - 1)], -1)
         return out
 
-    def _choose_weighted(self, node, cur, target):
-        """:meth:`_choose` at nodes touching stairs/lifts (padded candidate matrix)."""
+    def _choose_weighted(self, node, cur, target, idx=None):
+        """:meth:`_choose` with a padded candidate matrix (nodes touching stairs/lifts, heading proposal)."""
         g = self.g
         start = g.indptr[node]
         deg = g.indptr[node + 1] - start
@@ -184,6 +194,14 @@ class GraphParticleFilter:
             here = g.node_level[node][:, None]
             toward = np.abs(far - target[:, None]) < np.abs(here - target[:, None]) - 1e-6
             w *= np.where(vert & ~toward, self.p.vertical_wrong_weight, 1.0)
+        if idx is not None:  # heading model: leaving azimuth of each candidate vs the particle's aim
+            heading, sigma2 = self._aim
+            leave = g.azimuth[cand] + np.where(g.seg_a[cand] == node[:, None], 0.0, np.pi)
+            aim = (heading - self.beta[idx] - self.gamma[idx])[:, None]
+            r = np.mod(aim - leave + np.pi, 2 * np.pi) - np.pi
+            like = np.exp(-0.5 * r * r / (g.table[cand, 7] + sigma2))
+            guided = w * like
+            w = np.where((guided.sum(axis=1) > 1e-300)[:, None], guided, w)  # no branch fits: uniform
         cum = np.cumsum(w, axis=1)
         total = cum[:, -1]
         r = self.rng.random(len(node)) * total
@@ -201,7 +219,7 @@ class GraphParticleFilter:
             at_b = u > g.length[s]
             node = np.where(at_b, g.seg_b[s], g.seg_a[s])
             rem = np.where(at_b, u - g.length[s], -u)
-            new = self._choose(node, s, self.target[idx], np.where(at_b, g.slot_b[s], g.slot_a[s]))
+            new = self._choose(node, s, self.target[idx], np.where(at_b, g.slot_b[s], g.slot_a[s]), idx)
             new = np.where(new < 0, s, new)  # dead end: turn back on the same segment
             from_a = g.seg_a[new] == node
             seg[idx] = new
@@ -214,9 +232,12 @@ class GraphParticleFilter:
             du[idx] = np.clip(du[idx], 0.0, g.length[seg[idx]])
         self.dp = du
 
-    def propagate(self, step_length):
-        """One detected step (§V.3.2): U-turn, β, k, α, DU (E. 124), node transitions, γ walk."""
+    def propagate(self, step_length, heading=None, sigma_pdr=0.0):
+        """One detected step (§V.3.2): U-turn, β, k, α, DU (E. 124), node transitions, γ walk.
+
+        ``heading`` (θ_PDR of the step) guides the branch choices (see :meth:`_choose`)."""
         p, n, d = self.p, self.n, self.draws
+        self._aim = (heading, sigma_pdr ** 2) if heading is not None and p.branch_proposal == "heading" else None
         u, z = d.fields(n), d.fields(n)
         self.delta = np.where(u[0] < p.p_uturn * 65536.0, -self.delta, self.delta)
         self.beta = d.uniform(u[1], -self.beta_max, self.beta_max)  # E. 118
@@ -330,7 +351,8 @@ class GraphParticleFilter:
         history, window = [], max(int(self.p.lost_window), 1)
         lost_log = np.log(self.p.lost_likelihood) if self.p.lost_likelihood > 0 else -np.inf
         for i in range(n_steps):
-            self.propagate(length[i])
+            sig = sigma_heading_pdr(t[i], t[0], sigma1, sigma_max)
+            self.propagate(length[i], heading[i], sig)
             if self.use_levels:
                 self.apply_level_change(level_change[i])
                 x, y, lv, rows = self.g.positions(self.seg, self.dp)
@@ -352,7 +374,6 @@ class GraphParticleFilter:
                     x, y, lv, rows = self.g.positions(self.seg, self.dp)
             fi = int(fix_at[i])
             fix = (gnss.x[fi], gnss.y[fi], gnss.sigma[fi]) if fi >= 0 else None
-            sig = sigma_heading_pdr(t[i], t[0], sigma1, sigma_max)
             ll = self.log_likelihood(heading[i], sig, x, y, lv, rows, fix)
             w, logw, m = normalise_log(self.logw + ll, with_total=True)  # m = log Σ ω·L (weights sum to 1)
             history.append(m)

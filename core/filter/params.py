@@ -21,10 +21,11 @@ class FilterParams:
     p_uturn: float = 0.02  # p(demi-tour): probability that a particle turns back at a step
     beta_max_deg: float = 15.0  # βmax of β ~ U(−βmax, βmax), redrawn at each step (E. 118)
     sigma_k_walk: float = 0.01  # σ of the k random walk k ← k + N(0, σ) (E. 121–122; the thesis reuses σk)
-    k_min: float = 0.5  # k is kept in [k_min, k_max] (reflected)
-    k_max: float = 1.6
+    k_min: float = 0.5  # k is clipped to [k_min, k_max]
+    k_max: float = 1.6  # upper bound of k
     alpha_probs: tuple = (0.15, 0.70, 0.15)  # P(α = 0, 1, 2) (E. 123)
     graph_noise: float = 0.15  # m: σ of the graph noise n_G in DU (E. 124)
+    branch_proposal: str = "heading"  # addition: branch taken at nodes ∝ heading likelihood ("uniform": Figure 80)
     # --- heading update (§V.3.3.1) ---
     sigma_heading_drift_deg: float = -1.0  # σθ_PDR(t1) in °/√s of E. 125; negative: use Steps.sigma_heading
     sigma_heading_max_deg: float = 30.0  # cap of σθ_PDR(t) (addition: E. 125 grows without bound)
@@ -68,6 +69,7 @@ class FilterParams:
             "resample_threshold": 0 <= self.resample_threshold <= 1,
             "vanish_likelihood": 0 <= self.vanish_likelihood < 1, "recovery_radius": self.recovery_radius > 0,
             "lost_window": self.lost_window >= 1, "lost_likelihood": 0 <= self.lost_likelihood < 1,
+            "branch_proposal": self.branch_proposal in ("heading", "uniform"),
             "alpha_probs": len(self.alpha_probs) == 3 and min(self.alpha_probs) >= 0 and sum(self.alpha_probs) > 0,
         }
         for name, ok in checks.items():
