@@ -29,6 +29,12 @@ OPEN_SPACE_FACTOR = 1.5
 OPEN_SPACES = ("hall", "square", "open_area")
 
 
+def grow(geometry, tolerance=INSIDE_TOLERANCE):
+    """``geometry`` grown by ``tolerance`` (after a 1/5-tolerance simplification: GEOS buffers drawings with
+    thousands of near-duplicate vertices a hundred times faster that way)."""
+    return geometry.simplify(tolerance / 5).buffer(tolerance)
+
+
 def _reflex_vertices(polygon):
     """Vertices where the free space turns right (concave corners), from every ring of every part,
     with their previous and next ring vertices: arrays (n, 2), (n, 2), (n, 2)."""
@@ -73,7 +79,7 @@ class ScenePaths:
     def __init__(self, polygon, terminals, tolerance=INSIDE_TOLERANCE):
         self.tolerance = tolerance
         self.parts = [p for p in shapely.get_parts(polygon) if p.area > 0] or [polygon]
-        self.free = [p.buffer(tolerance) for p in self.parts]
+        self.free = [grow(p, tolerance) for p in self.parts]
         for f in self.free:
             shapely.prepare(f)
         self.terminals = [np.asarray(t, dtype=float)[:2] for t in terminals]

@@ -15,7 +15,7 @@ from scipy.spatial import cKDTree
 from ..errors import InputError
 from ..maps.scenes import MapIssue
 from ..progress import no_progress
-from .common import INSIDE_TOLERANCE, GraphAssembly, ScenePaths, edge_obstacles, portal_nodes, vertical_edges_only
+from .common import GraphAssembly, ScenePaths, edge_obstacles, grow, portal_nodes, vertical_edges_only
 from .portal import report_levels
 
 SHAPES = ("square", "hex")
@@ -75,7 +75,7 @@ def build_mesh_graph(scene_set, profiles, cell_size=1.0, shape="square", progres
 
 def _mesh_scene(asm, scene, level, members, portals, node_of, cell_size, shape, radius):
     """Cells, cell edges and portal links of one scene on one level; returns the portal nodes linked."""
-    free = scene.geometry.buffer(INSIDE_TOLERANCE)
+    free = grow(scene.geometry)
     shapely.prepare(free)
     obstacles = edge_obstacles(scene, (), True)
     pts = grid_points(scene.geometry.bounds, cell_size, shape)

@@ -14,6 +14,8 @@ import networkx as nx
 import numpy as np
 import shapely
 
+from .common import grow
+
 
 @dataclass
 class GraphCheck:
@@ -31,12 +33,12 @@ def check_graph(graph, scene_set, walls=None, tolerance=0.01, profile=None):
     """Check ``graph`` (metric, as built from ``scene_set``); ``walls``: optional {level: polygon}."""
     out = GraphCheck()
     scenes = scene_set.scene_index()
-    grown = {sid: s.geometry.buffer(tolerance) for sid, s in scenes.items()}
+    grown = {sid: grow(s.geometry, tolerance) for sid, s in scenes.items()}
     by_level = {}
     for s in scene_set.scenes:
         for lv in s.levels:
             by_level.setdefault(lv, []).append(s.geometry)
-    level_union = {lv: shapely.union_all(g).buffer(tolerance) for lv, g in by_level.items()}
+    level_union = {lv: grow(shapely.union_all(g), tolerance) for lv, g in by_level.items()}
     inner_walls = {lv: w.buffer(-tolerance) for lv, w in (walls or {}).items()}
     for w in inner_walls.values():
         shapely.prepare(w)
