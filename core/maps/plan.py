@@ -45,7 +45,7 @@ DEFAULT_ROLES = {
     "stairwell": "stairs", "steps": "stairs", "escalator": "stairs", "ramp": "corridor",
     "lift": "elevator", "elevator": "elevator", "elevators": "elevator",
     "door": "door", "doors": "door", "d": "door", "opening": "door", "pedestrian": "door", "automobile": "door",
-    "b_door": "building_entrance", "entrance": "building_entrance", "building_door": "building_entrance",
+    "b_door": "door", "entrance": "building_entrance", "building_door": "building_entrance",
     "wall": "obstacle", "walls": "obstacle", "wa": "obstacle", "fassade": "obstacle", "facade": "obstacle",
     "column": "obstacle", "pillar": "obstacle", "furniture": "obstacle", "furnitures": "obstacle",
     "structure": "obstacle", "nonpublic": "ignore", "nans": "ignore", "nan": "ignore", "none": "ignore",
