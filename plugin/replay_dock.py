@@ -43,7 +43,7 @@ from qgis.PyQt.QtWidgets import (
     QWidget,
 )
 
-from . import replay_results
+from . import replay_results, styling
 from .replay_canvas import LevelFilter, ReplayOverlay
 from .replay_plots import ReplayPlots
 from .replay_task import ReplayJob, ReplayTask
@@ -123,6 +123,8 @@ class ReplayDock(QgsDockWidget):
         self.timer.timeout.connect(self._tick)
         self._build()
         QgsProject.instance().cleared.connect(self._project_cleared)
+        QgsProject.instance().readProject.connect(lambda *_: self.prefill_from_project())
+        self.prefill_from_project()
 
     # ---------------------------------------------------------------- UI
     def _build(self):
@@ -221,8 +223,6 @@ class ReplayDock(QgsDockWidget):
         self.slider = QSlider(Qt.Horizontal)
         self.slider.setRange(0, 0)
         self.slider.valueChanged.connect(self.show_step)
-        play.addWidget(self.slider)
-        controls = QHBoxLayout()
         self.play_button = QToolButton()
         self.play_button.setCheckable(True)
         self.play_button.setIcon(QgsApplication.getThemeIcon("/mActionPlay.svg"))
@@ -233,18 +233,22 @@ class ReplayDock(QgsDockWidget):
             self.speed_combo.addItem(f"{s}×", s)
         self.speed_combo.setCurrentIndex(2)
         self.speed_combo.setToolTip("Playback speed (× real time)")
+        scrub = QHBoxLayout()
+        scrub.addWidget(self.play_button)
+        scrub.addWidget(self.slider, 1)
+        scrub.addWidget(self.speed_combo)
+        play.addLayout(scrub)
         self.follow_check = QCheckBox("Follow walker")
         self.follow_check.setChecked(True)
         self.level_check = QCheckBox("Current level only")
         self.level_check.setChecked(True)
         self.level_check.setToolTip("Filter the scenes, portals, POIs and graph layers to the estimated level.")
         self.level_check.toggled.connect(self._level_toggled)
-        controls.addWidget(self.play_button)
-        controls.addWidget(self.speed_combo)
-        controls.addWidget(self.follow_check)
-        controls.addWidget(self.level_check)
-        controls.addStretch(1)
-        play.addLayout(controls)
+        options = QHBoxLayout()
+        options.addWidget(self.follow_check)
+        options.addWidget(self.level_check)
+        options.addStretch(1)
+        play.addLayout(options)
         self.step_label = QLabel("")
         self.step_label.setWordWrap(True)
         self.step_label.setTextFormat(Qt.RichText)
@@ -258,6 +262,7 @@ class ReplayDock(QgsDockWidget):
         scroll = QScrollArea()
         scroll.setWidgetResizable(True)
         scroll.setWidget(body)
+        scroll.setMinimumWidth(440)
         self.setWidget(scroll)
         self.reset_parameters()
 
@@ -341,6 +346,25 @@ class ReplayDock(QgsDockWidget):
                     widget.setValue(value)
             else:
                 raise KeyError(f"unknown replay setting '{name}'")
+
+    def prefill_from_project(self):
+        """Propose the project's walk (project variable ``pednav_trace``, relative to the project) and its
+        graph (the first layer with PedNav edge fields) when the form has none yet."""
+        from qgis.core import QgsExpressionContextUtils
+
+        project = QgsProject.instance()
+        edges = self.edges_combo.currentLayer()
+        if edges is None or styling.guess_style(edges) != "edges":
+            graph = next((lyr for lyr in project.mapLayers().values() if styling.guess_style(lyr) == "edges"), None)
+            if graph is not None:
+                self.edges_combo.setLayer(graph)
+        trace = QgsExpressionContextUtils.projectScope(project).variable("pednav_trace")
+        if trace and not self.trace_widget.filePath():
+            path = Path(trace)
+            if not path.is_absolute() and project.homePath():
+                path = Path(project.homePath()) / path
+            if path.exists():
+                self.trace_widget.setFilePath(str(path))
 
     def _trace_changed(self, path):
         if self.output_auto and path:

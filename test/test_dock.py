@@ -1,0 +1,184 @@
+"""The replay dock driven like a user would: inputs, Run in a QgsTask, slider, plots, level filter,
+cancel, never overwriting, errors in the message bar, and the styled GeoPackage layers it adds."""
+
+import time
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+REPO = Path(__file__).resolve().parent.parent
+SAMPLE = REPO / "resources" / "sample"
+WALK = SAMPLE / "walks" / "campus_tour"
+
+
+def wait_until(predicate, timeout=120.0):
+    from qgis.PyQt.QtCore import QCoreApplication
+
+    deadline = time.monotonic() + timeout
+    while not predicate():
+        if time.monotonic() > deadline:
+            raise AssertionError("timed out waiting for the replay task")
+        QCoreApplication.processEvents()
+        time.sleep(0.01)
+
+
+@pytest.fixture()
+def project():
+    from qgis.core import QgsProject
+
+    yield QgsProject.instance()
+    QgsProject.instance().clear()
+
+
+@pytest.fixture()
+def edges(project):
+    from qgis.core import QgsVectorLayer
+
+    layer = QgsVectorLayer(f"{SAMPLE / 'campus.gpkg'}|layername=edges", "edges", "ogr")
+    assert layer.isValid(), "resources/sample/campus.gpkg (make_sample_project.py) is missing"
+    project.addMapLayer(layer)
+    return layer
+
+
+@pytest.fixture()
+def dock(plugin, qgis_iface):
+    d = plugin.show_replay_dock()
+    d.stop()
+    yield d
+    d.cancel()
+    if d.task is not None:
+        wait_until(lambda: d.task is None, 30)
+
+
+def run_and_wait(dock):
+    task = dock.run()
+    assert task is not None, dock.status.text()
+    wait_until(lambda: dock.task is None)
+    return task
+
+
+def test_replay_adds_styled_temporal_layers_and_scrubs(dock, edges, project, tmp_path):
+    from qgis.core import QgsRuleBasedRenderer
+    from qgis.PyQt.QtCore import QCoreApplication
+
+    out = tmp_path / "tour.gpkg"
+    dock.set_inputs(trace=WALK, edges=edges, output=out, particles=300, seed=3, height=1.75)
+    task = run_and_wait(dock)
+    assert task.outcome is not None, task.error
+    result = task.outcome.result
+    n = len(result.t)
+    assert n > 200 and out.exists()
+
+    group = project.layerTreeRoot().findGroup(f"PedNav replay — {task.outcome.trace_name} (tour)")
+    assert group is not None
+    names = {node.layer().name() for node in group.findLayers()}
+    assert {"trajectory", "tracks", "pdr", "reference", "errors", "statistics"} <= names
+    traj = dock.layers["trajectory"]
+    assert traj.featureCount() == n
+    assert isinstance(traj.renderer(), QgsRuleBasedRenderer)  # trajectory.qml: graduated error
+    assert traj.temporalProperties().isActive()
+    errors = np.array([f["error"] for f in traj.getFeatures()], dtype=float)
+    np.testing.assert_allclose(errors, result.error["graph"], atol=1e-6)
+    kinds = sorted(f["kind"] for f in dock.layers["tracks"].getFeatures())
+    assert kinds == ["filtered", "pdr", "reference"]
+    stats = {f["run"]: f["mean"] for f in dock.layers["statistics"].getFeatures()}
+    assert stats["filtered"] == pytest.approx(result.stats["graph"]["mean"])
+    assert stats["pdr"] == pytest.approx(result.stats["pdr"]["mean"])
+
+    # slider → canvas items and plot cursor at that step
+    dock.slider.setValue(120)
+    QCoreApplication.processEvents()
+    centre = dock.overlay.estimate.center()
+    assert (centre.x(), centre.y()) == pytest.approx((result.x[120], result.y[120]), abs=1e-3)
+    assert dock.overlay.cloud.numberOfVertices() > 0
+    assert dock.plots.cursors[0].get_xdata()[0] == pytest.approx(result.t[120] - result.t[0])
+    assert "step 121/" in dock.step_label.text()
+
+    # a click on the error plot moves the slider to the nearest step
+    from matplotlib.backend_bases import MouseEvent
+
+    target = 40
+    ax = dock.plots.ax_error
+    px, py = ax.transData.transform((result.t[target] - result.t[0], 1.0))
+    event = MouseEvent("button_press_event", dock.plots, px, py, button=1)
+    dock.plots.callbacks.process("button_press_event", event)
+    QCoreApplication.processEvents()
+    assert abs(dock.slider.value() - target) <= 1
+
+    # level filter: on the first floor the graph layer shows level 1 only, restored when unticked
+    upstairs = int(np.flatnonzero(result.level == 1)[0])
+    dock.slider.setValue(upstairs)
+    assert "level_from" in edges.subsetString()
+    shown = {(f["level_from"], f["level_to"]) for f in edges.getFeatures()}
+    assert shown and all(1.0 in pair for pair in shown)
+    dock.level_check.setChecked(False)
+    assert edges.subsetString() == ""
+
+    # play advances the slider
+    dock.slider.setValue(0)
+    dock.speed_combo.setCurrentIndex(dock.speed_combo.count() - 1)
+    dock.play_button.setChecked(True)
+    wait_until(lambda: dock.slider.value() > 5, 10)
+    dock.play_button.setChecked(False)
+
+
+def test_rerun_never_overwrites_and_cancel_leaves_nothing(dock, edges, project, tmp_path):
+    first = tmp_path / "walk.gpkg"
+    dock.set_inputs(trace=WALK, edges=edges, output=first, particles=200, seed=1)
+    run_and_wait(dock)
+    stamp = first.stat().st_mtime_ns
+    proposed = Path(dock.output_widget.filePath())
+    assert proposed != first and not proposed.exists() and proposed.parent == tmp_path
+
+    groups_before = len(project.layerTreeRoot().children())
+    task = dock.run()
+    assert task is not None
+    dock.cancel()
+    wait_until(lambda: dock.task is None)
+    assert task.was_cancelled and task.outcome is None
+    assert "cancelled" in dock.status.text().lower()
+    assert not proposed.exists()
+    assert not list(tmp_path.glob(".*.part.gpkg"))
+    assert len(project.layerTreeRoot().children()) == groups_before
+    assert first.stat().st_mtime_ns == stamp
+
+    # an existing file is only replaced after asking; "save as new" writes elsewhere
+    dock.output_widget.setFilePath(str(first))
+    dock._ask_overwrite = lambda path, fresh: "new"
+    run_and_wait(dock)
+    assert first.stat().st_mtime_ns == stamp
+    assert (tmp_path / "walk_2.gpkg").exists()
+    dock.output_widget.setFilePath(str(first))
+    dock._ask_overwrite = lambda path, fresh: None
+    assert dock.run() is None and first.stat().st_mtime_ns == stamp
+
+
+def test_closing_the_dock_or_the_project_cancels(dock, edges, project, tmp_path):
+    dock.set_inputs(trace=WALK, edges=edges, output=tmp_path / "a.gpkg", particles=2000, seed=1)
+    task = dock.run()
+    dock.close()
+    wait_until(lambda: dock.task is None)
+    assert task.was_cancelled and not (tmp_path / "a.gpkg").exists()
+
+    dock.show()
+    dock.set_inputs(output=tmp_path / "b.gpkg")
+    task = dock.run()
+    project.clear()
+    wait_until(lambda: dock.task is None)
+    assert task.was_cancelled and not (tmp_path / "b.gpkg").exists()
+
+
+def test_errors_reach_the_message_bar(dock, edges, qgis_iface, tmp_path):
+    bad = tmp_path / "not_a_trace.csv"
+    bad.write_text("hello,world\n1,2\n")
+    dock.set_inputs(trace=bad, edges=edges, output=tmp_path / "x.gpkg")
+    task = run_and_wait(dock)
+    assert task.outcome is None and not task.was_cancelled
+    assert "unknown trace format" in task.error
+    assert "unknown trace format" in dock.status.text()
+    assert not (tmp_path / "x.gpkg").exists()
+
+    dock.set_inputs(trace=tmp_path / "missing.csv")
+    assert dock.run() is None
+    assert "trace not found" in dock.status.text()

@@ -1,0 +1,102 @@
+"""The sample site, walks and project: OGR reads campus.osm with its indoor tags, the walks load with
+ground truth, and sample_project.qgz opens with every layer valid through relative paths only."""
+
+import json
+import zipfile
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+REPO = Path(__file__).resolve().parent.parent
+SAMPLE = REPO / "resources" / "sample"
+PROJECT = REPO / "sample_project.qgz"
+
+
+def test_campus_osm_opens_with_ogr_and_carries_the_indoor_tags():
+    from pednav.core.features import read_ogr
+
+    polys = read_ogr(SAMPLE / "campus.osm", "multipolygons")
+    lines = read_ogr(SAMPLE / "campus.osm", "lines")
+    points = read_ogr(SAMPLE / "campus.osm", "points")
+    assert all(f.geometry.is_valid for f in polys)
+    indoor = {f.attributes["indoor"] for f in polys}
+    assert {"room", "corridor", "area"} <= indoor
+    levels = {f.attributes["level"] for f in polys if f.attributes["indoor"]}
+    assert {"0", "1", "0;1"} <= levels
+    assert sum(1 for f in polys if f.attributes["building"]) == 2
+    assert any(f.attributes["stairs"] == "yes" for f in polys)
+    assert any('"elevator"=>"yes"' in (f.attributes["other_tags"] or "") for f in polys)
+    assert any(f.attributes["highway"] == "pedestrian" and f.attributes["area"] == "yes" for f in polys)
+    steps = [f for f in lines if f.attributes["highway"] == "steps"]
+    assert len(steps) == 1 and steps[0].attributes["incline"] == "up" and steps[0].attributes["level"] == "0;1"
+    footways = {f.attributes["footway"] for f in lines if f.attributes["highway"] == "footway"}
+    assert {"sidewalk", "crossing", None} <= footways
+    assert all(f.attributes["width"] for f in lines if f.attributes["highway"] == "footway")
+    entrances = [f for f in points if f.attributes["entrance"]]
+    assert len(entrances) == 4 and all(f.attributes["door"] for f in entrances)
+    # near Nantes, as drawn by scripts/make_sample_site.py
+    lon, lat = np.mean([f.geometry.centroid.coords[0] for f in polys], axis=0)
+    assert lat == pytest.approx(47.2, abs=0.01) and lon == pytest.approx(-1.55, abs=0.01)
+
+
+def test_site_generator_is_deterministic(tmp_path):
+    import subprocess
+    import sys
+
+    out = tmp_path / "campus.osm"
+    subprocess.run([sys.executable, str(REPO / "scripts" / "make_sample_site.py"), "--output", str(out)], check=True,
+                   capture_output=True)
+    assert out.read_bytes() == (SAMPLE / "campus.osm").read_bytes()
+
+
+@pytest.mark.parametrize("walk", ["campus_tour", "campus_tour_back"])
+def test_sample_walks_load_with_ground_truth_and_gnss_outdoors_only(walk):
+    from pednav.core.traces import load_trace
+
+    trace = load_trace(SAMPLE / "walks" / walk)
+    assert trace.simulated and set(trace.sensors()) == {"acc", "gyro", "mag", "pressure"}
+    assert trace.acc.rate == pytest.approx(50.0)
+    ref = trace.reference
+    assert len(ref) > 1000 and set(np.unique(ref.level)) == {0.0, 1.0}
+    labels = {c for _, _, c in trace.meta["labels"]}
+    assert {"US", "DS"} & labels and {"EU", "ED"} & labels and {"Do_Entry", "Do_Exit"} <= labels
+    # GNSS only outdoors: no fix while the reference is upstairs
+    upstairs = ref.t[ref.level == 1]
+    assert not np.any((trace.gnss.t > upstairs.min()) & (trace.gnss.t < upstairs.max()))
+    meta = json.loads((SAMPLE / "walks" / walk / "trace.json").read_text())
+    assert meta["simulated"] is True
+
+
+def test_sample_resources_stay_small():
+    total = sum(p.stat().st_size for p in SAMPLE.rglob("*") if p.is_file())
+    assert total < 5_000_000
+
+
+def test_sample_project_layers_valid_and_paths_relative(qgis_app):
+    from qgis.core import QgsExpressionContextUtils, QgsProject
+
+    with zipfile.ZipFile(PROJECT) as z:
+        qgs = next(n for n in z.namelist() if n.endswith(".qgs"))
+        text = z.read(qgs).decode("utf-8")
+    assert str(REPO) not in text and "/work/" not in text
+    project = QgsProject.instance()
+    assert project.read(str(PROJECT))
+    try:
+        layers = list(project.mapLayers().values())
+        assert len(layers) >= 8
+        for layer in layers:
+            assert layer.isValid(), layer.name()
+            source = layer.source().split("|")[0].split("?")[0].replace("file://", "")
+            assert Path(source).resolve().is_relative_to(REPO.resolve()), source
+            assert next(iter(layer.getFeatures()), None) is not None, layer.name()
+        names = {layer.name() for layer in layers}
+        assert {"graph edges", "graph nodes", "scenes", "portals", "campus_tour — reference"} <= names
+        edges = project.mapLayersByName("graph edges")[0]
+        assert {"node_a", "node_b", "kind", "level_from", "level_to"} <= set(edges.fields().names())
+        kinds = {f["kind"] for f in edges.getFeatures()}
+        assert {"stairs", "elevator", "corridor", "sidewalk", "crossing"} <= kinds
+        trace = QgsExpressionContextUtils.projectScope(project).variable("pednav_trace")
+        assert not Path(trace).is_absolute() and (REPO / trace / "trace.json").exists()
+    finally:
+        project.clear()
