@@ -50,7 +50,7 @@ def guess_style(layer):
     if geometry == QgsWkbTypes.LineGeometry:
         if {"node_a", "node_b"} <= names:
             return "edges"
-        if "kind" in names:
+        if "kind" in names or "run" in names:
             return "tracks"
     if geometry == QgsWkbTypes.PolygonGeometry and "scene_id" in names:
         return "scenes"

@@ -5,7 +5,7 @@ One style per layer kind (fields as the PedNav algorithms and the replay dock
 write them):
 
 - ``trajectory``  points of a replay, rule-based graduated colour on ``error`` (m; grey when NULL);
-- ``tracks``      filtered / PDR / reference / surface lines, by ``kind``;
+- ``tracks``      filtered / PDR / reference / surface lines, by ``kind`` (or ``run``);
 - ``detections``  POI detections by ``type`` (Co, US, DS, E, Do), filled when ``accepted``, hollow when rejected;
 - ``pois``        POIs by ``type``, labelled;
 - ``edges``       graph edges by ``kind``;  ``nodes``: graph nodes;
@@ -19,6 +19,7 @@ import sys
 from pathlib import Path
 
 os.environ.setdefault("QT_QPA_PLATFORM", "offscreen")
+os.environ.setdefault("QT_HASH_SEED", "0")  # stable attribute order: the QML files diff cleanly
 
 from qgis.core import (  # noqa: E402
     QgsApplication,
@@ -99,7 +100,9 @@ def trajectory(layer):
 def tracks(layer):
     cats = [QgsRendererCategory(kind, line(colour, width, style), label)
             for kind, (label, colour, width, style) in TRACK_KINDS.items()]
-    layer.setRenderer(QgsCategorizedSymbolRenderer("kind", cats))
+    # the dock writes "kind", pednav:replay writes "run": either names the track
+    layer.setRenderer(QgsCategorizedSymbolRenderer("coalesce(attribute('kind'), attribute('run'))",
+                                                   cats))
 
 
 def detections(layer):
