@@ -85,6 +85,14 @@ def line(colour, width, style="solid"):
     return symbol
 
 
+def rule_based(root):
+    """A rule-based renderer with stable rule keys (QGIS draws random ones)."""
+    root.setRuleKey("root")
+    for i, rule in enumerate(root.children()):
+        rule.setRuleKey(f"rule{i}")
+    return QgsRuleBasedRenderer(root)
+
+
 def trajectory(layer):
     root = QgsRuleBasedRenderer.Rule(None)
     for lo, hi, colour in ERROR_CLASSES:
@@ -94,7 +102,7 @@ def trajectory(layer):
                                                    filterExp=expr, label=f"error {label}"))
     root.appendChild(QgsRuleBasedRenderer.Rule(marker("#9e9e9e", size=1.4, outline="#616161", width=0.1),
                                                filterExp='"error" IS NULL', label="no reference"))
-    layer.setRenderer(QgsRuleBasedRenderer(root))
+    layer.setRenderer(rule_based(root))
 
 
 def tracks(layer):
@@ -116,7 +124,7 @@ def detections(layer):
             filterExp=f"\"type\" = '{poi}' AND NOT \"accepted\"", label=f"{poi} {label}, rejected"))
     root.appendChild(QgsRuleBasedRenderer.Rule(marker("#bdbdbd", "cross2", 2.6, "#616161"), elseRule=True,
                                                label="other"))
-    layer.setRenderer(QgsRuleBasedRenderer(root))
+    layer.setRenderer(rule_based(root))
 
 
 def pois(layer):

@@ -1,18 +1,18 @@
 <!DOCTYPE qgis PUBLIC 'http://mrcc.com/qgis.dtd' 'SYSTEM'>
 <qgis simplifyDrawingTol="1" labelsEnabled="0" simplifyLocal="1" simplifyDrawingHints="1" simplifyAlgorithm="0" simplifyMaxScale="1" symbologyReferenceScale="-1" minScale="100000000" version="3.22.16-Białowieża" styleCategories="Symbology|Labeling|Rendering" hasScaleBasedVisibilityFlag="0" maxScale="0">
   <renderer-v2 type="RuleRenderer" referencescale="-1" enableorderby="0" forceraster="0" symbollevels="0">
-    <rules key="{91aabbd3-7dab-4fff-877b-5ad952e83ccc}">
-      <rule filter="&quot;type&quot; = 'Co' AND &quot;accepted&quot;" symbol="0" label="Co corner, accepted" key="{b2580674-f18f-4181-8f96-19fa3634f1a0}"/>
-      <rule filter="&quot;type&quot; = 'Co' AND NOT &quot;accepted&quot;" symbol="1" label="Co corner, rejected" key="{35aacada-d71b-4388-afa2-6bcc4a4e7349}"/>
-      <rule filter="&quot;type&quot; = 'US' AND &quot;accepted&quot;" symbol="2" label="US top of stairs, accepted" key="{d6ad3546-7a92-4c8c-89f1-2e368caa43b7}"/>
-      <rule filter="&quot;type&quot; = 'US' AND NOT &quot;accepted&quot;" symbol="3" label="US top of stairs, rejected" key="{34ecb8e7-8e3a-4610-9fe0-07a45ca56bf3}"/>
-      <rule filter="&quot;type&quot; = 'DS' AND &quot;accepted&quot;" symbol="4" label="DS bottom of stairs, accepted" key="{e86b2f4b-cf81-40e1-914a-39fa888f39f7}"/>
-      <rule filter="&quot;type&quot; = 'DS' AND NOT &quot;accepted&quot;" symbol="5" label="DS bottom of stairs, rejected" key="{750d0d39-8a58-4606-bfd0-53816e0b8b5b}"/>
-      <rule filter="&quot;type&quot; = 'E' AND &quot;accepted&quot;" symbol="6" label="E elevator, accepted" key="{37a09bfc-a04d-4462-9f3e-8ee0b1f8db56}"/>
-      <rule filter="&quot;type&quot; = 'E' AND NOT &quot;accepted&quot;" symbol="7" label="E elevator, rejected" key="{5335602d-b30d-4f4c-b1df-e48b0963cf0a}"/>
-      <rule filter="&quot;type&quot; = 'Do' AND &quot;accepted&quot;" symbol="8" label="Do building door, accepted" key="{cfb56f7d-fbf1-42bf-bb43-af6b0111d03e}"/>
-      <rule filter="&quot;type&quot; = 'Do' AND NOT &quot;accepted&quot;" symbol="9" label="Do building door, rejected" key="{314f1677-61a5-47e7-90f1-80678c0809c7}"/>
-      <rule filter="ELSE" symbol="10" label="other" key="{cb97916e-d127-4944-84dc-15fe7fe21518}"/>
+    <rules key="root">
+      <rule filter="&quot;type&quot; = 'Co' AND &quot;accepted&quot;" symbol="0" label="Co corner, accepted" key="rule0"/>
+      <rule filter="&quot;type&quot; = 'Co' AND NOT &quot;accepted&quot;" symbol="1" label="Co corner, rejected" key="rule1"/>
+      <rule filter="&quot;type&quot; = 'US' AND &quot;accepted&quot;" symbol="2" label="US top of stairs, accepted" key="rule2"/>
+      <rule filter="&quot;type&quot; = 'US' AND NOT &quot;accepted&quot;" symbol="3" label="US top of stairs, rejected" key="rule3"/>
+      <rule filter="&quot;type&quot; = 'DS' AND &quot;accepted&quot;" symbol="4" label="DS bottom of stairs, accepted" key="rule4"/>
+      <rule filter="&quot;type&quot; = 'DS' AND NOT &quot;accepted&quot;" symbol="5" label="DS bottom of stairs, rejected" key="rule5"/>
+      <rule filter="&quot;type&quot; = 'E' AND &quot;accepted&quot;" symbol="6" label="E elevator, accepted" key="rule6"/>
+      <rule filter="&quot;type&quot; = 'E' AND NOT &quot;accepted&quot;" symbol="7" label="E elevator, rejected" key="rule7"/>
+      <rule filter="&quot;type&quot; = 'Do' AND &quot;accepted&quot;" symbol="8" label="Do building door, accepted" key="rule8"/>
+      <rule filter="&quot;type&quot; = 'Do' AND NOT &quot;accepted&quot;" symbol="9" label="Do building door, rejected" key="rule9"/>
+      <rule filter="ELSE" symbol="10" label="other" key="rule10"/>
     </rules>
     <symbols>
       <symbol type="marker" force_rhr="0" clip_to_extent="1" alpha="1" name="0">

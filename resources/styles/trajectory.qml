@@ -1,15 +1,15 @@
 <!DOCTYPE qgis PUBLIC 'http://mrcc.com/qgis.dtd' 'SYSTEM'>
 <qgis simplifyDrawingTol="1" labelsEnabled="0" simplifyLocal="1" simplifyDrawingHints="1" simplifyAlgorithm="0" simplifyMaxScale="1" symbologyReferenceScale="-1" minScale="100000000" version="3.22.16-Białowieża" styleCategories="Symbology|Labeling|Rendering" hasScaleBasedVisibilityFlag="0" maxScale="0">
   <renderer-v2 type="RuleRenderer" referencescale="-1" enableorderby="0" forceraster="0" symbollevels="0">
-    <rules key="{b31eaabc-939c-402f-a6c8-591da8c98382}">
-      <rule filter="&quot;error&quot; >= 0 AND &quot;error&quot; &lt; 1" symbol="0" label="error 0–1 m" key="{ca643106-3a21-4608-8cdb-d8237635ef4f}"/>
-      <rule filter="&quot;error&quot; >= 1 AND &quot;error&quot; &lt; 2" symbol="1" label="error 1–2 m" key="{e93d94be-85c7-461f-a5df-a5baf59bc35c}"/>
-      <rule filter="&quot;error&quot; >= 2 AND &quot;error&quot; &lt; 3" symbol="2" label="error 2–3 m" key="{0e0cf60a-9c69-4c11-b0ce-a8cd0123effa}"/>
-      <rule filter="&quot;error&quot; >= 3 AND &quot;error&quot; &lt; 5" symbol="3" label="error 3–5 m" key="{c5c9808b-9283-4846-836a-d9b6a94a754e}"/>
-      <rule filter="&quot;error&quot; >= 5 AND &quot;error&quot; &lt; 10" symbol="4" label="error 5–10 m" key="{5154e072-cfa9-4bdc-a09a-5814cf31a5e7}"/>
-      <rule filter="&quot;error&quot; >= 10 AND &quot;error&quot; &lt; 20" symbol="5" label="error 10–20 m" key="{5b628a48-7f57-43b0-8fa3-ca3792781a32}"/>
-      <rule filter="&quot;error&quot; >= 20" symbol="6" label="error ≥ 20 m" key="{427350f0-81a5-4fa8-bdd3-3a1815cde50f}"/>
-      <rule filter="&quot;error&quot; IS NULL" symbol="7" label="no reference" key="{c5bcb423-8ef0-408a-80db-27ef3cc45fc6}"/>
+    <rules key="root">
+      <rule filter="&quot;error&quot; >= 0 AND &quot;error&quot; &lt; 1" symbol="0" label="error 0–1 m" key="rule0"/>
+      <rule filter="&quot;error&quot; >= 1 AND &quot;error&quot; &lt; 2" symbol="1" label="error 1–2 m" key="rule1"/>
+      <rule filter="&quot;error&quot; >= 2 AND &quot;error&quot; &lt; 3" symbol="2" label="error 2–3 m" key="rule2"/>
+      <rule filter="&quot;error&quot; >= 3 AND &quot;error&quot; &lt; 5" symbol="3" label="error 3–5 m" key="rule3"/>
+      <rule filter="&quot;error&quot; >= 5 AND &quot;error&quot; &lt; 10" symbol="4" label="error 5–10 m" key="rule4"/>
+      <rule filter="&quot;error&quot; >= 10 AND &quot;error&quot; &lt; 20" symbol="5" label="error 10–20 m" key="rule5"/>
+      <rule filter="&quot;error&quot; >= 20" symbol="6" label="error ≥ 20 m" key="rule6"/>
+      <rule filter="&quot;error&quot; IS NULL" symbol="7" label="no reference" key="rule7"/>
     </rules>
     <symbols>
       <symbol type="marker" force_rhr="0" clip_to_extent="1" alpha="1" name="0">
