@@ -131,11 +131,11 @@ class SceneSet:
             kinds[issue.kind] = kinds.get(issue.kind, 0) + 1
         return [f"{n} × {k}" for k, n in sorted(kinds.items())]
 
-    def to_feature_sets(self, crs=None):
-        """The scene and portal layers in the source CRS of the frame (or ``crs`` when it is the metric one)."""
+    def to_feature_sets(self, metric=False):
+        """The scene and portal layers in the source CRS of the frame (or its metric CRS)."""
         counts = self.portal_counts()
-        out_crs = self.frame.source.to_wkt() if crs is None else crs
-        to_source = self.frame.geometry_to_source
+        out_crs = self.frame.metric.to_wkt() if metric else self.frame.source.to_wkt()
+        to_source = (lambda g: g) if metric else self.frame.geometry_to_source
         scenes = FeatureSet("scenes", out_crs, [
             Feature(i, to_source(s.geometry), {
                 "scene_id": s.scene_id, "kind": s.kind, "level": format_levels(s.levels), "indoor": s.indoor,

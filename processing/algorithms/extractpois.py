@@ -1,0 +1,55 @@
+"""pednav:extractpois – the POI layer (Co, US, DS, E, Do) from scenes, portals and a graph."""
+
+from qgis.core import QgsProcessingParameterFeatureSink, QgsProcessingParameterNumber, QgsWkbTypes
+
+from ...core.pois import POI_FIELDS, extract_pois, poi_features
+from ..base import PedNavAlgorithm, write_features
+from ._maps_io import add_graph_inputs, add_scene_inputs, output_crs, read_graph, read_scene_set, reproject
+
+
+class ExtractPois(PedNavAlgorithm):
+    CORNER_ANGLE = "CORNER_ANGLE"
+    OUTPUT_POIS = "OUTPUT_POIS"
+
+    ALG_ID = "extractpois"
+    DISPLAY_NAME = "Extract POIs from the map"
+    GROUP = "Maps"
+    GROUP_ID = "maps"
+    TAGS = ("poi", "corner", "stairs", "elevator", "door", "landmark")
+    HELP = (
+        "Builds the POI database of the thesis (§IV.4.2.1, Table 5) from scenes, portals and a navigation "
+        "graph:\n"
+        "E: centre of each elevator shaft, one per level it serves;\n"
+        "US / DS: top / bottom of stairs: the upper / lower end of every vertical stairs edge, and the "
+        "top / bottom ends of single-level flights (from incline);\n"
+        "Do: each building entrance (centre of the threshold);\n"
+        "Co: corners where the walkable direction turns by more than CORNER_ANGLE (default 60°) along "
+        "corridors, halls, footways and sidewalks: bends of the edge polylines (they bend at obstacle "
+        "corners) and graph nodes joining two such edges; corners closer than 1 m are merged.\n\n"
+        "Output: points with poi_id, type, level, source (what it came from), x, y, in the project CRS. It "
+        "is a database: edit it by hand afterwards."
+    )
+
+    def initAlgorithm(self, config=None):
+        add_scene_inputs(self)
+        add_graph_inputs(self)
+        self.addParameter(QgsProcessingParameterNumber(self.CORNER_ANGLE, self.tr("Corner angle (degrees)"),
+                                                       QgsProcessingParameterNumber.Double, 60.0, minValue=1.0,
+                                                       maxValue=179.0))
+        self.addParameter(QgsProcessingParameterFeatureSink(self.OUTPUT_POIS, self.tr("POIs")))
+
+    def process(self, parameters, context, feedback):
+        scene_set = read_scene_set(self, parameters, context, feedback)
+        graph, frame, _ = read_graph(self, parameters, context, feedback, frame=scene_set.frame)
+        pois = extract_pois(scene_set, graph, self.parameterAsDouble(parameters, self.CORNER_ANGLE, context))
+        target = output_crs(context, frame.source.to_wkt())
+        fs = poi_features(pois, frame)
+        reproject(fs, frame.source.to_wkt(), target)
+        for f in fs.features:
+            f.attributes["x"], f.attributes["y"] = f.geometry.x, f.geometry.y
+        counts = {}
+        for p in pois:
+            counts[p["type"]] = counts.get(p["type"], 0) + 1
+        feedback.pushInfo("POIs: " + (", ".join(f"{n} {t}" for t, n in sorted(counts.items())) or "none"))
+        return {self.OUTPUT_POIS: write_features(self, parameters, self.OUTPUT_POIS, context, fs.features,
+                                                 POI_FIELDS, QgsWkbTypes.Point, target)}

@@ -1,0 +1,88 @@
+"""pednav:importosm – scenes and portals from an OpenStreetMap file (indoor + outdoor)."""
+
+from qgis.core import QgsProcessingParameterFile, QgsProcessingParameterString
+
+from ...core.errors import InputError
+from ...core.maps.osm import WAY_WIDTHS, read_osm, scenes_from_osm
+from ..base import PedNavAlgorithm, progress_callback
+from ._maps_io import add_scene_outputs, write_scene_outputs
+
+
+def parse_levels_param(text):
+    """'0;1;2' → [0.0, 1.0, 2.0] (None when empty)."""
+    parts = [p.strip() for p in (text or "").replace(",", ";").split(";") if p.strip()]
+    try:
+        return [float(p) for p in parts] or None
+    except ValueError:
+        raise InputError(f"LEVELS '{text}' must be numbers separated by ';' (e.g. 0;1)", field="LEVELS") from None
+
+
+def parse_widths_param(text):
+    """'footway=2.5;steps=3' → {'footway': 2.5, 'steps': 3.0}."""
+    out = {}
+    for part in (text or "").split(";"):
+        if not part.strip():
+            continue
+        key, _, value = part.partition("=")
+        try:
+            out[key.strip()] = float(value)
+        except ValueError:
+            raise InputError(f"WIDTHS entry '{part.strip()}' must look like type=metres", field="WIDTHS") from None
+        if key.strip() not in WAY_WIDTHS or not out[key.strip()] > 0:
+            raise InputError(f"WIDTHS entry '{part.strip()}': type must be one of {', '.join(WAY_WIDTHS)} and the "
+                             "width > 0", field="WIDTHS")
+    return out
+
+
+class ImportOsm(PedNavAlgorithm):
+    INPUT = "INPUT"
+    LEVELS = "LEVELS"
+    WIDTHS = "WIDTHS"
+
+    ALG_ID = "importosm"
+    DISPLAY_NAME = "Import OSM (scenes and portals)"
+    GROUP = "Maps"
+    GROUP_ID = "maps"
+    TAGS = ("osm", "openstreetmap", "indoor", "simple indoor tagging", "footway", "scene", "portal")
+    HELP = (
+        "Builds decision scenes (walkable polygons) and portals (openings) from an .osm or .pbf file, read by "
+        "GDAL's OSM driver with PedNav's own osmconf.ini (indoor keys as fields, indoor areas as polygons).\n\n"
+        "Indoor (Simple Indoor Tagging): indoor=room|corridor|area polygons are scenes (stairs=yes → stairs, "
+        "highway=elevator → elevator; those keep all their levels, the others get one scene per level of "
+        "level + repeat_on, e.g. 0;1 or -1--2); door=* and entrance=* nodes are portals joining the scenes "
+        "whose outline passes within 0.3 m; touching corridors/areas/stairs are joined by corridor ends.\n"
+        "Outdoor: highway=footway|path|pedestrian|steps|crossing|living_street ways (footway=sidewalk → "
+        "sidewalk, footway=crossing → crossing) are buffered by their width tag, or by the default per way "
+        "type (footway 2 m, sidewalk 2 m, crossing 3 m, path 1.5 m, pedestrian 4 m, steps 2 m, living_street "
+        "5 m), minus building footprints; pedestrian areas (highway=pedestrian + area=yes, place=square) are "
+        "squares; way ends and shared nodes are portals (footway ends, junctions, crossings, stairs ends with "
+        "top/bottom from incline, building entrances). Kerbs, surfaces and inclines become obstacles the "
+        "mobility profiles use.\n\n"
+        "Input file: .osm or .pbf.\nLevels: optional list (0;1) of levels to keep.\n"
+        "Widths: optional overrides of the default widths, e.g. footway=2.5;steps=3.\n"
+        "Outputs: scenes (scene_id, kind, level, indoor, name, source, width, obstacles, portal_count) and "
+        "portals (portal_id, kind, level, scenes, width, source, obstacles, stairs_end), in the project CRS. "
+        "Repaired polygons, scenes with at most one portal and anything not modelled are reported."
+    )
+
+    def initAlgorithm(self, config=None):
+        self.addParameter(QgsProcessingParameterFile(self.INPUT, self.tr("OSM file (.osm / .pbf)")))
+        self.addParameter(QgsProcessingParameterString(self.LEVELS, self.tr("Levels to keep (e.g. 0;1; empty = all)"),
+                                                       optional=True))
+        self.addParameter(QgsProcessingParameterString(
+            self.WIDTHS, self.tr("Default way widths (e.g. footway=2.5;steps=3; empty = PedNav defaults)"),
+            optional=True))
+        add_scene_outputs(self)
+
+    def process(self, parameters, context, feedback):
+        path = self.parameterAsFile(parameters, self.INPUT, context)
+        if not path:
+            raise InputError("no OSM file given (parameter INPUT)")
+        if not path.lower().endswith((".osm", ".pbf", ".osm.xml")):
+            raise InputError("expected an .osm or .pbf file", source=path)
+        levels = parse_levels_param(self.parameterAsString(parameters, self.LEVELS, context))
+        widths = parse_widths_param(self.parameterAsString(parameters, self.WIDTHS, context))
+        feedback.pushInfo(f"reading {path} with GDAL (PedNav osmconf.ini)")
+        scene_set = scenes_from_osm(read_osm(path), levels, widths, progress_callback(feedback, 0, 90))
+        feedback.pushInfo(f"{len(scene_set.scenes)} scenes, {len(scene_set.portals)} portals")
+        return write_scene_outputs(self, parameters, context, scene_set, feedback)
