@@ -97,6 +97,13 @@ SPEEDS = (1, 2, 5, 10, 20, 50)
 TICK_MS = 100
 
 
+def default_poi_radius():
+    """R of the POI detection module (core.motion.detection.DetectionParams)."""
+    from ..core.motion.detection import DetectionParams
+
+    return DetectionParams().radius_m
+
+
 def default_output_folder():
     """Where new results go by default: ``<Documents>/PedNav``."""
     docs = QStandardPaths.writableLocation(QStandardPaths.DocumentsLocation) or str(Path.home())
@@ -156,6 +163,13 @@ class ReplayDock(QgsDockWidget):
         self.model_widget.setFilter("Motion models (*.skops);;All files (*)")
         self.model_widget.setToolTip("Motion-recognition model (pednav:trainmotionmodel) that detects POIs online.")
         form.addRow("Motion model", self.model_widget)
+        self.radius_spin = QgsDoubleSpinBox()
+        self.radius_spin.setRange(0.5, 100.0)
+        self.radius_spin.setDecimals(1)
+        self.radius_spin.setSuffix(" m")
+        self.radius_spin.setToolTip("R: a detected POI is searched within this radius of the propagated position "
+                                    "(§V.3.5); farther detections are rejected.")
+        form.addRow("POI search radius R", self.radius_spin)
         self.reference_widget = QgsFileWidget()
         self.reference_widget.setToolTip("Ground truth (a trace or GPX file with a reference). Empty: the trace's "
                                          "own reference when it has one.")
@@ -304,6 +318,7 @@ class ReplayDock(QgsDockWidget):
         self.height_spin.setValue(defaults.height)
         self.particles_spin.setValue(defaults.particles)
         self.seed_spin.setValue(defaults.seed)
+        self.radius_spin.setValue(default_poi_radius())
         for widget, default in self.param_widgets.values():
             if isinstance(widget, QCheckBox):
                 widget.setChecked(bool(default))
@@ -332,7 +347,8 @@ class ReplayDock(QgsDockWidget):
         if output is not None:
             self.output_widget.setFilePath(str(output))
             self.output_auto = False
-        main = {"height": self.height_spin, "particles": self.particles_spin, "seed": self.seed_spin}
+        main = {"height": self.height_spin, "particles": self.particles_spin, "seed": self.seed_spin,
+                "poi_radius": self.radius_spin}
         for name, value in settings.items():
             if name in main:
                 main[name].setValue(value)
@@ -431,7 +447,7 @@ class ReplayDock(QgsDockWidget):
             pois=feature_set(pois) if pois is not None else None,
             model_path=self.model_widget.filePath().strip(),
             reference_path=self.reference_widget.filePath().strip(),
-            walkable=feature_set(scenes) if scenes is not None else None)
+            walkable=feature_set(scenes) if scenes is not None else None, poi_radius=self.radius_spin.value())
 
     def _confirm_output(self, path):
         """``path``, a new name, or None (the user cancelled) when ``path`` exists already."""

@@ -130,8 +130,8 @@ def step_datetimes(t, t0_unix):
 def detection_records(result, observer=None):
     """The replay's POI detections as plain dicts (empty when there are none).
 
-    Taken from ``result.detections`` or ``observer.detections`` (the POI-detection
-    module's API); each record may be a dict or an object with attributes."""
+    Taken from ``result.detections`` or ``observer.detections`` (rows of
+    ``core.motion.detection.POIObserver``: dicts, or objects with those attributes)."""
     records = None
     for source in (result, observer):
         if source is None:
@@ -145,11 +145,12 @@ def detection_records(result, observer=None):
     out = []
     for rec in records or ():
         get = rec.get if isinstance(rec, dict) else (lambda k, default=None, r=rec: getattr(r, k, default))
-        out.append({
-            "time": get("t", get("time")), "class": get("cls", get("motion_class", get("class"))),
+        found = get("poi_x") is not None and get("poi_y") is not None
+        out.append({  # drawn at the POI when one was found, else where it was searched
+            "time": get("t", get("time")), "class": get("cls", get("class")),
             "type": get("poi_type", get("type")), "rho": get("rho"),
-            "x": get("poi_x", get("x")), "y": get("poi_y", get("y")),
-            "search_x": get("search_x", get("x")), "search_y": get("search_y", get("y")),
+            "x": get("poi_x") if found else get("search_x"), "y": get("poi_y") if found else get("search_y"),
+            "search_x": get("search_x"), "search_y": get("search_y"),
             "poi_id": get("poi_id"), "distance": get("distance"), "accepted": bool(get("accepted", False)),
             "jump": get("jump"), "step": get("step"), "reason": get("reason"),
         })

@@ -37,6 +37,7 @@ class ReplayJob:
     model_path: str = ""  # motion model file (optional)
     reference_path: str = ""  # trace/GPX file holding the reference (optional: else the trace's own)
     walkable: object = None  # FeatureSet of scenes for the surface-filter baseline (optional)
+    poi_radius: float = 10.0  # R (m): POI search radius around the propagated position (§V.3.5)
     start: Optional[tuple] = None
 
 
@@ -53,23 +54,33 @@ class ReplayOutcome:
     issues: list = field(default_factory=list)
 
 
-def _poi_observer(job, trace, graph, steps):
-    """The online POI detection hook (motion model + POI layer), or None when neither is given.
-
-    Uses the POI-detection module's factory ``core.motion.online.make_observer`` when it exists."""
+def _poi_observer(job, trace, graph):
+    """The online POI detection hook (core.motion.detection.POIObserver), or None without model and POIs."""
     if not job.model_path and job.pois is None:
         return None
     if not job.model_path or job.pois is None:
         raise InputError("POI resets need both a motion model and a POI layer (give both, or neither)")
-    try:
-        from ..core.motion import online
-    except ImportError as exc:
-        raise InputError("online POI detection (core.motion.online) is not available in this build; "
-                         "run without a motion model") from exc
-    factory = getattr(online, "make_observer", None)
-    if factory is None:
-        raise InputError("core.motion.online has no make_observer(): cannot use the motion model yet")
-    return factory(trace=trace, model_path=job.model_path, pois=job.pois, graph=graph, steps=steps)
+    from pyproj import Transformer
+    from shapely.geometry import Point
+
+    from ..core.crs import parse_crs
+    from ..core.features import Feature
+    from ..core.motion.detection import DetectionParams, POIDatabase, POIObserver, candidates_for
+    from ..core.motion.model import load_model
+
+    to_graph = Transformer.from_crs(parse_crs(job.pois.crs, "POI layer"), parse_crs(graph.crs, "graph"),
+                                    always_xy=True)
+    records = []
+    for f in job.pois.features:
+        geom = None
+        if f.geometry is not None and not f.geometry.is_empty:
+            geom = Point(to_graph.transform(f.geometry.centroid.x, f.geometry.centroid.y))
+        attrs = dict(f.attributes)
+        attrs.setdefault("poi_id", f.fid)
+        records.append(Feature(f.fid, geom, attrs, job.pois.name))
+    params = DetectionParams(radius_m=job.poi_radius).validate()
+    candidates = candidates_for(trace, load_model(job.model_path), params)
+    return POIObserver(candidates, POIDatabase.from_records(records, where=f"POI layer {job.pois.name}"), params)
 
 
 def _reference(job, trace):
@@ -96,7 +107,7 @@ def execute(job, progress, is_cancelled=lambda: False):
     graph = metric_graph(NavGraph.from_edge_features(job.edges, job.nodes))
     progress(0.05, "pedestrian dead reckoning")
     steps = run_pdr(trace, job.config.height, progress=sub_progress(progress, 0.05, 0.2))
-    observer = _poi_observer(job, trace, graph, steps)
+    observer = _poi_observer(job, trace, graph)
     kwargs = {}
     if "steps" in inspect.signature(run_replay).parameters:
         kwargs["steps"] = steps
