@@ -61,7 +61,7 @@ def build_site(gpkg=SITE_GPKG):
     print(qgis_process("buildportalgraph", SCENES=layer + "scenes", PORTALS=layer + "portals",
                        OUTPUT_NODES=gpkg_table(gpkg, "nodes"), OUTPUT_EDGES=gpkg_table(gpkg, "edges")))
     print(qgis_process("extractpois", SCENES=layer + "scenes", PORTALS=layer + "portals", EDGES=layer + "edges",
-                       OUTPUT=gpkg_table(gpkg, "pois")))
+                       NODES=layer + "nodes", OUTPUT_POIS=gpkg_table(gpkg, "pois")))
 
 
 def _vector(path_or_uri, name, provider="ogr"):
