@@ -18,6 +18,7 @@ import tempfile
 import time
 import tracemalloc
 from pathlib import Path
+from types import SimpleNamespace
 
 import numpy as np
 
@@ -26,7 +27,7 @@ _PARENT = Path(tempfile.mkdtemp(prefix="pednav-bench-"))
 (_PARENT / "pednav").symlink_to(HERE.parent, target_is_directory=True)
 sys.path.insert(0, str(_PARENT))
 
-from pednav.core.filter.common import normalise_log, systematic_resample  # noqa: E402
+from pednav.core.filter.common import systematic_resample  # noqa: E402
 from pednav.core.filter.graph_arrays import GraphArrays  # noqa: E402
 from pednav.core.filter.graph_filter import GraphParticleFilter  # noqa: E402
 from pednav.core.filter.params import FilterParams  # noqa: E402
@@ -53,7 +54,10 @@ class LoopFilter:
     """The same model as GraphParticleFilter, one particle at a time (no numpy over particles)."""
 
     def __init__(self, ga, params, n, seed):
-        self.g, self.p, self.n = ga, params, n
+        # Python lists: element access is cheaper than on numpy arrays, which is fair to the loop
+        self.g = SimpleNamespace(**{k: getattr(ga, k).tolist() for k in (
+            "length", "seg_a", "seg_b", "azimuth", "sigma_heading", "indptr", "indices")})
+        self.p, self.n = params, n
         self.rng = np.random.default_rng(seed)
         self.r = __import__("random").Random(seed)
 
@@ -64,6 +68,27 @@ class LoopFilter:
         self.delta = [1.0 if self.r.random() < 0.5 else -1.0 for _ in range(n)]
         self.k = [1.0 + self.p.sigma_k_init * self.r.gauss(0, 1) for _ in range(n)]
         self.w = [1.0 / n] * n
+        off = math.radians(self.p.heading_offset_deg)
+        self.gamma = [off * (2 * self.r.random() - 1) for _ in range(n)]
+
+    def pick(self, cands, node, aim, sigma_pdr):
+        """The heading branch model (branch_proposal="heading"): ∝ heading likelihood of leaving along it."""
+        g = self.g
+        weights = []
+        for c in cands:
+            leave = g.azimuth[c] + (0.0 if g.seg_a[c] == node else math.pi)
+            res = (aim - leave + math.pi) % (2 * math.pi) - math.pi
+            var = (g.sigma_heading[c] ** 2 if g.length[c] > 0 else math.inf) + sigma_pdr ** 2
+            weights.append(math.exp(-0.5 * res * res / var))
+        total = sum(weights)
+        if total <= 1e-300:
+            return cands[int(self.r.random() * len(cands))]
+        u, acc = self.r.random() * total, 0.0
+        for c, w in zip(cands, weights):
+            acc += w
+            if u < acc:
+                return c
+        return cands[-1]
 
     def step(self, s, heading, sigma_pdr):
         g, p, r = self.g, self.p, self.r
@@ -86,7 +111,7 @@ class LoopFilter:
                 node = g.seg_b[seg] if du > length else g.seg_a[seg]
                 rem = du - length if du > length else -du
                 cands = [c for c in g.indices[g.indptr[node]:g.indptr[node + 1]] if c != seg]
-                new = cands[int(r.random() * len(cands))] if cands else seg
+                new = self.pick(cands, node, heading - beta - self.gamma[i], sigma_pdr) if cands else seg
                 if g.seg_a[new] == node:
                     delta, du = 1.0, rem
                 else:
@@ -94,7 +119,8 @@ class LoopFilter:
                 seg = new
             self.seg[i], self.dp[i], self.delta[i] = seg, min(max(du, 0.0), g.length[seg]), delta
             theta = g.azimuth[seg] + (math.pi if delta < 0 else 0.0)
-            res = (heading - theta - beta + math.pi) % (2 * math.pi) - math.pi
+            self.gamma[i] += math.radians(p.heading_offset_walk_deg) * r.gauss(0, 1)
+            res = (heading - theta - beta - self.gamma[i] + math.pi) % (2 * math.pi) - math.pi
             self.w[i] *= math.exp(-0.5 * res * res / (g.sigma_heading[seg] ** 2 + sigma_pdr ** 2))
         total = sum(self.w) or 1.0
         self.w = [w / total for w in self.w]
@@ -105,18 +131,23 @@ class LoopFilter:
             self.dp = [self.dp[j] for j in keep]
             self.delta = [self.delta[j] for j in keep]
             self.k = [self.k[j] for j in keep]
+            self.gamma = [self.gamma[j] for j in keep]
             self.w = [1.0 / self.n] * self.n
 
 
-def bench_vectorised(graph, ga, steps, start, n):
-    flt = GraphParticleFilter(ga, FilterParams(), n, np.random.default_rng(1))
-    tracemalloc.start()
-    t0 = time.perf_counter()
-    flt.run(steps, start, cloud_size=200)
-    dt = time.perf_counter() - t0
+def bench_vectorised(graph, ga, steps, start, n, repeat=3):
+    """(best particle-steps/s over ``repeat`` runs, peak traced memory of one more run)."""
+    best = 0.0
+    for _ in range(repeat):
+        flt = GraphParticleFilter(ga, FilterParams(), n, np.random.default_rng(1))
+        t0 = time.perf_counter()
+        flt.run(steps, start, cloud_size=200)
+        best = max(best, len(steps) * n / (time.perf_counter() - t0))
+    tracemalloc.start()  # separately: tracing slows every allocation down
+    GraphParticleFilter(ga, FilterParams(), n, np.random.default_rng(1)).run(steps, start, cloud_size=200)
     peak = tracemalloc.get_traced_memory()[1]
     tracemalloc.stop()
-    return len(steps) * n / dt, peak
+    return best, peak
 
 
 def bench_loop(ga, steps, start, n, max_seconds):
@@ -126,11 +157,10 @@ def bench_loop(ga, steps, start, n, max_seconds):
     flt.init(near, dp[near])
     done, t0 = 0, time.perf_counter()
     for i in range(len(steps)):
-        flt.step(float(steps.length[i]), float(steps.heading[i]), 0.1)
+        flt.step(float(steps.length[i]), float(steps.heading[i]), math.radians(5.0))
         done += 1
         if time.perf_counter() - t0 > max_seconds:
             break
-    w, _ = normalise_log(np.log(np.maximum(flt.w, 1e-300)))
     return done * n / (time.perf_counter() - t0)
 
 

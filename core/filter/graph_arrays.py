@@ -62,6 +62,12 @@ class GraphArrays:
         touches[self.seg_a[self.vertical]] = True
         touches[self.seg_b[self.vertical]] = True
         self.node_vertical = touches  # node touches a stairs/lift segment
+        # per CSR entry (node, incident segment): leaving azimuth, heading variance, level at the far end
+        at = owner == self.seg_a[self.indices]
+        self.csr_leave = self.azimuth[self.indices] + np.where(at, 0.0, np.pi)
+        self.csr_var = self.table[self.indices, 7]
+        self.csr_far_level = np.where(at, self.level_b[self.indices], self.level_a[self.indices])
+        self.csr_vertical = self.vertical[self.indices]
 
     def _pack(self):
         """Columns: ax, ay, ux, uy (A→B unit vector, 0 for a lift shaft), level_a, level slope per metre,

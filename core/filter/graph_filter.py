@@ -179,34 +179,35 @@ class GraphParticleFilter:
         return out
 
     def _choose_weighted(self, node, cur, target, idx=None):
-        """:meth:`_choose` with a padded candidate matrix (nodes touching stairs/lifts, heading proposal)."""
+        """:meth:`_choose` with per-candidate weights, over the ragged list of the nodes' incident
+        segments (flat arrays: cost ∝ the candidates, not particles × max degree)."""
         g = self.g
         start = g.indptr[node]
-        deg = g.indptr[node + 1] - start
-        width = max(g.max_degree, 1)
-        cols = np.arange(width)
-        pos = np.minimum(start[:, None] + cols[None, :], len(g.indices) - 1)
+        deg = g.indptr[node + 1] - start  # ≥ 1: a node is reached through one of its segments
+        m = len(node)
+        offs = np.cumsum(deg) - deg
+        owner = np.repeat(np.arange(m), deg)
+        pos = start[owner] + (np.arange(owner.size) - offs[owner])
         cand = g.indices[pos]
-        w = ((cols[None, :] < deg[:, None]) & (cand != cur[:, None])).astype(float)
+        w = (cand != cur[owner]).astype(float)
         if self.use_levels and g.vertical.any():
-            vert = g.vertical[cand]
-            far = np.where(g.seg_a[cand] == node[:, None], g.level_b[cand], g.level_a[cand])
-            here = g.node_level[node][:, None]
-            toward = np.abs(far - target[:, None]) < np.abs(here - target[:, None]) - 1e-6
-            w *= np.where(vert & ~toward, self.p.vertical_wrong_weight, 1.0)
+            tg = target[owner]
+            toward = np.abs(g.csr_far_level[pos] - tg) < np.abs(g.node_level[node][owner] - tg) - 1e-6
+            w *= np.where(g.csr_vertical[pos] & ~toward, self.p.vertical_wrong_weight, 1.0)
         if idx is not None:  # heading model: leaving azimuth of each candidate vs the particle's aim
             heading, sigma2 = self._aim
-            leave = g.azimuth[cand] + np.where(g.seg_a[cand] == node[:, None], 0.0, np.pi)
-            aim = (heading - self.beta[idx] - self.gamma[idx])[:, None]
-            r = np.mod(aim - leave + np.pi, 2 * np.pi) - np.pi
-            like = np.exp(-0.5 * r * r / (g.table[cand, 7] + sigma2))
-            guided = w * like
-            w = np.where((guided.sum(axis=1) > 1e-300)[:, None], guided, w)  # no branch fits: uniform
-        cum = np.cumsum(w, axis=1)
-        total = cum[:, -1]
-        r = self.rng.random(len(node)) * total
-        pick = np.minimum((cum <= r[:, None]).sum(axis=1), width - 1)
-        return np.where(total > 0, cand[np.arange(len(node)), pick], -1)
+            r = (heading + np.pi - self.beta[idx] - self.gamma[idx])[owner] - g.csr_leave[pos]
+            r -= (2 * np.pi) * np.floor(r / (2 * np.pi))
+            r -= np.pi
+            guided = w * np.exp(-0.5 * r * r / (g.csr_var[pos] + sigma2))
+            fits = np.add.reduceat(guided, offs) > 1e-300
+            w = np.where(fits[owner], guided, w)  # no branch fits the heading: the uniform choice
+        cum = np.cumsum(w)
+        base = cum[offs] - w[offs]
+        total = cum[offs + deg - 1] - base
+        threshold = (base + self.rng.random(m) * (1.0 - 1e-12) * total)[owner]
+        pick = np.minimum(offs + np.add.reduceat((cum <= threshold).astype(np.int64), offs), offs + deg - 1)
+        return np.where(total > 0, cand[pick], -1)
 
     def _transitions(self, du):
         """Carry every particle whose DU left its segment over the nodes (remainder carried, repeated)."""
