@@ -45,7 +45,7 @@ def test_replay_outputs(replayed):
     pdr = [f["pdr_error"] for f in feats if f["pdr_error"] is not None]
     assert len(errors) > 300
     assert sum(errors) / len(errors) < 4.0 < sum(pdr) / len(pdr)
-    assert traj.crs().authid() == "EPSG:32630"
+    assert traj.crs() == layer(EDGES).crs()  # written back in the graph layer's CRS
     runs = {f["run"]: f for f in layer(res["OUTPUT_LINES"]).getFeatures()}
     assert set(runs) == {"filtered", "pdr", "reference"}
     assert runs["filtered"]["mean_error"] < runs["pdr"]["mean_error"]

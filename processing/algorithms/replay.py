@@ -8,6 +8,7 @@ from pyproj import Transformer
 from qgis.core import (
     QgsProcessing,
     QgsProcessingParameterDefinition,
+    QgsProcessingParameterEnum,
     QgsProcessingParameterFeatureSink,
     QgsProcessingParameterFeatureSource,
     QgsProcessingParameterFile,
@@ -40,6 +41,7 @@ LINE_FIELDS = [("run", str), ("length", float), ("steps", int), ("mean_error", f
                ("ipin_score", float)]
 # filter parameters exposed as advanced numbers (name → Processing parameter name)
 EXPOSED = [f.name for f in fields(FilterParams) if f.type in (float, int, "float", "int")]
+BRANCH_MODELS = ("heading", "uniform")  # FilterParams.branch_proposal
 
 
 def load_reference(path):
@@ -90,7 +92,9 @@ class Replay(PedNavAlgorithm):
         "HEIGHT: walker height (m) for the step length. PARTICLES: number of particles (default 2000). "
         "SEED: same inputs and seed give the same output.\n"
         "Advanced: every filter parameter (U-turn probability, βmax, σk, graph noise, heading drift, "
-        "GNSS thresholds...), defaults as in docs/filter.md.\n\n"
+        "GNSS thresholds...), defaults as in docs/filter.md; BRANCH_PROPOSAL: the branch a particle takes "
+        "at a node, 'heading' (in proportion to how well it fits the PDR heading, default) or 'uniform' "
+        "(the thesis' Figure 80).\n\n"
         "Outputs: OUTPUT_TRAJECTORY, one point per step with time (s, trace clock), weighted position and "
         "spread, best-edge position and edge, level, k, β, α, heading offset, Neff, resampled / recovered "
         "flags, GNSS use and the indicators of its quality test, PDR and reference positions and the "
@@ -125,6 +129,10 @@ class Replay(PedNavAlgorithm):
             p = QgsProcessingParameterNumber(name.upper(), self.tr(name.replace("_", " ")), kind, value)
             p.setFlags(p.flags() | QgsProcessingParameterDefinition.FlagAdvanced)
             self.addParameter(p)
+        branch = QgsProcessingParameterEnum("BRANCH_PROPOSAL", self.tr("Branch taken at graph nodes"),
+                                            options=list(BRANCH_MODELS), defaultValue=0)
+        branch.setFlags(branch.flags() | QgsProcessingParameterDefinition.FlagAdvanced)
+        self.addParameter(branch)
         self.add_extra_inputs()
         self.addParameter(QgsProcessingParameterFeatureSink(
             self.OUTPUT_TRAJECTORY, self.tr("Filtered trajectory"), QgsProcessing.TypeVectorPoint))
@@ -196,7 +204,9 @@ class Replay(PedNavAlgorithm):
                 values[name] = int(values[name])
         return ReplayConfig(particles=self.parameterAsInt(parameters, self.PARTICLES, context),
                             seed=self.parameterAsInt(parameters, self.SEED, context),
-                            height=self.parameterAsDouble(parameters, self.HEIGHT, context), **values)
+                            height=self.parameterAsDouble(parameters, self.HEIGHT, context),
+                            branch_proposal=BRANCH_MODELS[self.parameterAsEnum(parameters, "BRANCH_PROPOSAL", context)],
+                            **values)
 
     def process(self, parameters, context, feedback):
         from ...core.traces import load_trace  # the trace readers
