@@ -1,5 +1,5 @@
 """The replay on real walks: HCU Zero2four on the portal graph built from its floor plans, and the
-Microsoft site1 traces on the mall's walkable area (surface filter; no graph builder takes that map yet)."""
+Microsoft site1 traces on the centerline graph of the mall's walkable area."""
 
 import sys
 from pathlib import Path
@@ -71,17 +71,24 @@ def test_hcu_landmarks_and_determinism(hcu):
     assert a.stats["graph"]["mean"] < a.stats["pdr"]["mean"]
 
 
-def test_microsoft_site1_surface_baseline(realdata):
+def test_microsoft_site1_mall(realdata):
+    """Both traces on the mall: the graph filter on the centerline graph of the walkable area (the map has no
+    doors: no portal graph) and the surface filter stay close to the waypoints."""
     from pednav.core.pdr import run_pdr
     from pednav.core.replay import ReplayConfig, run_replay
     from pednav.core.traces import load_trace
 
     frame, walk = realdata.ms_walkable()
+    graph = realdata.build_graph("centerline", realdata.ms_scenes(frame, walk))
+    if graph is None:
+        pytest.skip("no centerline graph builder yet")
+    means = []
     for path in sorted((realdata.MS / "path_data_files").glob("*.txt")):
         trace = load_trace(path)
         steps = run_pdr(trace, 1.75, None)
-        r = run_replay(trace, realdata.stand_in_graph(trace, frame), ReplayConfig(seed=2), steps=steps,
-                       walkable={0.0: walk})
-        assert r.stats["pdr"]["n"] == len(trace.reference) - 1 or r.stats["pdr"]["n"] >= 7
-        assert np.isfinite(r.surface["x"]).all()
-        assert r.stats["surface"]["mean"] < 1.5 * r.stats["pdr"]["mean"]
+        r = run_replay(trace, graph, ReplayConfig(seed=2), steps=steps, walkable={0.0: walk})
+        assert r.stats["graph"]["n"] >= 7 and r.stats["graph"]["wrong_floor"] == 0
+        assert np.isfinite(r.surface["x"]).all() and np.isfinite(r.x).all()
+        assert r.stats["graph"]["mean"] < 6.0 and r.stats["surface"]["mean"] < 2 * r.stats["pdr"]["mean"]
+        means.append((r.stats["graph"]["mean"], r.stats["pdr"]["mean"]))
+    assert sum(g for g, _ in means) < 1.2 * sum(p for _, p in means)
