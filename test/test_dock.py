@@ -89,8 +89,14 @@ def test_replay_adds_styled_temporal_layers_and_scrubs(dock, edges, project, tmp
     # slider → canvas items and plot cursor at that step
     dock.slider.setValue(120)
     QCoreApplication.processEvents()
+    from qgis.core import QgsCoordinateTransform, QgsPointXY
+
+    from pednav.plugin.replay_results import crs_of
+
+    to_canvas = QgsCoordinateTransform(crs_of(result), dock.canvas.mapSettings().destinationCrs(), project)
+    expected = to_canvas.transform(QgsPointXY(float(result.x[120]), float(result.y[120])))
     centre = dock.overlay.estimate.center()
-    assert (centre.x(), centre.y()) == pytest.approx((result.x[120], result.y[120]), abs=1e-3)
+    assert (centre.x(), centre.y()) == pytest.approx((expected.x(), expected.y()), abs=1e-6)
     assert dock.overlay.cloud.numberOfVertices() > 0
     assert dock.plots.cursors[0].get_xdata()[0] == pytest.approx(result.t[120] - result.t[0])
     assert "step 121/" in dock.step_label.text()
