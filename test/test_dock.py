@@ -32,10 +32,14 @@ def project():
 
 
 @pytest.fixture()
-def edges(project):
+def edges(project, tmp_path_factory):
+    import shutil
+
     from qgis.core import QgsVectorLayer
 
-    layer = QgsVectorLayer(f"{SAMPLE / 'campus.gpkg'}|layername=edges", "edges", "ogr")
+    gpkg = tmp_path_factory.mktemp("site") / "campus.gpkg"  # QGIS touches the header of what it opens
+    shutil.copyfile(SAMPLE / "campus.gpkg", gpkg)
+    layer = QgsVectorLayer(f"{gpkg}|layername=edges", "edges", "ogr")
     assert layer.isValid(), "resources/sample/campus.gpkg (make_sample_project.py) is missing"
     project.addMapLayer(layer)
     return layer

@@ -73,22 +73,33 @@ def test_sample_resources_stay_small():
     assert total < 5_000_000
 
 
-def test_sample_project_layers_valid_and_paths_relative(qgis_app):
+def copy_sample_project(folder):
+    """sample_project.qgz and resources/sample copied to ``folder`` (another checkout, as far as paths go;
+    QGIS touches a GeoPackage's header when it opens it, the repo's copy stays as committed)."""
+    import shutil
+
+    shutil.copytree(SAMPLE, folder / "resources" / "sample")
+    shutil.copyfile(PROJECT, folder / PROJECT.name)
+    return folder / PROJECT.name
+
+
+def test_sample_project_layers_valid_and_paths_relative(qgis_app, tmp_path):
     from qgis.core import QgsExpressionContextUtils, QgsProject
 
     with zipfile.ZipFile(PROJECT) as z:
         qgs = next(n for n in z.namelist() if n.endswith(".qgs"))
         text = z.read(qgs).decode("utf-8")
     assert str(REPO) not in text and "/work/" not in text
+    copy = copy_sample_project(tmp_path)
     project = QgsProject.instance()
-    assert project.read(str(PROJECT))
+    assert project.read(str(copy))
     try:
         layers = list(project.mapLayers().values())
         assert len(layers) >= 8
         for layer in layers:
             assert layer.isValid(), layer.name()
             source = layer.source().split("|")[0].split("?")[0].replace("file://", "")
-            assert Path(source).resolve().is_relative_to(REPO.resolve()), source
+            assert Path(source).resolve().is_relative_to(tmp_path.resolve()), source
             assert next(iter(layer.getFeatures()), None) is not None, layer.name()
         names = {layer.name() for layer in layers}
         assert {"graph edges", "graph nodes", "scenes", "portals", "campus_tour — reference"} <= names
@@ -97,6 +108,6 @@ def test_sample_project_layers_valid_and_paths_relative(qgis_app):
         kinds = {f["kind"] for f in edges.getFeatures()}
         assert {"stairs", "elevator", "corridor", "sidewalk", "crossing"} <= kinds
         trace = QgsExpressionContextUtils.projectScope(project).variable("pednav_trace")
-        assert not Path(trace).is_absolute() and (REPO / trace / "trace.json").exists()
+        assert not Path(trace).is_absolute() and (tmp_path / trace / "trace.json").exists()
     finally:
         project.clear()

@@ -127,8 +127,11 @@ def test_sample_project_replay_screenshot(tmp_path):
                XDG_RUNTIME_DIR=str(tmp_path), QGIS_CUSTOM_CONFIG_PATH=str(profiles),
                OGR_SQLITE_JOURNAL="DELETE")  # no -wal/-shm left beside the sample GeoPackage by os._exit
     env.pop("QT_QPA_PLATFORM", None)
+    checkout = tmp_path / "checkout"  # a copy: QGIS touches the GeoPackage header, and paths must be relative
+    shutil.copytree(REPO / "resources" / "sample", checkout / "resources" / "sample")
+    shutil.copyfile(REPO / "sample_project.qgz", checkout / "sample_project.qgz")
     cmd = [xvfb, "-a", "-s", "-screen 0 1680x1000x24", qgis, "--nologo", "--noversioncheck",
-           "--profiles-path", str(profiles), "--project", str(REPO / "sample_project.qgz"), "--code", str(code)]
+           "--profiles-path", str(profiles), "--project", str(checkout / "sample_project.qgz"), "--code", str(code)]
     done = subprocess.run(cmd, env=env, capture_output=True, text=True, timeout=200)
     assert status.exists(), f"QGIS ended without a status ({done.returncode}):\n{done.stderr[-3000:]}"
     result = json.loads(status.read_text())
