@@ -6,12 +6,14 @@ on each graph type), the figures of docs/filter.md.
 HCU Zero2four (IPIN21Data): graphs built from the floor plans (PlanEG/1OG/4OG.geojson) by the plan importer
 and the graph builders; the reference is the dense per-step ground truth (GroundTruthZero2Four.csv), with the
 floors of the waypoints.  Microsoft site1 F1: the two sample traces on the mall map (walkable = floor minus
-shops); reference = their waypoints (landmarks).  Graph builders that have not landed yet are reported as
-missing.  Needs ../shared/data.
+shops, one hall scene: the map has no doors, so no portal graph; centerline and mesh graphs of the hall);
+reference = their waypoints (landmarks).  A graph builder that is missing is reported so.  Needs
+../shared/data.
 """
 
 import argparse
 import importlib
+import json
 import sys
 import tempfile
 import time
@@ -26,6 +28,7 @@ if "pednav" not in sys.modules:
     sys.path.insert(0, str(_PARENT))
 
 import shapely  # noqa: E402
+from shapely.geometry import shape  # noqa: E402
 
 from pednav.core.features import Feature, FeatureSet, read_ogr  # noqa: E402
 from pednav.core.pdr import run_pdr  # noqa: E402
@@ -90,14 +93,17 @@ def walkable_of(scenes):
 
 
 def ms_walkable():
+    """(LocalFrame, walkable polygon) of the mall: the floor minus the shops, in metres.
+
+    Read as plain JSON: GDAL's GeoJSON driver tries to fetch every feature's legacy ``crs`` link
+    (SOURCE.md), which costs 30 s offline."""
     from pednav.core.crs import LocalFrame
 
-    fs = read_ogr(MS / "geojson_map.json")
-    frame = LocalFrame.for_geometries(fs.crs, [f.geometry for f in fs], what="mall map")
-    floor = shapely.union_all([frame.geometry_to_metric(f.geometry).buffer(0) for f in fs
-                               if f.geometry.geom_type == "MultiPolygon"])
-    shops = shapely.union_all([frame.geometry_to_metric(f.geometry).buffer(0) for f in fs
-                               if f.geometry.geom_type == "Polygon"])
+    with open(MS / "geojson_map.json", encoding="utf-8") as fh:
+        geoms = [shape(f["geometry"]) for f in json.load(fh)["features"]]
+    frame = LocalFrame.for_geometries("EPSG:4326", geoms, what="mall map")
+    floor = shapely.union_all([frame.geometry_to_metric(g).buffer(0) for g in geoms if g.geom_type == "MultiPolygon"])
+    shops = shapely.union_all([frame.geometry_to_metric(g).buffer(0) for g in geoms if g.geom_type == "Polygon"])
     return frame, shapely.make_valid(floor.difference(shops))
 
 
@@ -108,6 +114,14 @@ def stand_in_graph(trace, frame):
 
     x, y = frame.to_metric(trace.reference.x[:1], trace.reference.y[:1])
     return graph_from_lines([[(x[0] - 5, y[0]), (x[0] + 5, y[0])]], crs=frame.metric.to_wkt())
+
+
+def ms_scenes(frame, walk):
+    """The mall's walkable area as one hall scene (the map has no doors: no portal graph)."""
+    from pednav.core.maps.plan import scenes_from_plan
+
+    return scenes_from_plan(FeatureSet("mall", frame.metric.to_wkt(), [Feature(0, walk, {"Type": "hall"})]),
+                            "Type", level=0)
 
 
 def replay_all(name, trace, steps, graphs, walkable, particles, seeds, rows, stand_in=None):
@@ -151,9 +165,10 @@ def main():
     replay_all("HCU Zero2four", trace, run_pdr(trace, 1.75, None), graphs, walkable_of(scenes), args.particles,
                args.seeds, rows)
     frame, walk = ms_walkable()
+    mall = ms_scenes(frame, walk)
+    ms_graphs = {kind: (None if kind == "portal" else build_graph(kind, mall)) for kind in BUILDERS}
     for path in sorted((MS / "path_data_files").glob("*.txt")):
         trace = load_trace(path)
-        ms_graphs = dict.fromkeys(BUILDERS)  # the mall map has no doors: no builder takes it yet
         replay_all(f"MS site1 {path.stem[-6:]}", trace, run_pdr(trace, 1.75, None), ms_graphs, {0.0: walk},
                    args.particles, args.seeds, rows, stand_in=stand_in_graph(trace, frame))
     print(f"\n{'trace':<16} {'run':<18} {'mean m':>7} {'p75 m':>7} {'wrong floor':>11} {'n':>4} {'s/run':>6}")
