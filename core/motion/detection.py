@@ -20,7 +20,7 @@ import numpy as np
 
 from ..errors import InputError
 from ..levels import parse_levels
-from . import CLASS_TO_POI, POI_TYPES, SEQUENCE_TO_POI
+from . import CLASS_TO_POI, MERGED, POI_TYPES, SEQUENCE_TO_POI
 from .features import compute_channels, sliding_windows, window_features
 
 STEADY = ("NW", "US", "DS")  # regimes whose changes name stairs POIs
@@ -41,12 +41,16 @@ class DetectionParams:
     confirm: int = 3  # consecutive windows of one class before it counts
     min_probability: float = 0.6  # a window's class counts only with this classifier probability (precision first)
     radius_m: float = 10.0  # R: POI search radius around the propagated position
-    reset_radius_m: float = 1.5  # spread of the re-initialised particles around the POI
+    reset_radius_m: float = 1.5  # spread of the re-initialised particles around the map-matched POI
+    max_match_m: float = 3.0  # a POI farther than this from every graph edge of its level is not used
+    lift_speed_mps: float = 0.35  # an E event needs this barometric vertical speed (stairs climb slower)
+    flight_rise_m: float = 1.5  # a top/bottom of stairs needs this height change over flight_span_s (30 % at
+    flight_span_s: float = 15.0  # the foot of a flight, where the climb has just begun)
     refractory_s: float = 6.0  # one event per class (or sequence) within this time
     level_tolerance: float = 1.0  # |level − POI level| allowed for stairs POIs (E: any level)
 
     def validate(self):
-        for name in ("hop_s", "radius_m", "reset_radius_m"):
+        for name in ("hop_s", "radius_m", "reset_radius_m", "max_match_m"):
             if not getattr(self, name) > 0:
                 raise InputError(f"detection parameter {name} must be > 0 (got {getattr(self, name)})")
         if not 0 <= self.rho_band < 1:
@@ -85,7 +89,7 @@ def classify_windows(trace, model, params=None):
         s, e = sliding_windows(ch.t0, ch.t_end, length, params.hop_s)
         X, ok = window_features(ch, s, e)
         if ok.any():
-            label, prob = model.predict_with_probability(X[ok])
+            label, prob = _predict_merged(model, X[ok])
             label = np.where(prob >= params.min_probability, label, "uncertain")
             parts.append((s[ok], e[ok], np.full(int(ok.sum()), length), label))
     if not parts:
@@ -94,6 +98,24 @@ def classify_windows(trace, model, params=None):
     s, e, L, lab = (np.concatenate([p[k] for p in parts]) for k in range(4))
     mean = np.array([model.mean_durations.get(c, np.nan) for c in lab])  # NaN ρ for "uncertain"
     return WindowDecisions(s, e, L, lab.astype(object), L / mean)
+
+
+def _predict_merged(model, X):
+    """Labels and their probability counted per POI type: Do_Entry and Do_Exit (EU and ED) name the same
+    POI, so the floor applies to their summed probability; the label is the likelier of the pair."""
+    proba = None
+    if hasattr(model.pipeline, "predict_proba"):
+        try:
+            proba = np.asarray(model.pipeline.predict_proba(X), dtype=float)
+        except AttributeError:  # SVC without probability estimates
+            proba = None
+    if proba is None:
+        return model.predict_with_probability(X)
+    classes = np.asarray(model.pipeline.classes_, dtype=object)
+    label = classes[np.argmax(proba, axis=1)]
+    merged = np.array([MERGED.get(c, c) for c in classes], dtype=object)
+    prob = np.stack([proba[:, merged == g].sum(axis=1) for g in merged], axis=1)
+    return label, prob[np.arange(len(label)), np.argmax(proba, axis=1)] if len(label) else np.empty(0)
 
 
 @dataclass
@@ -107,6 +129,7 @@ class Candidate:
     length: float
     kind: str  # "class" or "sequence"
     reason: str = ""  # why it is rejected before any POI search ("" = it is an event)
+    event_t: float = None  # when the walker was at the POI (≤ t, the decision time); None: t
 
 
 def _runs(labels):
@@ -135,9 +158,10 @@ def find_candidates(dec, params=None):
             elif b - a < params.confirm:
                 out.append(Candidate(float(t_end[b - 1]), cls, CLASS_TO_POI[cls], float(rho[a]), float(length),
                                      "class", f"unconfirmed ({b - a} window(s) < {params.confirm})"))
-            else:
+            else:  # the POI is passed at the centre of the confirming windows
+                centre = float(np.mean(t_end[a:a + params.confirm]) - length / 2)
                 out.append(Candidate(float(t_end[a + params.confirm - 1]), cls, CLASS_TO_POI[cls], float(rho[a]),
-                                     float(length), "class"))
+                                     float(length), "class", event_t=centre))
         out.extend(_sequence_candidates(lab, t_end, rho, ok, float(length), params))
     out.sort(key=lambda c: c.t)
     last = {}
@@ -166,7 +190,8 @@ def _sequence_candidates(lab, t_end, rho, ok, length, params):
         elif cls in STEADY:
             if regime is not None and (regime, cls) in SEQUENCE_TO_POI:
                 out.append(Candidate(float(t_end[a + params.confirm - 1]), f"{regime}>{cls}",
-                                     SEQUENCE_TO_POI[(regime, cls)], float(rho[a]), length, "sequence"))
+                                     SEQUENCE_TO_POI[(regime, cls)], float(rho[a]), length, "sequence",
+                                     event_t=float(t_end[a] - length)))  # the new regime's first window starts
             regime = cls
     return out
 
@@ -211,6 +236,33 @@ class POIDatabase:
     def __len__(self):
         return len(self.ids)
 
+    def map_matched(self, graph, max_distance=3.0):
+        """(database, unmatched ids): every POI projected onto the nearest graph edge of its level(s)
+        (§V.3.5 "Map-match(Graph, POI_position)"), so that a reset puts the particles where the POI
+        really is on the graph; POIs farther than ``max_distance`` from every such edge are left out."""
+        from ..filter.graph_arrays import GraphArrays
+
+        g = GraphArrays.from_navgraph(graph)
+        keep, xs, ys, dropped = [], [], [], []
+        for i in range(len(self)):
+            dist, dp = g.project(self.x[i], self.y[i])
+            if self.levels[i]:
+                on = np.zeros(len(dist), dtype=bool)
+                for lv in self.levels[i]:
+                    on |= g.segments_on_level(lv)
+                dist = np.where(on, dist, np.inf)
+            j = int(np.argmin(dist))
+            if not dist[j] <= max_distance:
+                dropped.append(self.ids[i])
+                continue
+            x, y, _, _ = g.positions(np.array([j]), np.array([dp[j]]))
+            keep.append(i)
+            xs.append(float(x[0]))
+            ys.append(float(y[0]))
+        db = POIDatabase([self.ids[i] for i in keep], self.types[keep], [self.levels[i] for i in keep],
+                         np.array(xs, float), np.array(ys, float))
+        return db, dropped
+
     def nearest(self, poi_type, x, y, radius, level=np.nan, level_tolerance=1.0):
         """(index, distance) of the nearest POI of ``poi_type`` within ``radius`` on a compatible
         level, or (None, distance to the nearest of that type or None)."""
@@ -237,23 +289,52 @@ class POIObserver:
     pois: POIDatabase
     params: DetectionParams = field(default_factory=DetectionParams)
     detections: list = field(default_factory=list)
-    _next: int = 0
+    steps: object = None  # PDR Steps: with them the POI is searched where the walker was at the event and
+    _next: int = 0  # the reset carries the POI forward by the PDR displacement walked since (decision lag)
+    _history: list = field(default_factory=list)
 
     def observe(self, step_index, t, estimate_xy, level):
         from ..filter.observations import PositionObservation
 
         out = []
+        self._history.append((float(t), estimate_xy, level))
         while self._next < len(self.candidates) and self.candidates[self._next].t <= t:
             cand = self.candidates[self._next]
             self._next += 1
-            row, idx = self.search(cand, step_index, estimate_xy, level)
-            if idx is not None:
-                levels = self.pois.levels[idx]
-                lv = min(levels, key=lambda v: abs(v - level)) if levels and np.isfinite(level) else level
-                # the filter map-matches: it re-initialises its particles on the graph near the POI
-                out.append(PositionObservation(step_index, row["poi_x"], row["poi_y"], self.params.reset_radius_m,
-                                               float(lv), f"poi:{cand.poi_type}:{row['poi_id']}"))
+            then_t = t if self.steps is None or cand.event_t is None else min(float(cand.event_t), t)
+            _, then_xy, then_level = self._at(then_t)
+            row, idx = self.search(cand, step_index, then_xy, then_level)
+            if idx is None:
+                continue
+            dx, dy = self._displacement(then_t, t)
+            rx, ry = row["poi_x"] + dx, row["poi_y"] + dy
+            jump = float(np.hypot(rx - estimate_xy[0], ry - estimate_xy[1]))
+            row["jump"] = jump
+            if not jump <= self.params.radius_m:
+                row.update(accepted=False, reason=f"reset point {jump:.1f} m from the estimate > R")
+                continue
+            levels = self.pois.levels[idx]
+            lv = min(levels, key=lambda v: abs(v - level)) if levels and np.isfinite(level) else level
+            # the POI is map-matched (POIDatabase.map_matched); the filter re-initialises on the graph near it
+            radius = self.params.reset_radius_m + 0.1 * float(np.hypot(dx, dy))
+            out.append(PositionObservation(step_index, rx, ry, radius, float(lv),
+                                           f"poi:{cand.poi_type}:{row['poi_id']}"))
         return out
+
+    def _at(self, t):
+        """The (t, estimate, level) recorded at the last step at or before ``t`` (the first one if none)."""
+        k = np.searchsorted([h[0] for h in self._history], t, side="right") - 1
+        return self._history[max(int(k), 0)]
+
+    def _displacement(self, t0, t1):
+        """PDR displacement (x east, y north) of the steps in (t0, t1]."""
+        if self.steps is None or t1 <= t0:
+            return 0.0, 0.0
+        st = np.asarray(self.steps.t, float)
+        sel = (st > t0) & (st <= t1)
+        length = np.nan_to_num(np.asarray(self.steps.length, float)[sel])
+        heading = np.asarray(self.steps.heading, float)[sel]
+        return float(np.sum(length * np.sin(heading))), float(np.sum(length * np.cos(heading)))
 
     def search(self, cand, step_index, estimate_xy, level):
         """Record ``cand`` searched around ``estimate_xy``; returns (row, POI index or None)."""
@@ -283,9 +364,47 @@ class POIObserver:
 
 
 def candidates_for(trace, model, params=None):
-    """Classified windows → candidates for ``trace`` (what :class:`POIObserver` consumes)."""
+    """Classified windows → candidates for ``trace`` (what :class:`POIObserver` consumes), with the
+    barometric check of elevator events (:func:`check_vertical_speed`)."""
     params = (params or DetectionParams()).validate()
-    return find_candidates(classify_windows(trace, model, params), params)
+    return check_vertical_speed(find_candidates(classify_windows(trace, model, params), params), trace, params)
+
+
+def check_vertical_speed(candidates, trace, params, span_s=2.0, metres_per_hpa=8.3):
+    """Consistency of an event with the barometer: reject E events whose vertical speed over the last
+    ``span_s`` is below ``lift_speed_mps`` (a lift climbs ≈ 1 m/s, a staircase ≈ 0.15–0.3 m/s), and stairs
+    sequences without the climb / descent they name over ``flight_span_s``.  Without a barometer nothing
+    is checked."""
+    p = trace.pressure
+    if p is None or len(p) < 2:
+        return candidates
+    tp, hp = np.asarray(p.t, float), -metres_per_hpa * np.asarray(p.values, float)
+    ok = np.isfinite(hp)
+    tp, hp = tp[ok], hp[ok]
+    for c in candidates:
+        if c.reason or len(tp) < 2:
+            continue
+        if c.poi_type == "E":
+            a, b = np.interp([c.t - span_s, c.t], tp, hp)
+            speed = abs(b - a) / span_s
+            if speed < params.lift_speed_mps:
+                c.reason = f"barometric vertical speed {speed:.2f} m/s < {params.lift_speed_mps:g} m/s: not a lift"
+        elif c.kind == "sequence":  # a flight climbs (US) or descends (DS) before its top/bottom is named
+            up = "US" in c.cls.split(">")
+            end_of_flight = c.cls.endswith(">NW")
+            need = params.flight_rise_m if end_of_flight else 0.3 * params.flight_rise_m
+            a, b = np.interp([c.t - params.flight_span_s, c.t], tp, hp)
+            rise = (b - a) if up else (a - b)
+            if rise < need:
+                c.reason = (f"barometric {'rise' if up else 'descent'} {rise:.1f} m over the last "
+                            f"{params.flight_span_s:g} s < {need:.1f} m: no flight of stairs")
+            elif not end_of_flight and c.event_t is not None:  # the foot of a flight follows flat walking
+                a, b = np.interp([c.event_t - params.flight_span_s, c.event_t], tp, hp)
+                before = (b - a) if up else (a - b)
+                if before >= 0.5 * params.flight_rise_m:
+                    c.reason = (f"already {'climbed' if up else 'descended'} {before:.1f} m in the "
+                                f"{params.flight_span_s:g} s before: a landing, not the end of the stairs")
+    return candidates
 
 
 def detect_pois(trace, model, pois, positions, params=None, progress=None):

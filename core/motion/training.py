@@ -1,6 +1,8 @@
 """Train a motion model end to end: labelled traces → samples → evaluation of every
 selector × classifier → the chosen pipeline fitted on all training traces."""
 
+from dataclasses import replace
+
 import numpy as np
 from sklearn.model_selection import GroupShuffleSplit
 
@@ -10,7 +12,7 @@ from .datasets import class_counts
 from .evaluation import cv_groups, evaluate, html_report
 from .features import DEFAULT_WINDOWS
 from .model import MotionModel
-from .samples import build_samples
+from .samples import Samples, build_samples
 from .selection import SELECTORS
 
 
@@ -24,17 +26,45 @@ def split_unseen(labelled, fraction=0.3, seed=0):
     return [labelled[i] for i in tr], [labelled[i] for i in va]
 
 
+def shift_pressure(labelled, offset_hpa, seed=0):
+    """Copies of ``labelled`` whose pressure is shifted by a seeded offset in ±``offset_hpa`` per trace.
+
+    The absolute pressure says where (site altitude) and when (weather) a trace was recorded, not how the
+    walker moves: without this, the pressure level descriptors (Pres_Moy, Pres_RMS...) let a model tell one
+    data set from another, and a walk recorded elsewhere is misclassified.  The inputs are not modified."""
+    if not offset_hpa:
+        return list(labelled)
+    rng = np.random.default_rng(seed)
+    out = []
+    for lt in labelled:
+        p = lt.trace.pressure
+        if p is None or not len(p):
+            out.append(lt)
+            continue
+        shifted = replace(p, values=np.asarray(p.values, dtype=float) + rng.uniform(-offset_hpa, offset_hpa))
+        out.append(replace(lt, trace=replace(lt.trace, pressure=shifted)))
+    return out
+
+
 def train_model(train, validation=None, selector="MI", classifier="RF", channels=None, selectors=None,
-                classifiers=None, windows=None, hop=None, seed=0, n_trees=500, n_splits=5, progress=None):
+                classifiers=None, windows=None, hop=None, seed=0, n_trees=500, n_splits=5, progress=None,
+                pressure_offset_hpa=0.0, online_lengths=False):
     """Fit the ``selector``-``classifier`` model on ``train`` (LabelledTrace list) and evaluate
     every combination of ``selectors`` × ``classifiers`` (default: all 3 × 3).
+    ``pressure_offset_hpa`` > 0 shifts each training trace's pressure (see :func:`shift_pressure`);
+    ``online_lengths`` adds every class cut at the other online segmentation lengths (see
+    :func:`_with_online_lengths`).  t_moy (E. 76) is always the mean of the class's own windows.
 
     Returns (MotionModel, evaluations, samples_train, samples_validation, html report)."""
     if selector not in SELECTORS or classifier not in CLASSIFIERS:
         raise InputError(f"unknown selector/classifier {selector}-{classifier}; expected one of "
                          f"{'/'.join(SELECTORS)} and {'/'.join(CLASSIFIERS)}")
+    train = shift_pressure(train, pressure_offset_hpa, seed)
     windows = dict(windows or DEFAULT_WINDOWS)
     S = build_samples(train, channels, windows, hop)
+    durations = S.mean_durations()
+    if online_lengths:
+        S = _with_online_lengths(S, train, windows, durations, hop)
     V = build_samples(validation, S.definition.channels, windows, hop) if validation else None
     selectors = list(selectors or SELECTORS)
     classifiers = list(classifiers or CLASSIFIERS)
@@ -47,13 +77,52 @@ def train_model(train, validation=None, selector="MI", classifier="RF", channels
             "training": {k: {c: [n, round(sec, 1)] for c, (n, sec) in v.items()}
                          for k, v in class_counts(train).items()},
             "simulated_windows": int(S.simulated.sum()), "windows_total": len(S),
+            "pressure_offset_hpa": float(pressure_offset_hpa), "online_lengths": bool(online_lengths),
             "groups": sorted(set(S.groups))}
     chosen = next(ev for ev in evaluations if ev.selector == selector and ev.classifier == classifier)
     meta["selected_features"] = chosen.selected
-    model = MotionModel(fitted[(selector, classifier)], S.definition, S.classes(), S.mean_durations(), windows, meta)
+    model = MotionModel(fitted[(selector, classifier)], S.definition, S.classes(), durations, windows, meta)
     notes = list(S.notes) + ([f"validation: {n}" for n in V.notes] if V is not None else [])
     block_note = cv_groups(S)[1]
     if block_note:
         notes.append(block_note)
     report = html_report(evaluations, S, V, notes)
     return model, evaluations, S, V, report
+
+
+def _with_online_lengths(S, train, windows, durations, hop):
+    """``S`` plus windows of every class at each online segmentation length that is not its own (§IV.4.6).
+
+    Online, every window length sees every motion; a model trained on doors only at ≈ 3.5 s and on walking
+    only at 1.5 s recognises the window's length (the duration descriptor) rather than the motion, and
+    every 3.5 s window becomes a door with ρ = 1.  Trained on all lengths, a corner seen on a 3.5 s window
+    is called Co and rejected by ρ, as E. 76 intends.  Fixed classes give consecutive windows of that
+    length; a variable-length segment one window of that length centred on it."""
+    lengths = sorted({round(durations[c], 3) for c, v in windows.items() if v is None and c in durations} |
+                     {round(v, 3) for v in windows.values() if v is not None})
+    parts = [S]
+    for length in lengths:
+        recut = []
+        for lt in train:
+            segs = []
+            for seg in lt.segments:
+                own = windows.get(seg.label)
+                own = durations.get(seg.label) if own is None else own
+                if own is None or abs(own - length) < 0.05:
+                    continue
+                if windows.get(seg.label) is None:  # variable class: one window centred on the segment
+                    mid = 0.5 * (seg.t_start + seg.t_end)
+                    seg = replace(seg, t_start=mid - length / 2, t_end=mid + length / 2)
+                segs.append(seg)
+            if segs:
+                recut.append(replace(lt, segments=segs))
+        if recut:
+            fixed = {c: (length if v is not None else None) for c, v in windows.items()}
+            extra = build_samples(recut, S.definition.channels, fixed, hop or length)
+            parts.append(extra)
+    if len(parts) == 1:
+        return S
+    cols = [np.concatenate([getattr(p, k) for p in parts]) for k in
+            ("X", "y", "groups", "trace_ids", "simulated", "t_start", "t_end")]
+    return Samples(*cols, S.definition, S.notes + [f"online lengths {lengths} s: {len(cols[1]) - len(S)} more "
+                                                   "windows (every class at every segmentation length)"])

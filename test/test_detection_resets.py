@@ -1,0 +1,108 @@
+"""POI resets in the graph filter on a constructed walk: map-matched POIs, decision lag, consistency
+gates; resets must improve accuracy and never jump farther than R."""
+
+from types import SimpleNamespace
+
+import numpy as np
+import pytest
+
+from pednav.core.filter.graph_arrays import GraphArrays
+from pednav.core.filter.graph_filter import GraphParticleFilter
+from pednav.core.filter.params import FilterParams
+from pednav.core.filter.synthetic import graph_from_lines, walk
+from pednav.core.motion.detection import (
+    Candidate,
+    DetectionParams,
+    POIDatabase,
+    POIObserver,
+    check_vertical_speed,
+)
+from pednav.core.trace import SensorSeries
+
+X0, Y0 = 500000.0, 5930000.0
+PATH = [(X0, Y0), (X0 + 60, Y0), (X0 + 60, Y0 + 40), (X0, Y0 + 40)]
+
+
+def replay(steps, observer=None, seed=3):
+    g = graph_from_lines([PATH], crs="EPSG:32632")
+    flt = GraphParticleFilter(GraphArrays.from_navgraph(g), FilterParams(), 1000, np.random.default_rng(seed))
+    return g, flt.run(steps, PATH[0], observer=observer)
+
+
+def corner_candidates(steps, truth, lag_s=1.5):
+    """A Co event at each corner of the path, decided ``lag_s`` after the walker passed it, plus a false
+    door detection in the middle of the first corridor (no door anywhere near)."""
+    out = []
+    for cx, cy in PATH[1:3]:
+        i = int(np.argmin(np.hypot(truth[:, 0] - cx, truth[:, 1] - cy)))
+        out.append(Candidate(float(steps.t[i] + lag_s), "Co", "Co", 1.0, 1.975, "class", event_t=float(steps.t[i])))
+    out.append(Candidate(float(steps.t[20]), "Do_Entry", "Do", 1.0, 3.47, "class", event_t=float(steps.t[18])))
+    return sorted(out, key=lambda c: c.t)
+
+
+def pois():
+    """The map's POIs: the two corners drawn 1.2 m off the corridor axis (map-matching puts them back),
+    a corner of another corridor 30 m away, and a door at the far end."""
+    return POIDatabase.from_records([
+        {"poi_id": "c1", "type": "Co", "level": "0", "x": X0 + 61.2, "y": Y0 - 0.8},
+        {"poi_id": "c2", "type": "Co", "level": "0", "x": X0 + 60.9, "y": Y0 + 41.0},
+        {"poi_id": "c3", "type": "Co", "level": "0", "x": X0 + 30.0, "y": Y0 + 20.0},
+        {"poi_id": "d1", "type": "Do", "level": "0", "x": X0, "y": Y0 + 40.0},
+    ])
+
+
+def test_resets_improve_accuracy_and_never_jump_beyond_r():
+    steps, truth, _ = walk(PATH, scale=0.8, heading_noise=np.radians(2))  # PDR overestimates steps by 25 %
+    g, plain = replay(steps)
+    params = DetectionParams(radius_m=12.0)
+    db, dropped = pois().map_matched(g, params.max_match_m)
+    assert dropped == ["c3"]  # 20 m from every edge: not a POI of this graph
+    assert (db.x[0], db.y[0]) == pytest.approx((X0 + 60, Y0))  # projected onto the edge
+    obs = POIObserver(corner_candidates(steps, truth), db, params, steps=steps)
+    _, reset = replay(steps, obs)
+    rows = obs.detections
+    assert len(rows) == 3  # every candidate is a row
+    door = next(r for r in rows if r["poi_type"] == "Do")
+    assert not door["accepted"] and door["reason"].startswith("no Do POI within R=12 m")
+    accepted = [r for r in rows if r["accepted"]]
+    assert [r["poi_id"] for r in accepted] == ["c1", "c2"]
+    assert all(r["jump"] <= params.radius_m and r["distance"] <= params.radius_m for r in accepted)
+    e_plain = np.hypot(plain["x"] - truth[:, 0], plain["y"] - truth[:, 1])
+    e_reset = np.hypot(reset["x"] - truth[:, 0], reset["y"] - truth[:, 1])
+    assert reset["observations"].sum() == 2
+    assert e_reset.mean() < 0.95 * e_plain.mean()
+    # the decision lag is walked forward: after each reset the estimate is near the truth, nearer than without
+    for r in accepted:
+        after = slice(r["step"], r["step"] + 10)
+        assert e_reset[r["step"]] < 2.5 and e_reset[after].mean() < e_plain[after].mean()
+
+
+def test_a_poi_beyond_r_is_never_accepted():
+    steps, truth, _ = walk(PATH, scale=0.8, heading_noise=np.radians(2))
+    g, _ = replay(steps)
+    params = DetectionParams(radius_m=3.0)  # the 25 % overestimate puts the estimate > 3 m past c1
+    db, _ = pois().map_matched(g)
+    obs = POIObserver(corner_candidates(steps, truth, lag_s=4.0), db, params, steps=steps)
+    replay(steps, obs)
+    for r in obs.detections:
+        assert not r["accepted"] or r["jump"] <= 3.0
+        if r["found"] and not r["accepted"]:
+            assert r["reason"].endswith("> R")
+
+
+def test_barometer_rejects_a_lift_without_climb_and_a_landing():
+    t = np.arange(0.0, 60.0, 0.1)
+    height = np.concatenate([np.zeros(200), 0.2 * (t[200:400] - 20.0), np.full(200, 4.0)])  # stairs 20–40 s
+    trace = SimpleNamespace(pressure=SensorSeries(t, 1000.0 - height / 8.3, "hPa"))
+    params = DetectionParams()
+    cands = [Candidate(30.0, "EU", "E", 1.0, 1.5, "class"),  # 0.2 m/s: a staircase, not a lift
+             Candidate(23.0, "NW>US", "DS", 1.0, 1.5, "sequence", event_t=20.5),  # foot of the flight
+             Candidate(33.0, "NW>US", "DS", 1.0, 1.5, "sequence", event_t=31.0),  # a landing mid-flight
+             Candidate(42.0, "US>NW", "US", 1.0, 1.5, "sequence", event_t=40.0),  # top: 4 m climbed
+             Candidate(50.0, "DS>NW", "DS", 1.0, 1.5, "sequence", event_t=48.0)]  # no descent at all
+    out = check_vertical_speed(cands, trace, params)
+    assert [bool(c.reason) for c in out] == [True, False, True, False, True]
+    assert "not a lift" in out[0].reason and "landing" in out[2].reason and "no flight" in out[4].reason
+    lift = [Candidate(30.0, "EU", "E", 1.0, 1.5, "class")]
+    trace.pressure = SensorSeries(t, 1000.0 - np.clip(t - 28.0, 0, None) / 8.3, "hPa")  # 1 m/s from 28 s
+    assert not check_vertical_speed(lift, trace, params)[0].reason
