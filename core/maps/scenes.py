@@ -255,9 +255,7 @@ def connect_open_scenes(scene_set, tolerance=0.05, min_opening=MIN_OPENING, min_
         if overlap.area > min_overlap:
             points = [(overlap.representative_point(), None, "junction")]
         else:
-            shared = a.geometry.boundary.intersection(b.geometry.buffer(tolerance))
-            shared = shapely.line_merge(shapely.union_all([g for g in shapely.get_parts(shared)
-                                                           if g.geom_type in ("LineString", "MultiLineString")]))
+            shared = _shared_border(a.geometry, b.geometry, tolerance, min_opening)
             kind = "stairs_end" if "stairs" in (a.kind, b.kind) else "corridor_end"
             points = [(piece.interpolate(0.5, normalized=True), piece.length, kind)
                       for piece in shapely.get_parts(shared) if piece.length >= min_opening]
@@ -268,6 +266,19 @@ def connect_open_scenes(scene_set, tolerance=0.05, min_opening=MIN_OPENING, min_
                                                 source="shared border" if width else "overlap"))
         if points:
             joined.add(key)
+
+
+def _lines(geometry):
+    parts = [g for g in shapely.get_parts(geometry) if g.geom_type in ("LineString", "MultiLineString")]
+    return shapely.line_merge(shapely.union_all(parts)) if parts else LineString()
+
+
+def _shared_border(a, b, tolerance, min_opening):
+    """The border two polygons share: exact when they share vertices, else within ``tolerance``."""
+    exact = _lines(a.boundary.intersection(b.boundary))
+    if exact.length >= min_opening:
+        return exact
+    return _lines(a.boundary.intersection(b.buffer(tolerance)))
 
 
 def merge_scene_sets(sets):

@@ -1,0 +1,331 @@
+"""CAD (DXF) floor plans → scenes and portals (SPEC §1 CAD, §2; thesis §III.1.2.3.3).
+
+Entities are read by GDAL's DXF driver (layer ``entities``, field ``Layer``,
+blocks exploded; text is read as UTF-8), ``$INSUNITS`` by ezdxf (OGR does not
+expose the header).  CAD layer names map to roles with glob patterns
+(:data:`DEFAULT_LAYER_ROLES`, first match wins): ``walls``, ``doors``,
+``stairs``, ``elevators``, ``outline``, ``rooms``, ``labels``, ``ignore``.
+
+- With ``rooms`` polylines, each closed room outline is a scene.
+- Else the walkable space is the floor outline (``outline`` polylines, or the
+  convex hull of the walls, keeping only what is enclosed) minus the walls
+  and door leaves grown by ``wall_margin``, opened by ``min_width`` so that the
+  gaps between the two faces of a wall vanish; its pieces are the scenes, so
+  they split at door openings, and each door (a connected group of door-layer
+  geometry) is a portal joining the scenes on both sides.
+- Scenes crossed by stairs / elevator geometry get those kinds; elongated
+  ones are corridors, large ones halls, the rest rooms; text labels inside
+  name them.
+- Georeferencing: drawing coordinates → ``gcp_crs`` by the affine (≥ 3
+  control points) or similarity (2 points) transform fitted by least squares
+  on ``gcps``; without control points the drawing is taken to be in ``crs``
+  after scaling to metres.
+"""
+
+import fnmatch
+import os
+from contextlib import contextmanager
+
+import numpy as np
+import shapely
+from shapely.geometry import Point
+
+from ..crs import LocalFrame, parse_crs
+from ..errors import InputError
+from ..features import read_ogr
+from ..progress import no_progress
+from .scenes import MapIssue, Portal, Scene, SceneSet, as_polygon, connect_open_scenes, glue_portals
+
+ROLES = ("walls", "doors", "stairs", "elevators", "outline", "rooms", "labels", "ignore")
+#: (pattern, role), matched case-insensitively against the whole layer name, first match wins
+DEFAULT_LAYER_ROLES = (
+    ("*STRS*", "stairs"), ("*STAIR*", "stairs"), ("*楼梯*", "stairs"), ("*escalier*", "stairs"),
+    ("*EVTR*", "elevators"), ("*ELEV*", "elevators"), ("*LIFT*", "elevators"), ("*电梯*", "elevators"),
+    ("*DOOR*", "doors"), ("*门*", "doors"), ("*porte*", "doors"),
+    ("*WALL*", "walls"), ("*GLAZ*", "walls"), ("*墙*", "walls"), ("*mur*", "walls"), ("*COLS*", "walls"),
+    ("*OUTLINE*", "outline"), ("*Contour*", "outline"), ("*FACADE*", "outline"),
+    ("*ZONE*", "rooms"), ("*ROOM*", "rooms"), ("*SPACE*", "rooms"), ("*AREA*", "rooms"),
+    ("*Text*", "labels"), ("*ANNO*", "labels"),
+)
+#: $INSUNITS code → metres per drawing unit
+INSUNITS = {1: 0.0254, 2: 0.3048, 4: 0.001, 5: 0.01, 6: 1.0, 14: 0.1}
+UNIT_NAMES = {"mm": 0.001, "cm": 0.01, "m": 1.0, "in": 0.0254, "ft": 0.3048}
+
+
+def parse_layer_roles(text):
+    """``'pattern=role;...'`` → list of (pattern, role), prepended to the defaults."""
+    out = []
+    for part in (text or "").split(";"):
+        if not part.strip():
+            continue
+        pattern, _, role = part.rpartition("=")
+        if not pattern.strip() or role.strip() not in ROLES:
+            raise InputError(f"LAYER_ROLES entry '{part.strip()}' must look like pattern=role with role in "
+                             f"{', '.join(ROLES)}", field="LAYER_ROLES")
+        out.append((pattern.strip(), role.strip()))
+    return out + list(DEFAULT_LAYER_ROLES)
+
+
+def layer_role(name, roles):
+    low = name.casefold()
+    return next((role for pattern, role in roles if fnmatch.fnmatchcase(low, pattern.casefold())), None)
+
+
+@contextmanager
+def _utf8_dxf():
+    """DXF files since AutoCAD 2007 are UTF-8 whatever $DWGCODEPAGE says (GDAL config via environment)."""
+    old = os.environ.get("DXF_ENCODING")
+    os.environ["DXF_ENCODING"] = "UTF-8"
+    try:
+        yield
+    finally:
+        if old is None:
+            os.environ.pop("DXF_ENCODING", None)
+        else:
+            os.environ["DXF_ENCODING"] = old
+
+
+def read_cad(path):
+    """(entities FeatureSet, metres per drawing unit or None) of a DXF file."""
+    with _utf8_dxf():
+        entities = read_ogr(path, "entities")
+    try:
+        import ezdxf
+
+        doc = ezdxf.readfile(str(path))
+        code = int(doc.header.get("$INSUNITS", 0))
+    except Exception as exc:  # ezdxf only reads the header here; a damaged one is reported below
+        raise InputError(f"cannot read the DXF header with ezdxf: {exc}", source=path) from exc
+    return entities, INSUNITS.get(code)
+
+
+def fit_gcps(gcps):
+    """Least-squares transform from drawing to target coordinates: 2 points → similarity, ≥ 3 → affine.
+
+    Returns a function (n, 2) → (n, 2) and the RMS residual."""
+    src = np.array([g[0] for g in gcps], dtype=float)
+    dst = np.array([g[1] for g in gcps], dtype=float)
+    if len(src) < 2:
+        raise InputError("georeferencing needs at least 2 ground control points", field="GCPS")
+    if len(src) == 2:  # similarity: x' = a x - b y + c, y' = b x + a y + d
+        rows = []
+        for (x, y) in src:
+            rows += [[x, -y, 1, 0], [y, x, 0, 1]]
+        a, b, c, d = np.linalg.lstsq(np.array(rows), dst.ravel(), rcond=None)[0]
+        m = np.array([[a, -b, c], [b, a, d]])
+    else:
+        design = np.column_stack([src, np.ones(len(src))])
+        m = np.linalg.lstsq(design, dst, rcond=None)[0].T
+        if abs(np.linalg.det(m[:, :2])) < 1e-18:
+            raise InputError("the ground control points are collinear: no affine transform", field="GCPS")
+
+    def apply(xy):
+        return xy @ m[:, :2].T + m[:, 2]
+
+    rms = float(np.sqrt(np.mean(np.sum((apply(src) - dst) ** 2, axis=1))))
+    return apply, rms
+
+
+def parse_gcps(text):
+    """``'x,y>X,Y;x,y>X,Y'`` → [((x, y), (X, Y)), ...]."""
+    out = []
+    for part in (text or "").split(";"):
+        if not part.strip():
+            continue
+        try:
+            a, b = part.split(">")
+            out.append((tuple(float(v) for v in a.split(",")), tuple(float(v) for v in b.split(","))))
+        except ValueError:
+            raise InputError(f"GCPS entry '{part.strip()}' must look like x,y>X,Y", field="GCPS") from None
+        if len(out[-1][0]) != 2 or len(out[-1][1]) != 2:
+            raise InputError(f"GCPS entry '{part.strip()}' must have two coordinates on each side", field="GCPS")
+    return out
+
+
+def scenes_from_cad(entities, layer_roles=None, scale=None, level=0.0, gcps=None, gcp_crs=None, crs=None,
+                    wall_margin=0.05, min_width=0.6, progress=None):
+    """Scenes and portals of a DXF floor plan (see module doc).
+
+    ``entities``: the OGR ``entities`` FeatureSet; ``scale``: metres per
+    drawing unit; ``gcps``: [((x, y), (X, Y))] drawing → ``gcp_crs``; ``crs``:
+    the CRS of the scaled drawing when there are no control points."""
+    progress = progress or no_progress
+    roles = layer_roles or list(DEFAULT_LAYER_ROLES)
+    if not len(entities):
+        raise InputError("the DXF has no entity", source=entities.name)
+    by_role, names = {}, {}
+    for f in entities:
+        layer = str(f.attributes.get("Layer") or "")
+        names[layer] = names.get(layer, 0) + 1
+        role = layer_role(layer, roles)
+        if role and role != "ignore" and f.geometry is not None and not f.geometry.is_empty:
+            by_role.setdefault(role, []).append(f)
+    if not any(r in by_role for r in ("walls", "rooms")):
+        found = ", ".join(f"{n} ({c})" for n, c in sorted(names.items()))
+        raise InputError(f"no CAD layer matches the walls or rooms role; layers found: {found}. "
+                         "Map them with LAYER_ROLES, e.g. 'MyWalls*=walls;MyDoors*=doors'", source=entities.name)
+    issues = []
+    if gcps:
+        if gcp_crs is None:
+            raise InputError("GCP_CRS is needed with ground control points", field="GCP_CRS")
+        to_target, rms = fit_gcps(gcps)
+        target_crs = parse_crs(gcp_crs, "GCP_CRS")
+        issues.append(MapIssue("georeferenced", f"{len(gcps)} control points, RMS residual {rms:.3g} "
+                               f"({target_crs.name})"))
+    else:
+        if scale is None:
+            raise InputError("drawing units unknown ($INSUNITS unset): give UNITS", field="UNITS")
+        if crs is None:
+            raise InputError("the drawing has no CRS: give ground control points (GCPS) or the CRS of the "
+                             "drawing coordinates", field="CRS")
+        target_crs = parse_crs(crs, "CRS")
+        if not target_crs.is_projected:
+            raise InputError(f"CRS {target_crs.name} is geographic: CAD coordinates need a projected CRS, or "
+                             "ground control points", field="CRS")
+
+        def to_target(xy):
+            return xy * scale
+    swings = [f for r in ("walls", "doors") for f in by_role.get(r, [])
+              if "AcDbArc" in str(f.attributes.get("SubClasses"))]  # door swings are arcs
+    geoms = {r: [shapely.transform(shapely.force_2d(f.geometry), to_target) for f in fs] for r, fs in by_role.items()}
+    geoms["swings"] = [shapely.transform(shapely.force_2d(f.geometry), to_target) for f in swings]
+    frame = LocalFrame.for_geometries(target_crs.to_wkt(), [g for gs in geoms.values() for g in gs], what="DXF")
+    metric = {r: [frame.geometry_to_metric(g) for g in gs] for r, gs in geoms.items()}
+    for role, gs in metric.items():
+        if role != "labels":  # linework only: hatches and solids become their outlines, texts are dropped
+            metric[role] = [_linework(g) for g in gs if g.geom_type not in ("Point", "MultiPoint")]
+    labels = [(g, f.attributes.get("Text")) for g, f in zip(metric.get("labels", []), by_role.get("labels", []))
+              if f.attributes.get("Text")]
+    progress(0.3, "walkable space")
+    out = SceneSet(frame, issues=issues)
+    if "rooms" in metric:
+        metric.pop("swings", None)
+        regions = _closed_outlines(metric["rooms"])
+        doors = []
+    else:
+        doors = [d for d in (_door_leaf(a) for a in metric.pop("swings", [])) if d is not None]
+        regions = _wall_regions(metric, doors, wall_margin, min_width, out)
+    stairs = _union(metric.get("stairs", [])) if "stairs" in metric else None
+    lifts = _union(metric.get("elevators", [])) if "elevators" in metric else None
+    for k, region in enumerate(regions):
+        kind = _region_kind(region, stairs, lifts)
+        name = next((str(t) for g, t in labels if region.covers(g.representative_point())), None)
+        out.scenes.append(Scene(f"r{k}@{level:g}", kind, frozenset({float(level)}), True, region, name,
+                                "dxf region", None, ("stairs",) if kind == "stairs" else ()))
+    progress(0.7, "doors")
+    _door_portals(out, doors, level)
+    connect_open_scenes(out, prefix=f"c{level:g}_")
+    glue_portals(out)
+    out.walls[float(level)] = _union(metric.get("walls", [])).buffer(wall_margin) \
+        if "walls" in metric else None
+    if out.walls[float(level)] is None:
+        del out.walls[float(level)]
+    out.report_portal_counts()
+    if not out.scenes:
+        raise InputError("no walkable region found between the walls (check LAYER_ROLES and UNITS)")
+    progress(1.0, f"{len(out.scenes)} scenes, {len(out.portals)} portals")
+    return out
+
+
+def _linework(geometry):
+    """The lines of a CAD geometry: polygons (hatches, solids) give their outline, points are dropped."""
+    lines = []
+    for part in shapely.get_parts(geometry):
+        if part.geom_type in ("GeometryCollection", "MultiPolygon", "MultiLineString"):
+            lines.append(_linework(part))
+        elif part.geom_type == "Polygon":
+            lines.append(shapely.make_valid(part).boundary)
+        elif part.geom_type in ("LineString", "LinearRing"):
+            lines.append(part)
+    return shapely.union_all(lines) if lines else shapely.LineString()
+
+
+def _union(geoms):
+    """Union snapped to a 1 mm grid (CAD lines often overlap almost, which GEOS cannot node exactly)."""
+    return shapely.union_all(geoms, grid_size=0.001)
+
+
+def _closed_outlines(lines):
+    """Polygons of the closed room outlines (polygonized so that touching outlines share borders)."""
+    polys = shapely.get_parts(shapely.polygonize(shapely.get_parts(_union(lines))))
+    return [p for p in polys if p.area > 0.5]
+
+
+DOOR_RADIUS = (0.5, 1.6)  # m: a swing arc of this radius is a door leaf
+
+
+def _door_leaf(arc):
+    """The quarter disc swept by a door leaf (hinge + swing arc), or None when the arc is no door swing."""
+    c = np.asarray(arc.coords)
+    if len(c) < 3:
+        return None
+    a, m, b = c[0], c[len(c) // 2], c[-1]
+    # circle through three points of the arc: its centre is the hinge
+    d = 2 * (a[0] * (m[1] - b[1]) + m[0] * (b[1] - a[1]) + b[0] * (a[1] - m[1]))
+    if abs(d) < 1e-12:
+        return None
+    ux = ((a @ a) * (m[1] - b[1]) + (m @ m) * (b[1] - a[1]) + (b @ b) * (a[1] - m[1])) / d
+    uy = ((a @ a) * (b[0] - m[0]) + (m @ m) * (a[0] - b[0]) + (b @ b) * (m[0] - a[0])) / d
+    radius = float(np.hypot(a[0] - ux, a[1] - uy))
+    va, vb = a - (ux, uy), b - (ux, uy)
+    sweep = np.degrees(np.arccos(np.clip(va @ vb / max(radius ** 2, 1e-12), -1.0, 1.0)))
+    if not (DOOR_RADIUS[0] <= radius <= DOOR_RADIUS[1]) or not 60 <= sweep <= 120:
+        return None
+    return shapely.Polygon([(ux, uy), *c]).buffer(0)
+
+
+def _wall_regions(metric, doors, wall_margin, min_width, out):
+    walls = _union(metric["walls"] + metric.get("doors", [])).buffer(wall_margin)
+    barrier = _union([walls, *doors])
+    if "outline" in metric:
+        outline = as_polygon(shapely.polygonize(shapely.get_parts(_union(metric["outline"]))))
+        enclosed = True
+        if outline is None:
+            out.issues.append(MapIssue("outline_not_closed", "the outline layer has no closed polyline; the hull "
+                                       "of the walls is used"))
+            outline, enclosed = walls.convex_hull, False
+    else:
+        outline, enclosed = walls.convex_hull, False
+    free = outline.difference(barrier)
+    free = free.buffer(-min_width / 2).buffer(min_width / 2).intersection(free)  # drop wall cores, slivers
+    regions = []
+    hull_edge = outline.exterior
+    for part in shapely.get_parts(free):
+        if part.area < 1.0:
+            continue
+        if not enclosed and part.distance(hull_edge) < min_width:
+            continue  # outside the building, between the walls and their hull
+        regions.append(part)
+    return regions
+
+
+def _region_kind(region, stairs, lifts):
+    if lifts is not None and region.intersection(lifts).length > 1.0 and region.area < 20:
+        return "elevator"
+    if stairs is not None and region.intersection(stairs).length > 2.0:
+        return "stairs"
+    rect = region.minimum_rotated_rectangle
+    sides = np.hypot(*np.diff(np.asarray(rect.exterior.coords)[:3], axis=0).T)
+    if len(sides) == 2 and min(sides) > 0 and max(sides) / min(sides) >= 3 and min(sides) < 5:
+        return "corridor"
+    return "hall" if region.area > 300 else "room"
+
+
+def _door_portals(out, doors, level):
+    if not doors or not out.scenes:
+        return
+    tree = shapely.STRtree([s.geometry for s in out.scenes])
+    dropped = 0
+    for k, door in enumerate(doors):
+        near = np.sort(tree.query(door, predicate="dwithin", distance=0.3)).tolist()
+        if len(near) < 2:
+            dropped += 1
+            continue
+        rect = np.asarray(door.minimum_rotated_rectangle.exterior.coords)
+        width = float(np.hypot(*np.diff(rect, axis=0).T).max())
+        centre = door.centroid if door.covers(door.centroid) else door.representative_point()
+        out.portals.append(Portal(f"d{k}@{level:g}", "door", float(level), Point(centre.coords[0]),
+                                  [out.scenes[i].scene_id for i in near], width, "dxf door"))
+    if dropped:
+        out.issues.append(MapIssue("door_one_side", f"{dropped} door/window object(s) open onto fewer than two "
+                                   "scenes (windows, or doors to the outside): not portals"))
