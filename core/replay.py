@@ -45,7 +45,7 @@ class ReplayConfig(FilterParams):
     particles: int = 2000  # Np
     seed: int = 0  # seed of the numpy Generator: same inputs + seed → same output
     height: float = 1.75  # m: the walker's height h of the step-length model s = h·(a·f + b) + c (E. 15)
-    pdr_params: Optional[dict] = None  # extra parameters passed to ``run_pdr`` (None: its defaults)
+    pdr_params: Optional[dict] = None  # PdrParams fields passed to ``run_pdr`` (None: its defaults)
     cloud_size: int = 200  # particles kept per step for drawing the cloud (subsample, float32)
 
     def filter_params(self):
@@ -123,10 +123,17 @@ def metric_graph(graph):
                    edge_azimuth=azimuth_deg(ends[:, 0] - starts[:, 0], ends[:, 1] - starts[:, 1]))
 
 
-def _steps_of(trace, config):
-    from .pdr import run_pdr  # the PDR engineer's module
+def replay_steps(trace, config, progress=None):
+    """The PDR steps a replay with ``config`` runs on (``run_pdr`` with its height and parameters)."""
+    from .pdr import PdrParams, run_pdr
 
-    return run_pdr(trace, config.height, config.pdr_params)
+    params = config.pdr_params
+    if isinstance(params, dict):
+        try:
+            params = PdrParams(**params)
+        except TypeError as exc:
+            raise InputError(f"unknown PDR parameter in {sorted(params)}: {exc}", field="pdr_params") from exc
+    return run_pdr(trace, config.height, params, progress=progress)
 
 
 def _start_position(gnss, steps, config, start, ref):
@@ -165,7 +172,7 @@ def run_replay(trace, graph, config=None, reference=None, start=None, observer=N
         raise InputError(f"PARTICLES must be ≥ 1 (got {config.particles})", field="PARTICLES")
     graph = metric_graph(graph)
     crs = graph.crs
-    steps = steps if steps is not None else _steps_of(trace, config)
+    steps = steps if steps is not None else replay_steps(trace, config)
     name = getattr(trace, "name", "trace") if trace is not None else "trace"
     if steps is None or len(steps) == 0:
         raise InputError(f"trace '{name}' has no detected step: nothing to replay "

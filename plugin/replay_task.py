@@ -7,7 +7,6 @@ manager's thread.  Cancelling raises ``CancelledError`` at the next step and
 leaves no output file.
 """
 
-import inspect
 import traceback
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -54,33 +53,19 @@ class ReplayOutcome:
     issues: list = field(default_factory=list)
 
 
-def _poi_observer(job, trace, graph):
-    """The online POI detection hook (core.motion.detection.POIObserver), or None without model and POIs."""
+def _poi_observer(job, trace, graph, steps):
+    """The online POI detection hook (core.motion.detection.replay_observer), or None without model and POIs."""
     if not job.model_path and job.pois is None:
         return None
     if not job.model_path or job.pois is None:
         raise InputError("POI resets need both a motion model and a POI layer (give both, or neither)")
-    from pyproj import Transformer
-    from shapely.geometry import Point
-
-    from ..core.crs import parse_crs
-    from ..core.features import Feature
-    from ..core.motion.detection import DetectionParams, POIDatabase, POIObserver, candidates_for
+    from ..core.motion.detection import DetectionParams, POIDatabase, replay_observer
     from ..core.motion.model import load_model
 
-    to_graph = Transformer.from_crs(parse_crs(job.pois.crs, "POI layer"), parse_crs(graph.crs, "graph"),
-                                    always_xy=True)
-    records = []
-    for f in job.pois.features:
-        geom = None
-        if f.geometry is not None and not f.geometry.is_empty:
-            geom = Point(to_graph.transform(f.geometry.centroid.x, f.geometry.centroid.y))
-        attrs = dict(f.attributes)
-        attrs.setdefault("poi_id", f.fid)
-        records.append(Feature(f.fid, geom, attrs, job.pois.name))
+    pois = POIDatabase.from_feature_set(job.pois, graph.crs)
     params = DetectionParams(radius_m=job.poi_radius).validate()
-    candidates = candidates_for(trace, load_model(job.model_path), params)
-    return POIObserver(candidates, POIDatabase.from_records(records, where=f"POI layer {job.pois.name}"), params)
+    observer, _dropped = replay_observer(trace, graph, pois, load_model(job.model_path), params, steps)
+    return observer
 
 
 def _reference(job, trace):
@@ -97,8 +82,7 @@ def _reference(job, trace):
 def execute(job, progress, is_cancelled=lambda: False):
     """Run one replay (in any thread) and write its GeoPackage; returns a :class:`ReplayOutcome`."""
     from ..core.navgraph import NavGraph
-    from ..core.pdr import run_pdr
-    from ..core.replay import metric_graph, run_replay
+    from ..core.replay import metric_graph, replay_steps, run_replay
     from ..core.traces import load_trace
 
     progress(0.0, "reading the trace")
@@ -106,13 +90,10 @@ def execute(job, progress, is_cancelled=lambda: False):
     reference = _reference(job, trace)
     graph = metric_graph(NavGraph.from_edge_features(job.edges, job.nodes))
     progress(0.05, "pedestrian dead reckoning")
-    steps = run_pdr(trace, job.config.height, progress=sub_progress(progress, 0.05, 0.2))
-    observer = _poi_observer(job, trace, graph)
-    kwargs = {}
-    if "steps" in inspect.signature(run_replay).parameters:
-        kwargs["steps"] = steps
+    steps = replay_steps(trace, job.config, progress=sub_progress(progress, 0.05, 0.2))
+    observer = _poi_observer(job, trace, graph, steps)
     result = run_replay(trace, graph, job.config, reference=reference, start=job.start, observer=observer,
-                        walkable=job.walkable, progress=sub_progress(progress, 0.2, 0.9), **kwargs)
+                        walkable=job.walkable, progress=sub_progress(progress, 0.2, 0.9), steps=steps)
     progress(0.9, "writing the GeoPackage")
     detections = replay_results.detection_records(result, observer)
     t0 = trace.meta.get("t0_unix") if isinstance(trace.meta, dict) else None

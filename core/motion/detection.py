@@ -233,6 +233,32 @@ class POIDatabase:
             ys.append(py)
         return cls(ids, np.array(types, dtype=object), levels, np.array(xs, float), np.array(ys, float))
 
+    @classmethod
+    def from_feature_set(cls, features, crs):
+        """The POIs of a layer (``FeatureSet``: point geometries, or x / y fields) reprojected into
+        ``crs`` (the metric CRS of the graph); an empty layer or one without a CRS is an error."""
+        from pyproj import Transformer
+
+        from ..crs import parse_crs
+
+        where = f"POI layer '{features.name}'"
+        to_crs = Transformer.from_crs(parse_crs(features.crs, where), parse_crs(crs), always_xy=True)
+        records = []
+        for f in features.features:
+            attrs = dict(f.attributes)
+            attrs.setdefault("poi_id", f.fid)
+            if attrs["poi_id"] is None:
+                attrs["poi_id"] = f.fid
+            if f.geometry is not None and not f.geometry.is_empty:
+                attrs["x"], attrs["y"] = to_crs.transform(f.geometry.centroid.x, f.geometry.centroid.y)
+            elif attrs.get("x") is not None and attrs.get("y") is not None:
+                attrs["x"], attrs["y"] = to_crs.transform(float(attrs["x"]), float(attrs["y"]))
+            records.append(attrs)
+        db = cls.from_records(records, where=where)
+        if not len(db):
+            raise InputError(f"{where} holds no POI")
+        return db
+
     def __len__(self):
         return len(self.ids)
 
@@ -405,6 +431,17 @@ def check_vertical_speed(candidates, trace, params, span_s=2.0, metres_per_hpa=8
                     c.reason = (f"already {'climbed' if up else 'descended'} {before:.1f} m in the "
                                 f"{params.flight_span_s:g} s before: a landing, not the end of the stairs")
     return candidates
+
+
+def replay_observer(trace, graph, pois, model, params=None, steps=None):
+    """The POI-reset hook for :func:`pednav.core.replay.run_replay`: ``(observer, dropped)``.
+
+    ``graph`` is the metric graph the replay runs on, ``pois`` a :class:`POIDatabase` in its
+    CRS; the POIs are map-matched onto the graph (``dropped``: ids of those too far from it)
+    and, with the PDR ``steps`` the replay uses, the decision lag is corrected."""
+    params = (params or DetectionParams()).validate()
+    db, dropped = pois.map_matched(graph, params.max_match_m)
+    return POIObserver(candidates_for(trace, model, params), db, params, steps=steps), dropped
 
 
 def detect_pois(trace, model, pois, positions, params=None, progress=None):

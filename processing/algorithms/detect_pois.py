@@ -31,28 +31,7 @@ POSITION_SOURCES = ["auto", "reference", "pdr"]
 
 def poi_database(source, metric_crs, feedback=None):
     """The POI layer (poi_id, type, level, source, x, y) as a POIDatabase in ``metric_crs``."""
-    fs = feature_set(source, feedback=feedback)
-    if fs.crs is None:
-        raise InputError("the POI layer has no CRS", field="POIS")
-    t = Transformer.from_crs(parse_crs(fs.crs, "POI layer"), parse_crs(metric_crs), always_xy=True)
-    records = []
-    for f in fs.features:
-        attrs = dict(f.attributes)
-        if f.geometry is not None and not f.geometry.is_empty:
-            c = f.geometry.centroid
-            x, y = t.transform(c.x, c.y)
-            geom = Point(x, y)
-        else:
-            geom = None
-            if attrs.get("x") is not None and attrs.get("y") is not None:
-                attrs["x"], attrs["y"] = t.transform(float(attrs["x"]), float(attrs["y"]))
-        if attrs.get("poi_id") is None:
-            attrs["poi_id"] = f.fid
-        records.append(Feature(f.fid, geom, attrs, fs.name))
-    db = POIDatabase.from_records(records, where=f"POI layer {fs.name}")
-    if not len(db):
-        raise InputError("the POI layer holds no POI", field="POIS")
-    return db
+    return POIDatabase.from_feature_set(feature_set(source, feedback=feedback), metric_crs)
 
 
 def detection_features(rows, metric_crs, out_crs):

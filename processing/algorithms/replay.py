@@ -24,7 +24,7 @@ from ...core.errors import InputError
 from ...core.features import Feature
 from ...core.filter.params import FilterParams
 from ...core.navgraph import NavGraph
-from ...core.replay import ReplayConfig, run_replay, transform_point
+from ...core.replay import ReplayConfig, replay_steps, run_replay, transform_point
 from ...core.report import from_replay, write_report
 from ...core.trace import Reference
 from ..base import PedNavAlgorithm, check_cancelled, crs_to_wkt, feature_set, progress_callback, write_features
@@ -164,12 +164,11 @@ class Replay(PedNavAlgorithm):
         self.addParameter(QgsProcessingParameterFeatureSink(self.OUTPUT_DETECTIONS, self.tr("POI detections"),
                                                             QgsProcessing.TypeVectorPoint, optional=True))
 
-    def make_observer(self, parameters, context, feedback, graph, trace):
-        """The POI observer (core.motion.detection.POIObserver), or None without MODEL and POIS."""
-        from ...core.motion.detection import DetectionParams, POIObserver, candidates_for
+    def make_observer(self, parameters, context, feedback, graph, trace, steps):
+        """The POI observer (core.motion.detection.replay_observer), or None without MODEL and POIS."""
+        from ...core.motion.detection import DetectionParams, POIDatabase, replay_observer
         from ...core.motion.model import load_model
         from ...core.replay import metric_graph
-        from .detect_pois import poi_database
 
         model_path = self.parameterAsFile(parameters, self.MODEL, context)
         pois_src = self.parameterAsSource(parameters, self.POIS, context)
@@ -179,11 +178,16 @@ class Replay(PedNavAlgorithm):
             raise InputError("POI resets need both a MODEL and a POIS layer", field="MODEL" if not model_path
                              else "POIS")
         params = DetectionParams(radius_m=self.parameterAsDouble(parameters, self.POI_RADIUS, context)).validate()
-        cands = candidates_for(trace, load_model(model_path), params)
-        pois = poi_database(pois_src, metric_graph(graph).crs, feedback)
-        feedback.pushInfo(f"POI resets: {sum(not c.reason for c in cands)} events from {len(cands)} candidates, "
-                          f"{len(pois)} POIs, R = {params.radius_m:g} m")
-        return POIObserver(cands, pois, params)
+        metric = metric_graph(graph)
+        pois = POIDatabase.from_feature_set(feature_set(pois_src, feedback=feedback), metric.crs)
+        observer, dropped = replay_observer(trace, metric, pois, load_model(model_path), params, steps)
+        if dropped:
+            feedback.pushWarning(f"{len(dropped)} POI(s) farther than {params.max_match_m:g} m from the graph are "
+                                 f"not used: {', '.join(str(i) for i in dropped[:20])}")
+        events = sum(not c.reason for c in observer.candidates)
+        feedback.pushInfo(f"POI resets: {events} events from {len(observer.candidates)} candidates, "
+                          f"{len(observer.pois)} POIs, R = {params.radius_m:g} m")
+        return observer
 
     def write_extra_outputs(self, parameters, context, observer, result, out_crs):
         """The detections layer (one row per candidate, accepted or not)."""
@@ -234,11 +238,12 @@ class Replay(PedNavAlgorithm):
             else np.nan
         walkable_src = self.parameterAsSource(parameters, self.WALKABLE, context)
         walkable = feature_set(walkable_src, feedback=feedback) if walkable_src is not None else None
-        observer = self.make_observer(parameters, context, feedback, graph, trace)
+        steps = replay_steps(trace, config, progress=progress_callback(feedback, 0, 10))
+        observer = self.make_observer(parameters, context, feedback, graph, trace, steps)
         check_cancelled(feedback)
         result = run_replay(trace, graph, config, reference=reference,
                             start=self._start_in(start, start_level, graph), observer=observer,
-                            walkable=walkable, progress=progress_callback(feedback, 0, 90))
+                            walkable=walkable, progress=progress_callback(feedback, 10, 90), steps=steps)
         self._log_summary(result, feedback)
         out_crs = edges.crs
         to_out = self._to_output(result.crs, out_crs)
