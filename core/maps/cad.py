@@ -203,8 +203,8 @@ def scenes_from_cad(entities, layer_roles=None, scale=None, level=0.0, gcps=None
         regions = _closed_outlines(metric["rooms"])
         doors = []
     else:
-        doors = [d for d in (_door_leaf(a) for a in metric.pop("swings", [])) if d is not None]
-        regions = _wall_regions(metric, doors, wall_margin, min_width, out)
+        leaves = [d for d in (_door_leaf(a) for a in metric.pop("swings", [])) if d is not None]
+        regions, doors = _wall_regions(metric, leaves, wall_margin, min_width, out)
     stairs = _union(metric.get("stairs", [])) if "stairs" in metric else None
     lifts = _union(metric.get("elevators", [])) if "elevators" in metric else None
     for k, region in enumerate(regions):
@@ -275,7 +275,9 @@ def _door_leaf(arc):
 
 
 def _wall_regions(metric, doors, wall_margin, min_width, out):
-    walls = _union(metric["walls"] + metric.get("doors", [])).buffer(wall_margin)
+    """Walkable pieces between the walls, split at the openings narrower than ``2 × min_width``; returns
+    (regions, openings) with each opening a polygon joining two regions."""
+    walls = _union(metric["walls"]).buffer(wall_margin)
     barrier = _union([walls, *doors])
     if "outline" in metric:
         outline = as_polygon(shapely.polygonize(shapely.get_parts(_union(metric["outline"]))))
@@ -286,17 +288,23 @@ def _wall_regions(metric, doors, wall_margin, min_width, out):
             outline, enclosed = walls.convex_hull, False
     else:
         outline, enclosed = walls.convex_hull, False
-    free = outline.difference(barrier)
-    free = free.buffer(-min_width / 2).buffer(min_width / 2).intersection(free)  # drop wall cores, slivers
-    regions = []
+    free = outline.difference(barrier).simplify(0.01)
     hull_edge = outline.exterior
-    for part in shapely.get_parts(free):
-        if part.area < 1.0:
-            continue
-        if not enclosed and part.distance(hull_edge) < min_width:
-            continue  # outside the building, between the walls and their hull
-        regions.append(part)
-    return regions
+    if not enclosed:  # what touches the hull lies outside the building
+        free = shapely.union_all([p for p in shapely.get_parts(free) if p.distance(hull_edge) > 0.01])
+    # opening by min_width: door gaps and wall cores (between the two faces of a wall) fall out
+    seeds = [p for p in shapely.get_parts(free.buffer(-min_width)) if p.area > 0]
+    grown = [p.buffer(min_width).intersection(free) for p in seeds]
+    tree = shapely.STRtree(grown)
+    regions = []
+    for i, g in enumerate(grown):  # what two grown seeds share is the opening between them, not a room
+        others = [grown[j] for j in tree.query(g, predicate="intersects").tolist() if j != i]
+        piece = g.difference(shapely.union_all(others)) if others else g
+        regions.extend(p for p in shapely.get_parts(piece) if p.area >= 2.0)
+    rest = free.difference(shapely.union_all(regions).buffer(0.01)) if regions else shapely.Polygon()
+    rest = rest.buffer(-0.06).buffer(0.06)  # drop the 0.1 m cores between wall faces, keep door gaps
+    necks = [p for p in shapely.get_parts(rest) if p.area >= 0.05]
+    return regions, necks
 
 
 def _region_kind(region, stairs, lifts):
@@ -311,21 +319,22 @@ def _region_kind(region, stairs, lifts):
     return "hall" if region.area > 300 else "room"
 
 
-def _door_portals(out, doors, level):
-    if not doors or not out.scenes:
+def _door_portals(out, openings, level):
+    """A portal in each opening (a narrow neck or door leaf between scenes) that touches two or more."""
+    if not openings or not out.scenes:
         return
     tree = shapely.STRtree([s.geometry for s in out.scenes])
     dropped = 0
-    for k, door in enumerate(doors):
-        near = np.sort(tree.query(door, predicate="dwithin", distance=0.3)).tolist()
+    for k, opening in enumerate(openings):
+        near = np.sort(tree.query(opening, predicate="dwithin", distance=0.15)).tolist()
         if len(near) < 2:
             dropped += 1
             continue
-        rect = np.asarray(door.minimum_rotated_rectangle.exterior.coords)
+        rect = np.asarray(opening.minimum_rotated_rectangle.exterior.coords)
         width = float(np.hypot(*np.diff(rect, axis=0).T).max())
-        centre = door.centroid if door.covers(door.centroid) else door.representative_point()
+        centre = opening.centroid if opening.covers(opening.centroid) else opening.representative_point()
         out.portals.append(Portal(f"d{k}@{level:g}", "door", float(level), Point(centre.coords[0]),
-                                  [out.scenes[i].scene_id for i in near], width, "dxf door"))
+                                  [out.scenes[i].scene_id for i in near], width, "dxf opening"))
     if dropped:
-        out.issues.append(MapIssue("door_one_side", f"{dropped} door/window object(s) open onto fewer than two "
-                                   "scenes (windows, or doors to the outside): not portals"))
+        out.issues.append(MapIssue("opening_one_side", f"{dropped} narrow piece(s) of free space touch fewer than "
+                                   "two scenes (wall cores, recesses): not portals"))
