@@ -8,6 +8,7 @@ from qgis.core import (
     QgsProcessingParameterFeatureSource,
     QgsProcessingParameterFile,
     QgsProcessingParameterString,
+    QgsProject,
     QgsWkbTypes,
 )
 from shapely import transform
@@ -26,8 +27,10 @@ _TYPES = {"id": int, "node_a": int, "node_b": int, "length": float, "azimuth": f
 
 
 def output_crs(context, fallback):
-    """The project CRS when set, else ``fallback`` (the input CRS)."""
+    """The project CRS when set (the context's project, else the current one), else ``fallback`` (the
+    input CRS)."""
     project = context.project() if context is not None else None
+    project = project or QgsProject.instance()
     wkt = crs_to_wkt(project.crs()) if project is not None else None
     return wkt or fallback
 

@@ -1,0 +1,87 @@
+"""pednav:importcad – scenes and portals from a CAD (DXF) floor plan."""
+
+from qgis.core import (
+    QgsProcessingParameterCrs,
+    QgsProcessingParameterEnum,
+    QgsProcessingParameterFile,
+    QgsProcessingParameterNumber,
+    QgsProcessingParameterString,
+)
+
+from ...core.errors import InputError
+from ...core.maps.cad import UNIT_NAMES, parse_gcps, parse_layer_roles, read_cad, scenes_from_cad
+from ..base import PedNavAlgorithm, crs_to_wkt, progress_callback
+from ._maps_io import add_scene_outputs, write_scene_outputs
+
+UNITS = ("auto", *UNIT_NAMES)
+
+
+class ImportCad(PedNavAlgorithm):
+    INPUT = "INPUT"
+    LAYER_ROLES = "LAYER_ROLES"
+    UNITS = "UNITS"
+    LEVEL = "LEVEL"
+    GCPS = "GCPS"
+    GCP_CRS = "GCP_CRS"
+    CRS = "CRS"
+
+    ALG_ID = "importcad"
+    DISPLAY_NAME = "Import CAD plan (scenes and portals)"
+    GROUP = "Maps"
+    GROUP_ID = "maps"
+    TAGS = ("cad", "dxf", "autocad", "floor plan", "georeference", "scene", "portal")
+    HELP = (
+        "Builds decision scenes and portals from a DXF floor plan read by GDAL (entities with their CAD "
+        "layer; blocks exploded; text as UTF-8) with the $INSUNITS header read by ezdxf.\n\n"
+        "Layer roles: CAD layer name patterns (glob, case-insensitive, first match wins) → walls, doors, "
+        "stairs, elevators, outline, rooms, labels, ignore. Yours come first, e.g. 'MUR*=walls;PORTE*=doors'; "
+        "defaults: *STRS* / *STAIR* / 楼梯 → stairs, *EVTR* / *ELEV* / *LIFT* / 电梯 → elevators, *DOOR* / 门 "
+        "→ doors, *WALL* / *GLAZ* / 墙 → walls, *OUTLINE* / *Contour* / *FACADE* → outline, *ZONE* / *ROOM* "
+        "/ *SPACE* / *AREA* → rooms, *Text* → labels (AIA A-WALL, A-DOOR, A-FLOR-STRS, A-EVTR match). When no "
+        "layer matches walls or rooms the error lists the layers found.\n"
+        "Closed room outlines become scenes directly. Otherwise the walkable space is the floor outline (or "
+        "what the walls enclose) minus the walls, split at the openings narrower than 1.2 m (door gaps), "
+        "which become door portals; door leaves drawn as swing arcs close their opening. Stairs/elevator "
+        "geometry sets the scene kind; labels name the scenes.\n"
+        "Units: auto ($INSUNITS) or mm, cm, m, in, ft. Level: the level of the plan.\n"
+        "Georeferencing: GCPS 'x,y>X,Y;...' (drawing coordinates > coordinates in GCP CRS; 2 points: "
+        "similarity, 3 or more: affine, least squares, RMS reported); without them CRS gives the projected "
+        "CRS of the drawing coordinates once scaled to metres (default: the project CRS).\n"
+        "Outputs: scenes and portals (same schema as importosm), in the project CRS."
+    )
+
+    def initAlgorithm(self, config=None):
+        self.addParameter(QgsProcessingParameterFile(self.INPUT, self.tr("DXF file"), extension="dxf"))
+        self.addParameter(QgsProcessingParameterString(self.LAYER_ROLES, self.tr("Layer roles (pattern=role;...)"),
+                                                       optional=True))
+        self.addParameter(QgsProcessingParameterEnum(self.UNITS, self.tr("Drawing units"), list(UNITS),
+                                                     defaultValue=0))
+        self.addParameter(QgsProcessingParameterNumber(self.LEVEL, self.tr("Level"),
+                                                       QgsProcessingParameterNumber.Double, 0.0))
+        self.addParameter(QgsProcessingParameterString(self.GCPS, self.tr("Ground control points (x,y>X,Y;...)"),
+                                                       optional=True))
+        self.addParameter(QgsProcessingParameterCrs(self.GCP_CRS, self.tr("CRS of the control points"),
+                                                    "EPSG:4326", optional=True))
+        self.addParameter(QgsProcessingParameterCrs(self.CRS, self.tr("CRS of the drawing (without control points)"),
+                                                    optional=True))
+        add_scene_outputs(self)
+
+    def process(self, parameters, context, feedback):
+        path = self.parameterAsFile(parameters, self.INPUT, context)
+        if not path:
+            raise InputError("no DXF file given (parameter INPUT)")
+        entities, insunits = read_cad(path)
+        unit = UNITS[self.parameterAsEnum(parameters, self.UNITS, context)]
+        scale = insunits if unit == "auto" else UNIT_NAMES[unit]
+        feedback.pushInfo(f"{len(entities)} entities; {scale} m per drawing unit"
+                          + (" ($INSUNITS)" if unit == "auto" else ""))
+        gcps = parse_gcps(self.parameterAsString(parameters, self.GCPS, context))
+        gcp_crs = crs_to_wkt(self.parameterAsCrs(parameters, self.GCP_CRS, context)) if gcps else None
+        crs = crs_to_wkt(self.parameterAsCrs(parameters, self.CRS, context)) or \
+            (crs_to_wkt(context.project().crs()) if context.project() is not None else None)
+        scene_set = scenes_from_cad(entities, parse_layer_roles(self.parameterAsString(parameters, self.LAYER_ROLES,
+                                                                                       context)),
+                                    scale, self.parameterAsDouble(parameters, self.LEVEL, context), gcps, gcp_crs,
+                                    None if gcps else crs, progress=progress_callback(feedback, 0, 90))
+        feedback.pushInfo(f"{len(scene_set.scenes)} scenes, {len(scene_set.portals)} portals")
+        return write_scene_outputs(self, parameters, context, scene_set, feedback)
