@@ -23,6 +23,8 @@ from .graphs.common import scene_centre
 POI_TYPES = ("Co", "US", "DS", "E", "Do")
 POI_FIELDS = [("poi_id", str), ("type", str), ("level", float), ("source", str), ("x", float), ("y", float)]
 CORNER_KINDS = ("corridor", "hall", "footway", "sidewalk", "square", "open_area")
+PASS_THROUGH = ("corridor_end", "junction", "crossing")
+MIN_REVERSAL = 20.0  # degrees: a turn closer than this to 180° is a way back, not a corner
 
 
 def _turn(d_in, d_out):
@@ -83,7 +85,10 @@ def _corners(graph, corner_angle, merge):
         ends.setdefault(b, []).append(c[-2] - c[-1])  # leaving b
     index = graph.node_index()
     for node, dirs in ends.items():
-        if len(dirs) == 2 and _turn(-dirs[0], dirs[1]) > corner_angle:
+        # a pass-through node (not a door or a dead end) where the way turns, without turning back
+        if len(dirs) != 2 or graph.node_kind[index[node]] not in PASS_THROUGH:
+            continue
+        if corner_angle < _turn(-dirs[0], dirs[1]) < 180.0 - MIN_REVERSAL:
             i = index[node]
             found.append((graph.node_xy[i], graph.node_level[i], f"node {node}"))
     out, kept = [], []

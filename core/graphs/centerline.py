@@ -13,7 +13,7 @@ edges are those of the portal graph.  Same schema as the portal graph.
 import networkx as nx
 import numpy as np
 import shapely
-from shapely.geometry import MultiPoint
+from shapely.geometry import MultiPoint, Point
 
 from ..maps.scenes import MapIssue
 from ..progress import no_progress
@@ -49,25 +49,30 @@ def skeleton(polygon, spacing=0.25, prune=1.0):
     length = np.hypot(*(b - a).T)
     g = nx.Graph()
     g.add_weighted_edges_from(((tuple(p), tuple(q), w) for p, q, w in zip(a, b, length) if w > 0), weight="length")
-    for _ in range(3):  # spurs run to the corners; drop the short ones, twice over for forks
-        _prune(g, prune)
+    for _ in range(3):  # spurs run to the corners; drop the short ones, again for forks
+        _prune(g, prune, polygon.boundary)
     return g
 
 
-def _prune(g, prune):
+def _prune(g, prune, outline):
+    """Remove leaf chains shorter than ``prune`` plus 1.5 × the clearance of the node they hang from (a spur
+    from the medial axis to a right-angled corner is √2 × that clearance long).  All chains are measured
+    before any is removed, so both spurs of a corridor end go together."""
+    doomed = []
     for leaf in [n for n in g if g.degree(n) == 1]:
         chain, length, node = [leaf], 0.0, leaf
         while True:
             nbrs = [m for m in g[node] if m not in chain]
-            if len(nbrs) != 1 or g.degree(node) > 2 and node != leaf:
+            if len(nbrs) != 1:
                 break
             length += g[node][nbrs[0]]["length"]
             node = nbrs[0]
             chain.append(node)
             if g.degree(node) != 2:
                 break
-        if length < prune and g.degree(node) > 2:
-            g.remove_nodes_from(chain[:-1])
+        if g.degree(node) > 2 and length < prune + 1.5 * outline.distance(Point(node)):
+            doomed.extend(chain[:-1])
+    g.remove_nodes_from(doomed)
 
 
 def _chains(g):
