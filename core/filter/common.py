@@ -95,30 +95,15 @@ class GnssObservations:
         return out
 
 
-class Draws16:
-    """Per-particle random numbers from raw 64-bit draws split into four 16-bit fields.
+# Gaussian by inverse transform of a uniform 16-bit random field (resolution 1/65 536, tails cut at 4.3 σ):
+# numpy's Gaussian sampler costs ~20 ns a value on the target machine, more than the rest of a filter step
+GAUSS16 = ndtri((np.arange(65536) + 0.5) / 65536.0).astype(np.float32)
 
-    numpy's Gaussian sampler costs ~20 ns a value on the target machine, more than the rest of a
-    filter step; here a Gaussian is drawn by inverse transform through a 65 536-entry quantile table
-    (resolution 1/65 536, tails cut at 4.3 σ) and a uniform is (u + ½)/65 536.  Seeded through ``rng``."""
 
-    SCALE = 1.0 / 65536.0
-    GAUSS = ndtri((np.arange(65536) + 0.5) / 65536.0)
-
-    def __init__(self, rng):
-        self.rng = rng
-
-    def fields(self, n):
-        """(4, n) uint16 fields of n raw draws."""
-        return self.rng.bit_generator.random_raw(n).view(np.uint16).reshape(n, 4).T
-
-    def uniform(self, field, low=0.0, high=1.0):
-        """U(low, high) from a 16-bit field."""
-        span = (high - low) * self.SCALE
-        return field * span + (low + 0.5 * span)
-
-    def gauss(self, field):
-        return self.GAUSS.take(field)
+def random_fields(rng, n):
+    """(2, n, 4) uint16: eight uniform 16-bit fields per particle from one call of the seeded ``rng``
+    (2n raw 64-bit draws); a uniform is (field + ½)/65 536, a Gaussian ``GAUSS16[field]``."""
+    return rng.bit_generator.random_raw(2 * n).view(np.uint16).reshape(2, n, 4)
 
 
 def snap_level_change(current, change, levels):
@@ -145,12 +130,17 @@ def barometric_levels(level_change, start_level, levels):
 
 
 def systematic_resample(weights, rng):
-    """Indices of a systematic resampling of normalised ``weights`` (one uniform draw)."""
+    """Indices of a systematic resampling of normalised ``weights`` (one uniform draw r).
+
+    Index j is the number of cumulated weights ≤ (r + j)/n; counted through the first j each cumulated
+    weight reaches (a bincount and a cumsum: 3× faster than searchsorted on 10⁴ particles)."""
     n = len(weights)
-    cum = np.cumsum(weights)
+    cum = np.cumsum(weights, dtype=np.float64)
     cum[-1] = 1.0
-    u = (rng.random() + np.arange(n)) / n
-    return np.minimum(np.searchsorted(cum, u, side="right"), n - 1)
+    cum *= n
+    cum -= rng.random()
+    first = np.ceil(cum, out=cum).astype(np.int64)  # in [0, n]
+    return np.minimum(np.cumsum(np.bincount(first, minlength=n + 1)[:n]), n - 1)
 
 
 def normalise_log(logw, with_total=False):

@@ -68,6 +68,30 @@ class GraphArrays:
         self.csr_var = self.table[self.indices, 7]
         self.csr_far_level = np.where(at, self.level_b[self.indices], self.level_a[self.indices])
         self.csr_vertical = self.vertical[self.indices]
+        self._pack_fast()
+
+    def _pack_fast(self):
+        """float32 copies for the filter's hot loop: per-segment rows of 8 values (32 bytes: numpy gathers
+        such rows with a fixed-size copy) with coordinates relative to ``origin`` (so that float32 keeps mm),
+        per CSR entry (leaving azimuth, heading variance), flat (segment, end) → node / slot lookups."""
+        self.origin = self.node_xy.mean(axis=0) if len(self.node_xy) else np.zeros(2)
+        local = self.table.copy()
+        local[:, :2] -= self.origin
+        self.fast_table = local.astype(np.float32)
+        self.length32 = self.length.astype(np.float32)
+        self.degree = np.diff(self.indptr)
+        self.end_node = np.column_stack([self.seg_a, self.seg_b]).ravel()  # [2·s + at_b]
+        self.end_slot = np.column_stack([self.slot_a, self.slot_b]).ravel()
+        # per CSR entry: leaving azimuth in [0, 2π) and −2·σθ² (float32 pairs: one 8-byte gather per candidate)
+        leave = np.mod(self.csr_leave, 2 * np.pi)
+        self.csr_leave_var = np.column_stack([leave, -2.0 * self.csr_var]).astype(np.float32)
+        # [2·s + at_b]: the segment beyond that end when its node has exactly one other way on (no choice to
+        # make; −1 otherwise and at stairs/lift nodes, where the barometric weighting applies)
+        other = np.full(2 * len(self.seg_a), -1, dtype=np.int64)
+        node, slot = self.end_node, self.end_slot
+        ok = (self.degree[node] == 2) & (slot >= 0) & ~self.node_vertical[node]
+        other[ok] = self.indices[self.indptr[node[ok]] + 1 - slot[ok]]
+        self.end_through = other
 
     def _pack(self):
         """Columns: ax, ay, ux, uy (A→B unit vector, 0 for a lift shaft), level_a, level slope per metre,
@@ -161,6 +185,18 @@ class GraphArrays:
         x = rows[:, 0] + dp * rows[:, 2]
         y = rows[:, 1] + dp * rows[:, 3]
         level = rows[:, 4] + dp * rows[:, 5]
+        return x, y, level, rows
+
+    def local_positions(self, seg, dp):
+        """float32 (x, y, level, rows) of particles, x and y relative to ``origin``; ``rows`` is the
+        gathered ``fast_table`` (ax, ay, ux, uy, level_a, level slope, azimuth, σθ²)."""
+        rows = self.fast_table.take(seg, axis=0)
+        x = rows[:, 2] * dp
+        x += rows[:, 0]
+        y = rows[:, 3] * dp
+        y += rows[:, 1]
+        level = rows[:, 5] * dp
+        level += rows[:, 4]
         return x, y, level, rows
 
     def level_index(self, level):

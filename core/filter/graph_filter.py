@@ -8,6 +8,10 @@ vectorised over particles; the only Python loops are over steps and over the
 few node-overrun passes of one step.  Each particle also carries the level
 the barometer says it should be on (its start level plus the level changes
 seen since), so an unknown start level is never a problem.
+
+Speed (bench/particle_filter.py): the per-particle state is float32 (abscissae, δ, k, β, γ, levels; the
+log weights stay float64), positions are computed relative to the graph's ``origin``, and node crossings
+are handled on the overrunning particles only.
 """
 
 import networkx as nx
@@ -16,10 +20,22 @@ import numpy as np
 from ..errors import InputError
 from ..log import get_logger
 from ..progress import no_progress
-from .common import Draws16, StepRecords, normalise_log, sigma_heading_pdr, snap_level_change, systematic_resample
+from .common import (
+    GAUSS16,
+    StepRecords,
+    normalise_log,
+    random_fields,
+    sigma_heading_pdr,
+    snap_level_change,
+    systematic_resample,
+)
 
 LOG = get_logger("filter")
 MAX_PASSES = 64  # node transitions per particle and step (a step never crosses more in a real graph)
+F32 = np.float32
+STATE = ("seg", "dp", "delta", "k", "alpha", "beta", "gamma", "target")
+CARRIED = ("seg", "dp", "delta", "k", "gamma", "target")  # α and β are redrawn before their next use
+TWO_PI = 2.0 * np.pi
 
 
 class GraphParticleFilter:
@@ -32,14 +48,21 @@ class GraphParticleFilter:
         self.p = params.validate()
         self.n = int(n_particles)
         self.rng = rng
-        self.draws = Draws16(rng)
-        self.beta_max = np.radians(params.beta_max_deg)
-        self.alpha_cum = np.cumsum(np.asarray(params.alpha_probs, dtype=float) / np.sum(params.alpha_probs))
+        alpha_cum = np.cumsum(np.asarray(params.alpha_probs, dtype=float) / np.sum(params.alpha_probs))
+        # thresholds on the 16-bit random fields (see propagate)
+        self._uturn16 = params.p_uturn * 65536.0
+        self._alpha16 = alpha_cum[:2] * 65536.0
+        beta_max = np.radians(params.beta_max_deg)
+        self._beta_span = F32(2.0 * beta_max / 65536.0)
+        self._beta_low = F32(-beta_max + beta_max / 65536.0)
         self.use_levels = True
+        self._has_vertical = bool(arrays.vertical.any())
         self._aim = None
+        self._arange = np.arange(0)
         self.n_edges = int(arrays.edge_row.max()) + 1
         self.edge_ids = np.zeros(self.n_edges, dtype=np.int64)
         self.edge_ids[arrays.edge_row] = arrays.edge_id
+        self._level_mids = ((arrays.levels[1:] + arrays.levels[:-1]) / 2.0).astype(np.float32)
         self._build_connectors()
 
     # ----------------------------------------------------------------- set-up
@@ -106,25 +129,27 @@ class GraphParticleFilter:
         """Map-matched initialisation around (x, y) (§V.3.1); InputError when no edge is near."""
         n, p = self.n, self.p
         self.seg = np.zeros(n, dtype=np.int64)
-        self.dp = np.zeros(n)
-        self.delta = np.ones(n)
-        self.target = np.zeros(n)
+        self.dp = np.zeros(n, dtype=F32)
+        self.delta = np.ones(n, dtype=F32)
+        self.target = np.zeros(n, dtype=F32)
         if not self._place(x, y, p.init_radius, level, np.arange(n)):
             where = f" on level {level:g}" if np.isfinite(level) else ""
             raise InputError(f"no graph edge within {p.init_radius:g} m of the start ({x:.1f}, {y:.1f}){where}: "
                              f"the nearest is {self.nearest_distance(x, y, level):.1f} m away "
                              "(check the start point, the graph and their CRS, or raise init_radius)")
-        self.k = np.clip(1.0 + p.sigma_k_init * self.rng.standard_normal(n), p.k_min, p.k_max)  # E. 120
-        self.alpha = np.ones(n, dtype=np.int64)
-        self.beta = np.zeros(n)
-        self.gamma = np.radians(p.heading_offset_deg) * (2.0 * self.rng.random(n) - 1.0)
+        self.k = np.clip(1.0 + p.sigma_k_init * self.rng.standard_normal(n), p.k_min, p.k_max).astype(F32)  # E. 120
+        self.alpha = np.ones(n, dtype=np.uint8)
+        self.beta = np.zeros(n, dtype=F32)
+        self.gamma = (np.radians(p.heading_offset_deg) * (2.0 * self.rng.random(n) - 1.0)).astype(F32)
         self.logw = np.full(n, -np.log(n))
 
-    def _resample_to_uniform(self):
-        w, _ = normalise_log(self.logw)
+    def _resample_to_uniform(self, w=None, names=STATE):
+        """Systematic resampling of the ``names`` state arrays (weights ``w``, default: the current ones)."""
+        if w is None:
+            w, _ = normalise_log(self.logw)
         keep = systematic_resample(w, self.rng)
-        for name in ("seg", "dp", "delta", "k", "alpha", "beta", "gamma", "target"):
-            setattr(self, name, getattr(self, name)[keep])
+        for name in names:
+            setattr(self, name, getattr(self, name).take(keep))
         self.logw = np.full(self.n, -np.log(self.n))
 
     def reset_at(self, x, y, radius, level=np.nan):
@@ -146,114 +171,171 @@ class GraphParticleFilter:
     def apply_level_change(self, change):
         """Move every particle's barometric target level by ``change`` levels, snapped onto the graph's
         levels in that direction (floor numbering of the graph need not match the barometer's count)."""
-        self.target = snap_level_change(self.target, change, self.g.levels)
+        if change != 0:
+            self.target = snap_level_change(self.target, change, self.g.levels).astype(F32)
 
-    def _choose(self, node, cur, target, cur_slot, idx=None):
-        """Next segment at ``node`` for particles ``idx`` arriving on ``cur`` (−1: dead end, bounce back).
+    def _ramp(self, size):
+        """0, 1, …, size − 1 (a view of a cached arange)."""
+        if self._arange.size < size:
+            self._arange = np.arange(max(size, 2 * self._arange.size))
+        return self._arange[:size]
+
+    def _choose(self, node, cur_slot, idx, guided):
+        """Next segment at ``node`` for particles ``idx`` arriving through the segment in slot ``cur_slot``
+        of the node's adjacency (−1: none); −1 for a dead end (the caller bounces back).
 
         With ``branch_proposal="uniform"`` (Figure 80): uniform among the other incident segments.
-        With ``"heading"`` (default, addition): in proportion to the heading likelihood of leaving
-        along each (the walker follows its heading at junctions).  Under the uniform model every node
-        crossing costs the particle the mean branch likelihood (1/3 at a crossroads), which favours
-        particles that cross fewer nodes: k drifts low on dense graphs (the divergence of k on
-        meshes the thesis reports, §VI.2.2.2.3).  Either way stairs/lift segments leading away from
-        the barometric target level are ``vertical_wrong_weight`` times as likely.
-        ``cur_slot``: position of ``cur`` in the node's adjacency slice (−1 when none)."""
+        With ``"heading"`` (default, addition, ``guided``): in proportion to the heading likelihood of
+        leaving along each (the walker follows its heading at junctions).  Under the uniform model every
+        node crossing costs the particle the mean branch likelihood (1/3 at a crossroads), which favours
+        particles that cross fewer nodes: k drifts low on dense graphs (the divergence of k on meshes the
+        thesis reports, §VI.2.2.2.3).  Either way stairs/lift segments leading away from the barometric
+        target level are ``vertical_wrong_weight`` times as likely."""
         g = self.g
-        others = g.indptr[node + 1] - g.indptr[node] - (cur_slot >= 0)
-        weighted = g.node_vertical[node] if self.use_levels else np.zeros(len(node), dtype=bool)
-        guided = self._aim is not None and idx is not None
-        if guided:
-            weighted = weighted | (others > 1)
+        others = g.degree[node] - (cur_slot >= 0)
+        weighted = (others > 1) if guided else np.zeros(len(node), dtype=bool)
+        if self.use_levels and self._has_vertical:
+            weighted |= g.node_vertical[node]
         out = np.empty(len(node), dtype=np.int64)
-        if weighted.any():
-            sub = idx[weighted] if guided else None
-            out[weighted] = self._choose_weighted(node[weighted], cur[weighted], target[weighted], sub)
-        plain = ~weighted
-        if plain.any():  # uniform among the other segments: draw a slot, skip the arrival slot
+        heavy = np.flatnonzero(weighted)
+        if heavy.size:
+            out[heavy] = self._choose_weighted(node[heavy], cur_slot[heavy], idx[heavy], guided)
+        if heavy.size < len(node):  # uniform among the other segments: draw a slot, skip the arrival slot
+            plain = np.flatnonzero(~weighted)
             nd, cs, k = node[plain], cur_slot[plain], others[plain]
-            start = g.indptr[nd]
-            j = np.floor(self.rng.random(nd.size) * k).astype(np.int64)
+            j = np.zeros(plain.size, dtype=np.int64)
+            if (k > 1).any():  # (under the heading model a plain node has at most one way on)
+                j = np.floor(self.rng.random(plain.size) * k).astype(np.int64)
             j += (cs >= 0) & (j >= cs)
-            out[plain] = np.where(k > 0, g.indices[np.minimum(start + j, len(g.indices) - 1)], -1)
+            out[plain] = np.where(k > 0, g.indices[np.minimum(g.indptr[nd] + j, len(g.indices) - 1)], -1)
         return out
 
-    def _choose_weighted(self, node, cur, target, idx=None):
+    def _choose_weighted(self, node, cur_slot, idx, guided):
         """:meth:`_choose` with per-candidate weights, over the ragged list of the nodes' incident
         segments (flat arrays: cost ∝ the candidates, not particles × max degree)."""
         g = self.g
-        start = g.indptr[node]
-        deg = g.indptr[node + 1] - start  # ≥ 1: a node is reached through one of its segments
         m = len(node)
-        offs = np.cumsum(deg) - deg
-        owner = np.repeat(np.arange(m), deg)
-        pos = start[owner] + (np.arange(owner.size) - offs[owner])
-        cand = g.indices[pos]
-        w = (cand != cur[owner]).astype(float)
-        if self.use_levels and g.vertical.any():
-            tg = target[owner]
-            toward = np.abs(g.csr_far_level[pos] - tg) < np.abs(g.node_level[node][owner] - tg) - 1e-6
-            w *= np.where(g.csr_vertical[pos] & ~toward, self.p.vertical_wrong_weight, 1.0)
-        if idx is not None:  # heading model: leaving azimuth of each candidate vs the particle's aim
+        deg = g.degree[node]  # ≥ 1: a node is reached through one of its segments
+        ends = np.cumsum(deg)
+        offs = ends - deg
+        total = int(ends[-1])
+        # one repeat for two per-particle values: (first CSR position − offset, int32 | aim, float32)
+        packed = np.empty((m, 2), dtype=np.int32)
+        packed[:, 0] = g.indptr[node] - offs
+        if guided:  # heading model: leaving azimuth of each candidate vs the particle's aim θ_PDR − β − γ
             heading, sigma2 = self._aim
-            r = (heading + np.pi - self.beta[idx] - self.gamma[idx])[owner] - g.csr_leave[pos]
-            r -= (2 * np.pi) * np.floor(r / (2 * np.pi))
-            r -= np.pi
-            guided = w * np.exp(-0.5 * r * r / (g.csr_var[pos] + sigma2))
-            fits = np.add.reduceat(guided, offs) > 1e-300
-            w = np.where(fits[owner], guided, w)  # no branch fits the heading: the uniform choice
-        cum = np.cumsum(w)
-        base = cum[offs] - w[offs]
-        total = cum[offs + deg - 1] - base
-        threshold = (base + self.rng.random(m) * (1.0 - 1e-12) * total)[owner]
-        pick = np.minimum(offs + np.add.reduceat((cum <= threshold).astype(np.int64), offs), offs + deg - 1)
-        return np.where(total > 0, cand[pick], -1)
+            aim = F32(heading) - self.beta[idx]
+            aim -= self.gamma[idx]
+            packed.view(F32)[:, 1] = np.mod(aim, F32(TWO_PI))
+        spread = np.repeat(packed.view(np.int64).ravel(), deg).view(np.int32).reshape(total, 2)
+        pos = spread[:, 0] + self._ramp(total)
+        if guided:
+            leave_var = g.csr_leave_var.take(pos, axis=0)  # [0, 2π), −2σθ²
+            w = spread.view(F32)[:, 1] - leave_var[:, 0]  # in (−2π, 2π)
+            np.abs(w, out=w)
+            np.minimum(w, F32(TWO_PI) - w, out=w)  # |residual| wrapped to [0, π]
+            w *= w
+            w /= leave_var[:, 1] - F32(2.0 * sigma2)
+            np.exp(w, out=w)
+        else:
+            w = np.ones(total, dtype=F32)
+        arrival = (offs + cur_slot)[cur_slot >= 0]
+        w[arrival] = 0.0
+        factor = None
+        if self.use_levels and self._has_vertical and g.node_vertical[node].any():
+            target = np.repeat(self.target[idx], deg)
+            toward = (np.abs(g.csr_far_level[pos] - target)
+                      < np.abs(np.repeat(g.node_level[node], deg) - target) - 1e-6)
+            factor = np.where(g.csr_vertical[pos] & ~toward, self.p.vertical_wrong_weight, 1.0).astype(F32)
+            w *= factor
+        if guided:
+            fits = np.add.reduceat(w, offs) > 0.0
+            if not fits.all():  # no branch fits the heading: the uniform choice
+                lost = np.repeat(~fits, deg)
+                w[lost] = 1.0 if factor is None else factor[lost]
+                w[arrival] = 0.0
+        cum = np.empty(total + 1)
+        cum[0] = 0.0
+        np.cumsum(w, dtype=np.float64, out=cum[1:])
+        lo, hi = cum[offs], cum[ends]
+        threshold = self.rng.random(m)
+        threshold *= (1.0 - 1e-12) * (hi - lo)
+        threshold += lo
+        pick = np.searchsorted(cum, threshold, side="right") - 1
+        np.maximum(pick, offs, out=pick)
+        np.minimum(pick, ends - 1, out=pick)
+        return np.where(hi > lo, g.indices[pos[pick]], -1)
 
     def _transitions(self, du):
         """Carry every particle whose DU left its segment over the nodes (remainder carried, repeated)."""
         g = self.g
-        seg, delta = self.seg, self.delta
-        idx = np.flatnonzero((du < 0.0) | (du > g.length[seg]))
+        seg, delta, length = self.seg, self.delta, g.length32
+        guided = self._aim is not None
+        idx = np.flatnonzero((du < 0.0) | (du > length.take(seg)))
         passes = 0
         while idx.size and passes < MAX_PASSES:
             s, u = seg[idx], du[idx]
-            at_b = u > g.length[s]
-            node = np.where(at_b, g.seg_b[s], g.seg_a[s])
-            rem = np.where(at_b, u - g.length[s], -u)
-            new = self._choose(node, s, self.target[idx], np.where(at_b, g.slot_b[s], g.slot_a[s]), idx)
-            new = np.where(new < 0, s, new)  # dead end: turn back on the same segment
+            ls = length[s]
+            at_b = u > ls
+            end = 2 * s + at_b
+            node = g.end_node[end]
+            new = g.end_through[end]  # a node with one way on: no choice
+            choice = np.flatnonzero(new < 0)
+            if choice.size:
+                new[choice] = self._choose(node[choice], g.end_slot[end[choice]], idx[choice], guided)
+                new = np.where(new < 0, s, new)  # dead end: turn back on the same segment
             from_a = g.seg_a[new] == node
+            ln = length[new]
+            u = np.where(at_b, u - ls, -u)  # remainder past the node
+            u = np.where(from_a, u, ln - u)
             seg[idx] = new
-            delta[idx] = np.where(from_a, 1.0, -1.0)
-            du[idx] = np.where(from_a, rem, g.length[new] - rem)
-            still = (du[idx] < 0.0) | (du[idx] > g.length[new])
-            idx = idx[still]
+            delta[idx] = np.where(from_a, F32(1.0), F32(-1.0))
+            du[idx] = u
+            idx = idx[(u < 0.0) | (u > ln)]
             passes += 1
         if idx.size:
-            du[idx] = np.clip(du[idx], 0.0, g.length[seg[idx]])
+            du[idx] = np.clip(du[idx], 0.0, length[seg[idx]])
         self.dp = du
 
     def propagate(self, step_length, heading=None, sigma_pdr=0.0):
         """One detected step (§V.3.2): U-turn, β, k, α, DU (E. 124), node transitions, γ walk.
 
-        ``heading`` (θ_PDR of the step) guides the branch choices (see :meth:`_choose`)."""
-        p, n, d = self.p, self.n, self.draws
+        ``heading`` (θ_PDR of the step) guides the branch choices (see :meth:`_choose`).  Random numbers:
+        one call for the step (:func:`.common.random_fields`)."""
+        p, n = self.p, self.n
         self._aim = (heading, sigma_pdr ** 2) if heading is not None and p.branch_proposal == "heading" else None
-        u, z = d.fields(n), d.fields(n)
-        self.delta = np.where(u[0] < p.p_uturn * 65536.0, -self.delta, self.delta)
-        self.beta = d.uniform(u[1], -self.beta_max, self.beta_max)  # E. 118
-        self.alpha = (u[2] >= self.alpha_cum[0] * 65536.0).astype(np.int64) + (u[2] >= self.alpha_cum[1] * 65536.0)
-        k = self.k + p.sigma_k_walk * d.gauss(z[0])  # E. 121–122
-        self.k = np.minimum(np.maximum(k, p.k_min), p.k_max)
-        du = self.k * step_length * self.delta * self.alpha + p.graph_noise * d.gauss(z[1]) + self.dp  # E. 124
+        u, z = random_fields(self.rng, n)
+        self.delta = np.where(u[:, 0] < self._uturn16, -self.delta, self.delta)
+        beta = np.multiply(u[:, 1], self._beta_span, dtype=F32)  # E. 118: U(−βmax, βmax)
+        beta += self._beta_low
+        self.beta = beta
+        self.alpha = (u[:, 2] >= self._alpha16[0]).view(np.uint8) + (u[:, 2] >= self._alpha16[1]).view(np.uint8)
+        k = GAUSS16.take(z[:, 0])  # E. 121–122
+        k *= F32(p.sigma_k_walk)
+        k += self.k
+        np.maximum(k, F32(p.k_min), out=k)
+        np.minimum(k, F32(p.k_max), out=k)
+        self.k = k
+        du = GAUSS16.take(z[:, 1])  # E. 124: DU = k·s·δ·α + n_G + Dp
+        du *= F32(p.graph_noise)
+        du += self.dp
+        move = k * F32(step_length)
+        move *= self.delta
+        move *= self.alpha
+        du += move
         self._transitions(du)
         if p.heading_offset_walk_deg > 0:
-            self.gamma = self.gamma + np.radians(p.heading_offset_walk_deg) * d.gauss(z[2])
-            self.gamma = np.mod(self.gamma + np.pi, 2 * np.pi) - np.pi
+            gamma = GAUSS16.take(z[:, 2])
+            gamma *= F32(np.radians(p.heading_offset_walk_deg))
+            gamma += self.gamma
+            if gamma.max() > np.pi or gamma.min() < -np.pi:  # keep γ in [−π, π)
+                gamma = (np.mod(gamma + np.pi, TWO_PI) - np.pi).astype(F32)
+            self.gamma = gamma
 
     def transfer_vertically(self, x, y, level):
         """Particles on another level than their barometric target, near a stairs/lift node of their
-        level that leads to the target, go through it (the walker stood in a lift: no step moved them)."""
+        level that leads to the target, go through it (the walker stood in a lift: no step moved them).
+        ``x``, ``y``: positions relative to the graph's ``origin``."""
         g = self.g
         if self.conn_node.size == 0 or g.levels.size == 0:
             return 0
@@ -262,7 +344,7 @@ class GraphParticleFilter:
             return 0
         tli = np.searchsorted(g.levels, self.target[wrong]).clip(0, len(g.levels) - 1)
         dest = self.conn_reach[:, tli].T  # (wrong, connectors): node reached on the target level
-        cxy = g.node_xy[self.conn_node]
+        cxy = g.node_xy[self.conn_node] - g.origin
         d = np.hypot(x[wrong, None] - cxy[None, :, 0], y[wrong, None] - cxy[None, :, 1])
         same_level = np.abs(g.node_level[self.conn_node][None, :] - level[wrong, None]) < 0.5
         d = np.where(same_level & (dest >= 0), d, np.inf)
@@ -272,54 +354,99 @@ class GraphParticleFilter:
             return 0
         moved = wrong[ok]
         node = dest[ok, best[ok]]
-        none = np.full(moved.size, -1)
-        new = self._choose(node, none, self.target[moved], none)
+        new = self._choose(node, np.full(moved.size, -1), moved, guided=False)
         valid = new >= 0
         moved, node, new = moved[valid], node[valid], new[valid]
         from_a = g.seg_a[new] == node
         self.seg[moved] = new
         self.delta[moved] = np.where(from_a, 1.0, -1.0)
-        self.dp[moved] = np.where(from_a, 0.0, g.length[new])
+        self.dp[moved] = np.where(from_a, 0.0, g.length32[new])
         return int(moved.size)
 
     # ----------------------------------------------------------------- update
     def log_likelihood(self, heading, sigma_pdr, x, y, level, rows, fix=None):
         """Heading (E. 126), GNSS (E. 129–130) and barometric-level log-likelihood of every particle
-        (``rows``: the gathered segment table of :meth:`GraphArrays.positions`)."""
-        theta_id = rows[:, 6] + (1.0 - self.delta) * (np.pi / 2)  # azimuth of the edge taken in direction δ
-        r = heading + np.pi - theta_id - self.beta - self.gamma
-        r -= (2 * np.pi) * np.floor(r / (2 * np.pi))  # wrapped to (−π, π] (shifted by π)
-        r -= np.pi
-        ll = -0.5 * r * r / (rows[:, 7] + sigma_pdr ** 2)  # infinite variance in a lift shaft: no heading
+        (float32; ``x``, ``y``, ``level``, ``rows`` from :meth:`GraphArrays.local_positions`)."""
+        # r = θ_PDR − θ_Id − β − γ with θ_Id = azimuth + (1 − δ)·π/2, the edge taken in direction δ
+        r = self.delta * F32(np.pi / 2)
+        r += F32(heading - np.pi / 2)
+        r -= rows[:, 6]
+        r -= self.beta
+        r -= self.gamma
+        turns = r * F32(1.0 / TWO_PI)
+        np.rint(turns, out=turns)
+        turns *= F32(TWO_PI)
+        r -= turns  # wrapped to [−π, π]
+        r *= r
+        den = rows[:, 7] + F32(sigma_pdr ** 2)  # infinite variance in a lift shaft: no heading
+        den *= F32(-2.0)
+        r /= den
         if fix is not None:
             fx, fy, fs = fix
-            ll -= 0.5 * ((x - fx) ** 2 + (y - fy) ** 2) / (fs * fs)
+            dx = x - F32(fx - self.g.origin[0])
+            dy = y - F32(fy - self.g.origin[1])
+            dx *= dx
+            dy *= dy
+            dx += dy
+            dx *= F32(-0.5 / (fs * fs))
+            r += dx
         if self.use_levels:
-            excess = np.maximum(np.abs(level - self.target) - self.p.level_deadzone, 0.0)
-            ll -= 0.5 * (excess / self.p.level_sigma) ** 2
-        return ll
+            excess = level - self.target
+            np.abs(excess, out=excess)
+            excess -= F32(self.p.level_deadzone)
+            np.maximum(excess, F32(0.0), out=excess)
+            excess *= excess
+            excess *= F32(-0.5 / self.p.level_sigma ** 2)
+            r += excess
+        return r
+
+    def _normalise(self, ll):
+        """Add ``ll`` to the log weights and normalise: (float32 weights summing to 1, log Σ ω·L)."""
+        logw = self.logw + ll
+        top = logw.max()
+        logw -= top
+        w = np.exp(logw, out=np.empty(self.n, dtype=F32))
+        total = w.sum(dtype=np.float64)
+        w /= F32(total)
+        logw -= np.log(total)
+        self.logw = logw
+        return w, top + np.log(total)
 
     # -------------------------------------------------------------- estimates
     def estimate(self, w, x, y, level):
-        """Weighted estimates of one step (see :class:`StepRecords`)."""
+        """Weighted estimates of one step (see :class:`StepRecords`); ``x``, ``y`` relative to the origin."""
         g = self.g
+        ox, oy = g.origin
         mx, my = float(w @ x), float(w @ y)
-        spread = float(np.sqrt(max(w @ ((x - mx) ** 2 + (y - my) ** 2), 0.0)))
-        rows = g.edge_row[self.seg]
+        dx = x - F32(mx)
+        dx *= dx
+        dy = y - F32(my)
+        dy *= dy
+        dx += dy
+        spread = float(np.sqrt(max(float(w @ dx), 0.0)))
+        rows = g.edge_row.take(self.seg)
         mass = np.bincount(rows, weights=w, minlength=self.n_edges)
         best = int(np.argmax(mass))
-        wb = w * (rows == best) / max(mass[best], 1e-300)
-        bx, by = wb @ x, wb @ y
-        if len(g.levels) > 1:
-            lvl = float(g.levels[np.argmax(np.bincount(g.level_index(level), weights=w, minlength=len(g.levels)))])
+        wb = np.multiply(w, rows == best, dtype=F32)
+        wb /= F32(max(mass[best], 1e-30))
+        bx, by = float(wb @ x), float(wb @ y)
+        if len(g.levels) > 1:  # mass above each boundary between levels → mass per level
+            above = [float(w @ (level > mid)) for mid in self._level_mids]
+            per_level = -np.diff(np.array([1.0] + above + [0.0]))
+            lvl = float(g.levels[int(np.argmax(per_level))])
         else:
             lvl = float(g.levels[0]) if g.levels.size else 0.0
-        return {"x": mx, "y": my, "spread": spread, "best_x": float(bx), "best_y": float(by),
-                "edge": int(self.edge_ids[best]), "level": lvl, "k": float(w @ self.k), "beta": float(w @ self.beta),
-                "heading_offset": float(w @ self.gamma),  # γ is kept in (−π, π] and stays far from ±π
-                "alpha": int(np.argmax(np.bincount(self.alpha, weights=w, minlength=3)))}
+        a0, a2 = float(w @ (self.alpha == 0)), float(w @ (self.alpha == 2))
+        return {"x": mx + ox, "y": my + oy, "spread": spread, "best_x": bx + ox, "best_y": by + oy,
+                "edge": int(self.edge_ids[best]), "level": lvl, "k": float(w @ self.k),
+                "beta": float(w @ self.beta),
+                "heading_offset": float(w @ self.gamma),  # γ is kept in [−π, π) and stays far from ±π
+                "alpha": int(np.argmax([a0, 1.0 - a0 - a2, a2]))}
 
     # -------------------------------------------------------------------- run
+    def _positions(self):
+        return self.g.local_positions(self.seg, self.dp)
+
     def run(self, steps, start_xy, start_level=np.nan, gnss=None, observer=None, cloud_size=200,
             progress=None, use_levels=None):
         """Filter every step of ``steps`` from ``start_xy``; returns :class:`StepRecords` fields.
@@ -347,6 +474,7 @@ class GraphParticleFilter:
         cloud_size = min(cloud_size, self.n)
         cloud = np.random.default_rng(0).choice(self.n, cloud_size, replace=False)  # fixed subsample slots
         rec = StepRecords(n_steps, cloud_size)
+        origin = self.g.origin
         vanish = np.log(self.p.vanish_likelihood) if self.p.vanish_likelihood > 0 else -np.inf
         last = {"x": float(start_xy[0]), "y": float(start_xy[1]), "level": start_level}
         history, window = [], max(int(self.p.lost_window), 1)
@@ -354,52 +482,52 @@ class GraphParticleFilter:
         for i in range(n_steps):
             sig = sigma_heading_pdr(t[i], t[0], sigma1, sigma_max)
             self.propagate(length[i], heading[i], sig)
+            x, y, lv, rows = self._positions()
             if self.use_levels:
                 self.apply_level_change(level_change[i])
-                x, y, lv, rows = self.g.positions(self.seg, self.dp)
                 if self.transfer_vertically(x, y, lv):
-                    x, y, lv, rows = self.g.positions(self.seg, self.dp)
-            else:
-                x, y, lv, rows = self.g.positions(self.seg, self.dp)
+                    x, y, lv, rows = self._positions()
             n_obs = 0
             if observer is not None:
                 w, _ = normalise_log(self.logw)
                 lvl = float(self._snap_level(np.array([w @ lv]))[0])
-                for ob in observer.observe(i, float(t[i]), (float(w @ x), float(w @ y)), lvl) or ():
+                xy = (float(w @ x) + origin[0], float(w @ y) + origin[1])
+                for ob in observer.observe(i, float(t[i]), xy, lvl) or ():
                     if self.reset_at(ob.x, ob.y, ob.radius, ob.level):
                         n_obs += 1
                     else:
                         LOG.info("step %d: observation %s has no graph edge within %.1f m; ignored",
                                  i, ob.source, ob.radius)
                 if n_obs:
-                    x, y, lv, rows = self.g.positions(self.seg, self.dp)
+                    x, y, lv, rows = self._positions()
             fi = int(fix_at[i])
             fix = (gnss.x[fi], gnss.y[fi], gnss.sigma[fi]) if fi >= 0 else None
             ll = self.log_likelihood(heading[i], sig, x, y, lv, rows, fix)
-            w, logw, m = normalise_log(self.logw + ll, with_total=True)  # m = log Σ ω·L (weights sum to 1)
+            saved_logw = self.logw
+            w, m = self._normalise(ll)  # m = log Σ ω·L (the weights summed to 1)
             history.append(m)
             lost = len(history) >= window and np.mean(history[-window:]) < lost_log
             recovered = bool(ll.max() < vanish or lost)
             if recovered:  # the particles contradict the measurements: re-spread around the last estimate
                 history.clear()
+                self.logw = saved_logw
                 radius = self.p.recovery_radius
                 if not self.reset_at(last["x"], last["y"], radius, last["level"]):
                     radius = self.nearest_distance(last["x"], last["y"], last["level"]) + self.p.init_spread
                     self.reset_at(last["x"], last["y"], radius, last["level"])
-                x, y, lv, rows = self.g.positions(self.seg, self.dp)
+                x, y, lv, rows = self._positions()
                 ll = self.log_likelihood(heading[i], sig, x, y, lv, rows, fix)
                 if ll.max() < vanish:
-                    ll = np.zeros(self.n)
-                w, logw = normalise_log(self.logw + ll)
-            self.logw = logw
-            neff = float(1.0 / np.sum(w * w))
+                    ll = np.zeros(self.n, dtype=F32)
+                w, _ = self._normalise(ll)
+            neff = float(1.0 / (w @ w))
             est = self.estimate(w, x, y, lv)
-            rec.fields["cloud_xy"][i, :, 0] = x[cloud]
-            rec.fields["cloud_xy"][i, :, 1] = y[cloud]
+            rec.fields["cloud_xy"][i, :, 0] = x[cloud] + origin[0]
+            rec.fields["cloud_xy"][i, :, 1] = y[cloud] + origin[1]
             rec.fields["cloud_w"][i] = w[cloud] * self.n
             resampled = neff < self.p.resample_threshold * self.n
             if resampled:
-                self._resample_to_uniform()
+                self._resample_to_uniform(w, CARRIED)
             rec.set(i, likelihood=float(np.exp(m)), neff=neff, resampled=resampled, recovered=recovered,
                     observations=n_obs, gnss_fix=fi, **est)
             last = est
