@@ -101,7 +101,7 @@ GAUSS16 = ndtri((np.arange(65536) + 0.5) / 65536.0).astype(np.float32)
 
 
 def random_fields(rng, n):
-    """(2, n, 4) uint16: eight uniform 16-bit fields per particle from one call of the seeded ``rng``
+    """(2, n, 4) uint16: eight uniform 16-bit random fields per particle from one call of the seeded ``rng``
     (2n raw 64-bit draws); a uniform is (field + ½)/65 536, a Gaussian ``GAUSS16[field]``."""
     return rng.bit_generator.random_raw(2 * n).view(np.uint16).reshape(2, n, 4)
 

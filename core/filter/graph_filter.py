@@ -63,6 +63,10 @@ class GraphParticleFilter:
         self.edge_ids = np.zeros(self.n_edges, dtype=np.int64)
         self.edge_ids[arrays.edge_row] = arrays.edge_id
         self._level_mids = ((arrays.levels[1:] + arrays.levels[:-1]) / 2.0).astype(np.float32)
+        # Gaussian tables scaled by their σ (k walk, graph noise n_G, γ walk)
+        self._gauss_k = GAUSS16 * F32(params.sigma_k_walk)
+        self._gauss_graph = GAUSS16 * F32(params.graph_noise)
+        self._gauss_gamma = GAUSS16 * F32(np.radians(params.heading_offset_walk_deg))
         self._build_connectors()
 
     # ----------------------------------------------------------------- set-up
@@ -304,20 +308,18 @@ class GraphParticleFilter:
         one call for the step (:func:`.common.random_fields`)."""
         p, n = self.p, self.n
         self._aim = (heading, sigma_pdr ** 2) if heading is not None and p.branch_proposal == "heading" else None
-        u, z = random_fields(self.rng, n)
+        u, z = random_fields(self.rng, n)  # fields u[:, 0..2] and z[:, 0..2] are used
         self.delta = np.where(u[:, 0] < self._uturn16, -self.delta, self.delta)
         beta = np.multiply(u[:, 1], self._beta_span, dtype=F32)  # E. 118: U(−βmax, βmax)
         beta += self._beta_low
         self.beta = beta
         self.alpha = (u[:, 2] >= self._alpha16[0]).view(np.uint8) + (u[:, 2] >= self._alpha16[1]).view(np.uint8)
-        k = GAUSS16.take(z[:, 0])  # E. 121–122
-        k *= F32(p.sigma_k_walk)
+        k = self._gauss_k.take(z[:, 0])  # E. 121–122
         k += self.k
         np.maximum(k, F32(p.k_min), out=k)
         np.minimum(k, F32(p.k_max), out=k)
         self.k = k
-        du = GAUSS16.take(z[:, 1])  # E. 124: DU = k·s·δ·α + n_G + Dp
-        du *= F32(p.graph_noise)
+        du = self._gauss_graph.take(z[:, 1])  # E. 124: DU = k·s·δ·α + n_G + Dp
         du += self.dp
         move = k * F32(step_length)
         move *= self.delta
@@ -325,8 +327,7 @@ class GraphParticleFilter:
         du += move
         self._transitions(du)
         if p.heading_offset_walk_deg > 0:
-            gamma = GAUSS16.take(z[:, 2])
-            gamma *= F32(np.radians(p.heading_offset_walk_deg))
+            gamma = self._gauss_gamma.take(z[:, 2])
             gamma += self.gamma
             if gamma.max() > np.pi or gamma.min() < -np.pi:  # keep γ in [−π, π)
                 gamma = (np.mod(gamma + np.pi, TWO_PI) - np.pi).astype(F32)
