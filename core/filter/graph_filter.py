@@ -63,10 +63,6 @@ class GraphParticleFilter:
         self.edge_ids = np.zeros(self.n_edges, dtype=np.int64)
         self.edge_ids[arrays.edge_row] = arrays.edge_id
         self._level_mids = ((arrays.levels[1:] + arrays.levels[:-1]) / 2.0).astype(np.float32)
-        # Gaussian tables scaled by their σ (k walk, graph noise n_G, γ walk)
-        self._gauss_k = GAUSS16 * F32(params.sigma_k_walk)
-        self._gauss_graph = GAUSS16 * F32(params.graph_noise)
-        self._gauss_gamma = GAUSS16 * F32(np.radians(params.heading_offset_walk_deg))
         self._build_connectors()
 
     # ----------------------------------------------------------------- set-up
@@ -145,7 +141,7 @@ class GraphParticleFilter:
         self.alpha = np.ones(n, dtype=np.uint8)
         self.beta = np.zeros(n, dtype=F32)
         self.gamma = (np.radians(p.heading_offset_deg) * (2.0 * self.rng.random(n) - 1.0)).astype(F32)
-        self.logw = np.full(n, -np.log(n))
+        self.logw = np.full(n, -np.log(n), dtype=F32)
 
     def _resample_to_uniform(self, w=None, names=STATE):
         """Systematic resampling of the ``names`` state arrays (weights ``w``, default: the current ones)."""
@@ -154,7 +150,7 @@ class GraphParticleFilter:
         keep = systematic_resample(w, self.rng)
         for name in names:
             setattr(self, name, getattr(self, name).take(keep))
-        self.logw = np.full(self.n, -np.log(self.n))
+        self.logw = np.full(self.n, -np.log(self.n), dtype=F32)
 
     def reset_at(self, x, y, radius, level=np.nan):
         """Re-initialise every particle around (x, y), keeping the k and γ statistics (POI reset, recovery)."""
@@ -314,12 +310,14 @@ class GraphParticleFilter:
         beta += self._beta_low
         self.beta = beta
         self.alpha = (u[:, 2] >= self._alpha16[0]).view(np.uint8) + (u[:, 2] >= self._alpha16[1]).view(np.uint8)
-        k = self._gauss_k.take(z[:, 0])  # E. 121–122
+        k = GAUSS16.take(z[:, 0])  # E. 121–122 (one 256 KB table: it stays in cache)
+        k *= F32(p.sigma_k_walk)
         k += self.k
         np.maximum(k, F32(p.k_min), out=k)
         np.minimum(k, F32(p.k_max), out=k)
         self.k = k
-        du = self._gauss_graph.take(z[:, 1])  # E. 124: DU = k·s·δ·α + n_G + Dp
+        du = GAUSS16.take(z[:, 1])  # E. 124: DU = k·s·δ·α + n_G + Dp
+        du *= F32(p.graph_noise)
         du += self.dp
         move = k * F32(step_length)
         move *= self.delta
@@ -327,7 +325,8 @@ class GraphParticleFilter:
         du += move
         self._transitions(du)
         if p.heading_offset_walk_deg > 0:
-            gamma = self._gauss_gamma.take(z[:, 2])
+            gamma = GAUSS16.take(z[:, 2])
+            gamma *= F32(np.radians(p.heading_offset_walk_deg))
             gamma += self.gamma
             if gamma.max() > np.pi or gamma.min() < -np.pi:  # keep γ in [−π, π)
                 gamma = (np.mod(gamma + np.pi, TWO_PI) - np.pi).astype(F32)
@@ -402,14 +401,15 @@ class GraphParticleFilter:
         return r
 
     def _normalise(self, ll):
-        """Add ``ll`` to the log weights and normalise: (float32 weights summing to 1, log Σ ω·L)."""
+        """Add ``ll`` to the log weights and normalise: (weights summing to 1, log Σ ω·L).  float32 is
+        enough: the log weights are renormalised at every step (the largest is then about −ln Np)."""
         logw = self.logw + ll
-        top = logw.max()
-        logw -= top
-        w = np.exp(logw, out=np.empty(self.n, dtype=F32))
-        total = w.sum(dtype=np.float64)
+        top = float(logw.max())
+        logw -= F32(top)
+        w = np.exp(logw)
+        total = float(w.sum(dtype=np.float64))
         w /= F32(total)
-        logw -= np.log(total)
+        logw -= F32(np.log(total))
         self.logw = logw
         return w, top + np.log(total)
 
