@@ -1,18 +1,23 @@
 """Throughput of the graph particle filter: vectorised (numpy) vs a per-particle Python loop.
 
-    .venv/bin/python bench/particle_filter.py [--steps 60] [--graph hcu|synthetic]
+    .venv/bin/python bench/particle_filter.py [--steps 60] [--repeat 5] [--graph hcu|synthetic]
 
 Prints particle-steps per second for 1 000, 10 000 and 100 000 particles,
 for ``GraphParticleFilter`` (propagation with node transitions, heading
 likelihood, estimates, resampling) and for a straightforward loop over
-particles of the same model (the thesis's pseudo-algorithm), their ratio and
-the peak memory (tracemalloc) of the vectorised run.  The graph is the HCU
-portal graph built from its floor plans when the builders and the data are
-there, else a synthetic square mesh of similar size (it says which).
+particles of the same model (the thesis's pseudo-algorithm), side by side:
+best of ``--repeat`` runs in wall-clock time and in CPU time of this process
+(the machine is shared: other jobs inflate wall-clock time; the load average
+is printed before and after), their ratio, and the peak memory (tracemalloc,
+in a separate run: tracing slows every allocation down) of the vectorised run.
+The graph is the HCU portal graph built from its floor plans
+(../shared/data/ipin21data-hcu-hamburg); without that data the HCU bench is
+skipped (it says so); ``--graph synthetic`` runs on a square mesh instead.
 """
 
 import argparse
 import math
+import os
 import sys
 import tempfile
 import time
@@ -37,17 +42,16 @@ DATA = HERE.parent.parent / "shared" / "data" / "ipin21data-hcu-hamburg"
 
 
 def hcu_graph():
-    """The HCU portal graph from its floor plans, or None when the builders/data are missing."""
+    """The HCU portal graph from its floor plans, or None (with the reason) when the data or builders are missing."""
     if not DATA.is_dir():
-        return None
+        return None, f"no HCU data at {DATA}"
     try:
         sys.path.insert(0, str(HERE))
         from replay_realdata import hcu_portal_graph  # plan importer + portal builder (other engineers' code)
 
-        return hcu_portal_graph()
-    except Exception as exc:  # noqa: BLE001 - any failure there: fall back on the synthetic graph, say why
-        print(f"(HCU graph unavailable: {exc})")
-        return None
+        return hcu_portal_graph(), ""
+    except Exception as exc:  # noqa: BLE001 - any failure there: say why and skip
+        return None, f"HCU graph unavailable: {exc}"
 
 
 class LoopFilter:
@@ -135,47 +139,69 @@ class LoopFilter:
             self.w = [1.0 / self.n] * self.n
 
 
-def bench_vectorised(graph, ga, steps, start, n, repeat=3):
-    """(best particle-steps/s over ``repeat`` runs, peak traced memory of one more run)."""
-    best = 0.0
+def timed(fn, repeat):
+    """(best wall-clock seconds, best CPU seconds of this process) of ``repeat`` calls of ``fn``."""
+    wall, cpu = [], []
     for _ in range(repeat):
-        flt = GraphParticleFilter(ga, FilterParams(), n, np.random.default_rng(1))
-        t0 = time.perf_counter()
-        flt.run(steps, start, cloud_size=200)
-        best = max(best, len(steps) * n / (time.perf_counter() - t0))
-    tracemalloc.start()  # separately: tracing slows every allocation down
-    GraphParticleFilter(ga, FilterParams(), n, np.random.default_rng(1)).run(steps, start, cloud_size=200)
+        t0, c0 = time.perf_counter(), time.process_time()
+        fn()
+        wall.append(time.perf_counter() - t0)
+        cpu.append(time.process_time() - c0)
+    return min(wall), min(cpu)
+
+
+def bench_vectorised(ga, steps, start, n, repeat):
+    """(best wall p-steps/s, best CPU p-steps/s, peak traced bytes of one more run)."""
+    def one():
+        GraphParticleFilter(ga, FilterParams(), n, np.random.default_rng(1)).run(steps, start, cloud_size=200)
+
+    wall, cpu = timed(one, repeat)
+    tracemalloc.start()
+    one()
     peak = tracemalloc.get_traced_memory()[1]
     tracemalloc.stop()
-    return best, peak
+    return len(steps) * n / wall, len(steps) * n / cpu, peak
 
 
-def bench_loop(ga, steps, start, n, max_seconds):
-    flt = LoopFilter(ga, FilterParams(), n, 1)
+def bench_loop(ga, steps, start, n, max_seconds, repeat):
+    """(best wall p-steps/s, best CPU p-steps/s) of the loop, each run stopping after ``max_seconds``."""
     dist, dp = ga.project(*start)
     near = np.flatnonzero(dist <= 10.0)
-    flt.init(near, dp[near])
-    done, t0 = 0, time.perf_counter()
-    for i in range(len(steps)):
-        flt.step(float(steps.length[i]), float(steps.heading[i]), math.radians(5.0))
-        done += 1
-        if time.perf_counter() - t0 > max_seconds:
-            break
-    return done * n / (time.perf_counter() - t0)
+    best_wall = best_cpu = 0.0
+    for _ in range(repeat):
+        flt = LoopFilter(ga, FilterParams(), n, 1)
+        flt.init(near, dp[near])
+        done, t0, c0 = 0, time.perf_counter(), time.process_time()
+        for i in range(len(steps)):
+            flt.step(float(steps.length[i]), float(steps.heading[i]), math.radians(5.0))
+            done += 1
+            if time.perf_counter() - t0 > max_seconds:
+                break
+        best_wall = max(best_wall, done * n / (time.perf_counter() - t0))
+        best_cpu = max(best_cpu, done * n / (time.process_time() - c0))
+    return best_wall, best_cpu
+
+
+def load():
+    return "/".join(f"{v:.1f}" for v in os.getloadavg())
 
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--steps", type=int, default=60)
+    ap.add_argument("--repeat", type=int, default=5, help="runs per figure (the best is printed)")
     ap.add_argument("--graph", choices=("hcu", "synthetic"), default="hcu")
-    ap.add_argument("--loop-seconds", type=float, default=8.0, help="time budget of each loop run")
+    ap.add_argument("--loop-seconds", type=float, default=3.0, help="time budget of each loop run")
     args = ap.parse_args()
-    graph = hcu_graph() if args.graph == "hcu" else None
-    if graph is None:
+    if args.graph == "hcu":
+        graph, why = hcu_graph()
+        if graph is None:
+            print(f"HCU bench skipped: {why} (use --graph synthetic for a square mesh)")
+            return
+        label = "HCU portal graph from its floor plans"
+    else:
         graph = grid_graph(40, 25, spacing=2.0)
         label = "synthetic square mesh 40×25 cells of 2 m"
-    else:
-        label = "HCU portal graph from its floor plans"
     ga = GraphArrays.from_navgraph(graph)
     x0, y0 = ga.node_xy[0]
     xmax, ymax = ga.node_xy.max(axis=0)
@@ -184,12 +210,16 @@ def main():
     steps = type(steps)(*(getattr(steps, f)[:args.steps] for f in ("t", "length", "frequency", "heading",
                                                                     "height", "level_change")))
     print(f"graph: {label}: {graph.n_nodes} nodes, {graph.n_edges} edges, {ga.n_segments} segments, "
-          f"max degree {ga.max_degree}; {len(steps)} steps")
-    print(f"{'particles':>10} {'vectorised p-steps/s':>22} {'loop p-steps/s':>16} {'ratio':>8} {'peak MiB':>9}")
+          f"max degree {ga.max_degree}; {len(steps)} steps; best of {args.repeat} runs")
+    print(f"shared machine: {os.cpu_count()} cores, load average (1/5/15 min) {load()} before the runs")
+    print(f"{'particles':>10} {'vectorised p-steps/s':>22} {'loop p-steps/s':>16} {'ratio':>7} "
+          f"{'vec CPU p-steps/s':>18} {'loop CPU':>9} {'CPU ratio':>9} {'peak MiB':>9}")
     for n in (1_000, 10_000, 100_000):
-        vec, peak = bench_vectorised(graph, ga, steps, path[0], n)
-        loop = bench_loop(ga, steps, path[0], n, args.loop_seconds)
-        print(f"{n:>10} {vec:>22.3g} {loop:>16.3g} {vec / loop:>8.0f} {peak / 2**20:>9.1f}")
+        vec, vec_cpu, peak = bench_vectorised(ga, steps, path[0], n, args.repeat if n < 100_000 else 3)
+        loop, loop_cpu = bench_loop(ga, steps, path[0], n, args.loop_seconds, 3)
+        print(f"{n:>10} {vec:>22.3g} {loop:>16.3g} {vec / loop:>7.0f} {vec_cpu:>18.3g} {loop_cpu:>9.3g} "
+              f"{vec_cpu / loop_cpu:>9.0f} {peak / 2**20:>9.1f}")
+    print(f"load average after the runs: {load()}")
 
 
 if __name__ == "__main__":
