@@ -16,6 +16,7 @@ are handled on the overrunning particles only.
 
 import networkx as nx
 import numpy as np
+from scipy.spatial import cKDTree
 
 from ..errors import InputError
 from ..log import get_logger
@@ -89,6 +90,9 @@ class GraphParticleFilter:
                     d = np.hypot(*(g.node_xy[on] - g.node_xy[c]).T)
                     reach[row[int(c)], li] = on[np.argmin(d)]
         self.conn_node = nodes
+        self._conn_xy = g.node_xy[nodes] - g.origin
+        self._conn_tree = cKDTree(self._conn_xy)
+        self._conn_level = g.node_level[nodes]
         self.conn_reach = reach
 
     # ----------------------------------------------------------- init / reset
@@ -342,18 +346,24 @@ class GraphParticleFilter:
         wrong = np.flatnonzero(np.abs(level - self.target) > self.p.level_deadzone)
         if wrong.size == 0:
             return 0
+        # (connector, particle) pairs within the radius (k-d trees: the dense particles × connectors matrix
+        # costs tens of ms when the whole cloud is off-level after a lift ride)
+        radius = self.p.vertical_transfer_radius
+        pxy = np.column_stack([x[wrong], y[wrong]]).astype(float)
+        pairs = self._conn_tree.sparse_distance_matrix(cKDTree(pxy), radius * (1 + 1e-9) + 1e-9,
+                                                       output_type="ndarray")
+        ci, pi = pairs["i"].astype(np.int64), pairs["j"].astype(np.int64)
         tli = np.searchsorted(g.levels, self.target[wrong]).clip(0, len(g.levels) - 1)
-        dest = self.conn_reach[:, tli].T  # (wrong, connectors): node reached on the target level
-        cxy = g.node_xy[self.conn_node] - g.origin
-        d = np.hypot(x[wrong, None] - cxy[None, :, 0], y[wrong, None] - cxy[None, :, 1])
-        same_level = np.abs(g.node_level[self.conn_node][None, :] - level[wrong, None]) < 0.5
-        d = np.where(same_level & (dest >= 0), d, np.inf)
-        best = np.argmin(d, axis=1)
-        ok = d[np.arange(wrong.size), best] <= self.p.vertical_transfer_radius
-        if not ok.any():
+        dest = self.conn_reach[ci, tli[pi]]  # node reached on the target level
+        d = np.hypot(pxy[pi, 0] - self._conn_xy[ci, 0], pxy[pi, 1] - self._conn_xy[ci, 1])
+        keep = (np.abs(self._conn_level[ci] - level[wrong][pi]) < 0.5) & (dest >= 0) & (d <= radius)
+        if not keep.any():
             return 0
-        moved = wrong[ok]
-        node = dest[ok, best[ok]]
+        ci, pi, d, dest = ci[keep], pi[keep], d[keep], dest[keep]
+        order = np.lexsort((ci, d, pi))  # per particle the nearest connector (ties: the first one)
+        first = order[np.r_[True, pi[order][1:] != pi[order][:-1]]]
+        moved = wrong[pi[first]]
+        node = dest[first]
         new = self._choose(node, np.full(moved.size, -1), moved, guided=False)
         valid = new >= 0
         moved, node, new = moved[valid], node[valid], new[valid]
