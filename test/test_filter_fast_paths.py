@@ -1,0 +1,88 @@
+"""The optimised pieces of the graph filter against the model they implement: the ragged branch choice
+samples the heading branch model's probabilities exactly, the systematic resampling is the textbook one."""
+
+import numpy as np
+
+from pednav.core.filter.common import systematic_resample
+from pednav.core.filter.graph_arrays import GraphArrays
+from pednav.core.filter.graph_filter import GraphParticleFilter
+from pednav.core.filter.params import FilterParams
+from pednav.core.filter.synthetic import graph_from_lines
+
+X0, Y0 = 500000.0, 5930000.0
+AZIMUTHS = [0.0, 10.0, 75.0, 180.0, 250.0, 345.0]  # degrees, clockwise from north, leaving the centre
+SIGMAS = [15.0, 10.0, 15.0, 15.0, 10.0, 15.0]  # σθ of each branch
+
+
+def star(kinds=None, levels=None):
+    """Six 20 m branches leaving the centre node, each with its own heading σ."""
+    lines = [[(X0, Y0), (X0 + 20 * np.sin(np.radians(a)), Y0 + 20 * np.cos(np.radians(a)))] for a in AZIMUTHS]
+    g = graph_from_lines(lines, kinds=kinds, levels=levels)
+    g.edge_sigma_heading = np.array(SIGMAS)
+    return GraphArrays.from_navgraph(g)
+
+
+def choices(ga, aim_deg, sigma_pdr_deg, arrival, n=200_000, seed=4, use_levels=False, target=0.0):
+    """Branches (edge index) taken at the centre by n particles arriving on branch ``arrival``."""
+    flt = GraphParticleFilter(ga, FilterParams(), n, np.random.default_rng(seed))
+    flt.beta = np.zeros(n, dtype=np.float32)
+    flt.gamma = np.zeros(n, dtype=np.float32)
+    flt.target = np.full(n, target, dtype=np.float32)
+    flt.use_levels = use_levels
+    flt._aim = (np.radians(aim_deg), np.radians(sigma_pdr_deg) ** 2)
+    centre = int(ga.seg_a[0])
+    slot = int(ga.slot_a[arrival])
+    seg = flt._choose(np.full(n, centre), np.full(n, slot), np.arange(n), guided=True)
+    return np.bincount(ga.edge_row[seg], minlength=6) / n
+
+
+def expected(aim_deg, sigma_pdr_deg, arrival, factor=None):
+    r = (aim_deg - np.array(AZIMUTHS) + 180.0) % 360.0 - 180.0
+    w = np.exp(-0.5 * r ** 2 / (np.array(SIGMAS) ** 2 + sigma_pdr_deg ** 2))
+    w[arrival] = 0.0
+    if factor is not None:
+        w *= factor
+    return w / w.sum()
+
+
+def assert_close(freq, p, n=200_000):
+    tol = 4.5 * np.sqrt(p * (1 - p) / n) + 1e-9
+    assert np.all(np.abs(freq - p) <= tol), (freq, p)
+
+
+def test_branch_choice_follows_the_heading_model_exactly():
+    ga = star()
+    for aim, sigma_pdr, arrival in [(5.0, 3.0, 3), (350.0, 12.0, 1), (120.0, 25.0, 2), (200.0, 0.0, 0)]:
+        assert_close(choices(ga, aim, sigma_pdr, arrival), expected(aim, sigma_pdr, arrival))
+
+
+def test_no_branch_fitting_the_heading_falls_back_on_the_uniform_choice():
+    ga = star()
+    ga.csr_leave_var[:, 1] = -2.0 * np.radians(0.5) ** 2  # σθ 0.5°: 80° off is beyond float precision
+    freq = choices(ga, 130.0, 0.0, 0)
+    assert freq[0] == 0.0
+    assert_close(freq, np.r_[0.0, np.full(5, 0.2)])
+
+
+def test_stairs_away_from_the_barometric_level_are_less_likely():
+    ga = star(kinds=["corridor", "stairs", "corridor", "corridor", "stairs", "corridor"],
+              levels=[0.0, (0.0, 1.0), 0.0, 0.0, (0.0, -1.0), 0.0])
+    factor = np.array([1.0, 1.0, 1.0, 1.0, FilterParams().vertical_wrong_weight, 1.0])  # target: level 1
+    freq = choices(ga, 200.0, 20.0, 3, use_levels=True, target=1.0)
+    assert_close(freq, expected(200.0, 20.0, 3, factor))
+
+
+def test_systematic_resample_is_the_textbook_definition():
+    rng = np.random.default_rng(2)
+    for n in (1, 7, 1000):
+        w = rng.random(n) ** 6
+        w[rng.random(n) < 0.3] = 0.0
+        w[0] += 1e-3
+        w /= w.sum()
+        keep = systematic_resample(w, np.random.default_rng(n))
+        r = np.random.default_rng(n).random()
+        cum = np.cumsum(w)
+        cum[-1] = 1.0
+        reference = np.minimum(np.searchsorted(cum, (r + np.arange(n)) / n, side="right"), n - 1)
+        np.testing.assert_array_equal(keep, reference)
+        assert (w[keep] > 0).all()
