@@ -39,6 +39,7 @@ PORTAL_TOLERANCE = 0.30  # m: a portal this close to a scene's outline opens ont
 MIN_OPENING = 0.50  # m: shorter shared borders between open scenes are not openings
 MIN_OVERLAP = 0.50  # m²: smaller overlaps between scenes are drawing noise, not connections
 INSIDE_GAP = 0.004  # m: a portal this close to a scene is on it
+CORNER_DEG = 30.0  # degrees: a shared border turning by more than this is one opening per side
 
 
 @dataclass
@@ -221,8 +222,8 @@ def connect_open_scenes(scene_set, tolerance=0.05, min_opening=MIN_OPENING, min_
     """Add portals where two open scenes of a level meet with no portal between them.
 
     Open scenes (corridors, halls, footways, stairs...) that share a border of
-    at least ``min_opening`` get a portal at the middle of each shared piece
-    (``corridor_end``, or ``stairs_end`` next to stairs); scenes that overlap
+    at least ``min_opening`` get a portal at the middle of each straight side
+    of the shared border (``corridor_end``, or ``stairs_end`` next to stairs); scenes that overlap
     by more than ``min_overlap`` get one ``junction`` inside the overlap.
     Rooms and elevators only open through their doors (a wall shared with a
     room is not an opening) unless ``open_kinds`` says otherwise (plans that
@@ -258,7 +259,7 @@ def connect_open_scenes(scene_set, tolerance=0.05, min_opening=MIN_OPENING, min_
             shared = _shared_border(a.geometry, b.geometry, tolerance, min_opening)
             kind = "stairs_end" if "stairs" in (a.kind, b.kind) else "corridor_end"
             points = [(piece.interpolate(0.5, normalized=True), piece.length, kind)
-                      for piece in shapely.get_parts(shared) if piece.length >= min_opening]
+                      for piece in _sides(shared) if piece.length >= min_opening]
         for level in common:
             for point, width, kind in points:
                 count += 1
@@ -271,6 +272,25 @@ def connect_open_scenes(scene_set, tolerance=0.05, min_opening=MIN_OPENING, min_
 def _lines(geometry):
     parts = [g for g in shapely.get_parts(geometry) if g.geom_type in ("LineString", "MultiLineString")]
     return shapely.line_merge(shapely.union_all(parts)) if parts else LineString()
+
+
+def _sides(lines, corner_deg=CORNER_DEG, noise=0.05):
+    """The straight sides of shared-border lines, split where the border turns by more than ``corner_deg``
+    (vertices closer than ``noise`` to the simplified line ignored): a border wrapping around a corner of a
+    scene (a flight of stairs open on three sides) is one opening per side, not one at the middle of the
+    whole border."""
+    out = []
+    for piece in shapely.get_parts(lines):
+        c = np.asarray(piece.simplify(noise).coords)[:, :2]
+        if len(c) < 3:
+            out.append(piece)
+            continue
+        d = np.diff(c, axis=0)
+        heading = np.arctan2(d[:, 1], d[:, 0])
+        turn = np.abs((np.diff(heading) + np.pi) % (2 * np.pi) - np.pi)
+        cuts = [0, *(np.flatnonzero(turn > np.radians(corner_deg)) + 1).tolist(), len(c) - 1]
+        out.extend(LineString(c[a:b + 1]) for a, b in zip(cuts[:-1], cuts[1:]))
+    return out
 
 
 def _shared_border(a, b, tolerance, min_opening):
