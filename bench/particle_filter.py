@@ -182,6 +182,22 @@ def bench_loop(ga, steps, start, n, max_seconds, repeat):
     return best_wall, best_cpu
 
 
+def hcu_walk():
+    """(steps, start) of the real HCU Zero2four walk: PDR steps of its sensor log, start = the ground truth at
+    the first step (None when the trace readers or PDR are missing)."""
+    try:
+        from pednav.core.pdr import run_pdr
+        from pednav.core.traces import load_trace
+
+        trace = load_trace(DATA / "SensorLog" / "Zero2fourExperiment", reference=DATA / "GroundTruthZero2Four.csv")
+        steps = run_pdr(trace, 1.75, None)
+    except Exception as exc:  # noqa: BLE001 - other engineers' readers: say why and skip this part
+        print(f"(HCU walk unavailable: {exc})")
+        return None, None
+    ref = trace.reference
+    return steps, (float(np.interp(steps.t[0], ref.t, ref.x)), float(np.interp(steps.t[0], ref.t, ref.y)))
+
+
 def load():
     return "/".join(f"{v:.1f}" for v in os.getloadavg())
 
@@ -219,6 +235,17 @@ def main():
         loop, loop_cpu = bench_loop(ga, steps, path[0], n, args.loop_seconds, 3)
         print(f"{n:>10} {vec:>22.3g} {loop:>16.3g} {vec / loop:>7.0f} {vec_cpu:>18.3g} {loop_cpu:>9.3g} "
               f"{vec_cpu / loop_cpu:>9.0f} {peak / 2**20:>9.1f}")
+    if args.graph == "hcu":
+        real, start = hcu_walk()
+        if real is not None:
+            print(f"\nvectorised filter on the real HCU Zero2four walk ({len(real)} PDR steps, barometer: level "
+                  "likelihood and stairs/lift transfers; the loop has no barometer model, so no ratio here)")
+            for n in (1_000, 10_000, 100_000):
+                def one(n=n):
+                    GraphParticleFilter(ga, FilterParams(), n, np.random.default_rng(1)).run(real, start, 0.0)
+
+                wall, cpu = timed(one, args.repeat if n < 100_000 else 2)
+                print(f"{n:>10} {len(real) * n / wall:>22.3g} p-steps/s wall, {len(real) * n / cpu:.3g} CPU")
     print(f"load average after the runs: {load()}")
 
 
