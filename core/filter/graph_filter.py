@@ -201,11 +201,11 @@ class GraphParticleFilter:
         if self.use_levels and self._has_vertical:
             weighted |= g.node_vertical[node]
         out = np.empty(len(node), dtype=np.int64)
-        heavy = np.flatnonzero(weighted)
+        heavy = weighted.nonzero()[0]
         if heavy.size:
             out[heavy] = self._choose_weighted(node[heavy], cur_slot[heavy], idx[heavy], guided)
         if heavy.size < len(node):  # uniform among the other segments: draw a slot, skip the arrival slot
-            plain = np.flatnonzero(~weighted)
+            plain = (~weighted).nonzero()[0]
             nd, cs, k = node[plain], cur_slot[plain], others[plain]
             j = np.zeros(plain.size, dtype=np.int64)
             if (k > 1).any():  # (under the heading model a plain node has at most one way on)
@@ -275,7 +275,7 @@ class GraphParticleFilter:
         g = self.g
         seg, delta, length = self.seg, self.delta, g.length32
         guided = self._aim is not None
-        idx = np.flatnonzero((du < 0.0) | (du > length.take(seg)))
+        idx = ((du < 0.0) | (du > length.take(seg))).nonzero()[0]
         passes = 0
         while idx.size and passes < MAX_PASSES:
             s, u = seg[idx], du[idx]
@@ -284,7 +284,7 @@ class GraphParticleFilter:
             end = 2 * s + at_b
             node = g.end_node[end]
             new = g.end_through[end]  # a node with one way on: no choice
-            choice = np.flatnonzero(new < 0)
+            choice = (new < 0).nonzero()[0]
             if choice.size:
                 new[choice] = self._choose(node[choice], g.end_slot[end[choice]], idx[choice], guided)
                 new = np.where(new < 0, s, new)  # dead end: turn back on the same segment
@@ -343,7 +343,7 @@ class GraphParticleFilter:
         g = self.g
         if self.conn_node.size == 0 or g.levels.size == 0:
             return 0
-        wrong = np.flatnonzero(np.abs(level - self.target) > self.p.level_deadzone)
+        wrong = (np.abs(level - self.target) > self.p.level_deadzone).nonzero()[0]
         if wrong.size == 0:
             return 0
         # (connector, particle) pairs within the radius (k-d trees: the dense particles × connectors matrix
