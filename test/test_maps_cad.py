@@ -76,7 +76,8 @@ def test_written_dxf_two_rooms_split_at_the_door_gap(tmp_path):
     assert scale == 0.001
     ss = scenes_from_cad(entities, scale=scale, crs="EPSG:32632")
     assert len(ss.scenes) == 2
-    assert all(18.0 < s.geometry.area < 4.8 * 3.9 + 0.01 for s in ss.scenes)  # 4.9 × 4.0 m less wall margins
+    # 4.9 × 4.0 m less wall margins, plus its side of the 0.3 × 0.9 m door gap (the rooms meet at the portal)
+    assert all(18.0 < s.geometry.area < 4.8 * 3.9 + 0.3 * 0.9 / 2 + 0.01 for s in ss.scenes)
     doors = [p for p in ss.portals if p.kind == "door"]
     assert len(doors) == 1 and len(doors[0].scenes) == 2
     assert doors[0].point.x == pytest.approx(5.2, abs=0.15) and doors[0].point.y == pytest.approx(2.2, abs=0.15)

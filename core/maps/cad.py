@@ -143,7 +143,7 @@ def parse_gcps(text):
 
 
 def scenes_from_cad(entities, layer_roles=None, scale=None, level=0.0, gcps=None, gcp_crs=None, crs=None,
-                    wall_margin=0.05, min_width=0.6, progress=None):
+                    wall_margin=0.05, min_width=0.6, door_width=2.0, progress=None):
     """Scenes and portals of a DXF floor plan (see module doc).
 
     ``entities``: the OGR ``entities`` FeatureSet; ``scale``: metres per
@@ -202,9 +202,10 @@ def scenes_from_cad(entities, layer_roles=None, scale=None, level=0.0, gcps=None
         metric.pop("swings", None)
         regions = _closed_outlines(metric["rooms"])
         doors = []
+        walls = _union(metric["walls"]).buffer(wall_margin) if "walls" in metric else None
     else:
         leaves = [d for d in (_door_leaf(a) for a in metric.pop("swings", [])) if d is not None]
-        regions, doors = _wall_regions(metric, leaves, wall_margin, min_width, out)
+        regions, doors, walls = _wall_regions(metric, leaves, wall_margin, min_width, door_width, out)
     stairs = _union(metric.get("stairs", [])) if "stairs" in metric else None
     lifts = _union(metric.get("elevators", [])) if "elevators" in metric else None
     for k, region in enumerate(regions):
@@ -216,10 +217,8 @@ def scenes_from_cad(entities, layer_roles=None, scale=None, level=0.0, gcps=None
     _door_portals(out, doors, level)
     connect_open_scenes(out, prefix=f"c{level:g}_")
     glue_portals(out)
-    out.walls[float(level)] = _union(metric.get("walls", [])).buffer(wall_margin) \
-        if "walls" in metric else None
-    if out.walls[float(level)] is None:
-        del out.walls[float(level)]
+    if walls is not None:
+        out.walls[float(level)] = walls
     out.report_portal_counts()
     if not out.scenes:
         raise InputError("no walkable region found between the walls (check LAYER_ROLES and UNITS)")
@@ -274,37 +273,79 @@ def _door_leaf(arc):
     return shapely.Polygon([(ux, uy), *c]).buffer(0)
 
 
-def _wall_regions(metric, doors, wall_margin, min_width, out):
-    """Walkable pieces between the walls, split at the openings narrower than ``2 × min_width``; returns
-    (regions, openings) with each opening a polygon joining two regions."""
-    walls = _union(metric["walls"]).buffer(wall_margin)
-    barrier = _union([walls, *doors])
+WALL_CORE = 0.4  # m: closed wall outlines thinner than this are solid walls
+FACADE_GAP = 5.0  # m: gaps in the walls narrower than this close the floor footprint (doors, windows, entrances)
+
+
+def _footprint(walls, gap):
+    """The floor footprint when the plan has no outline: the walls closed by ``gap`` (dilated by half of it, holes
+    filled, eroded back), so the outside does not leak in through doors, windows and entrances narrower than it."""
+    grown = walls.buffer(gap / 2, quad_segs=2)
+    filled = shapely.union_all([shapely.Polygon(p.exterior) for p in shapely.get_parts(grown)])
+    return filled.buffer(-gap / 2, quad_segs=2)
+
+
+def _grown_seeds(free, radius):
+    """The parts of ``free`` eroded by ``radius``, each dilated back by ``radius`` inside ``free``."""
+    seeds = [p for p in shapely.get_parts(free.buffer(-radius, quad_segs=4)) if p.area > 0]
+    parts = shapely.get_parts(free)
+    tree = shapely.STRtree(parts)
+    grown = []
+    for seed in seeds:
+        g = seed.buffer(radius, quad_segs=4)
+        near = shapely.union_all(parts[tree.query(g, predicate="intersects")])
+        grown.append(g.intersection(near.intersection(shapely.box(*g.bounds))))  # clipped: free is the whole floor
+    return grown
+
+
+def _wall_regions(metric, leaves, wall_margin, min_width, door_width, out):
+    """Walkable pieces between the walls, split at the openings narrower than ``door_width`` (then, in what is
+    left, at those narrower than ``2 × min_width``: narrow corridors); returns (regions, openings, walls) with each
+    opening a polygon joining regions and ``walls`` the obstacle polygons."""
+    # windows and frames on the door layer are obstacles too: a door is the gap they leave in the wall
+    lines = _union([*metric["walls"], *metric.get("doors", [])]).simplify(0.002)
+    faces = shapely.get_parts(shapely.polygonize(shapely.get_parts(lines)))
+    # the closed faces thinner than WALL_CORE are the solid cores between the two faces of a wall
+    cores = faces[shapely.is_empty(shapely.buffer(faces, -WALL_CORE / 2, quad_segs=2))]
+    walls = shapely.union_all([lines.buffer(wall_margin, quad_segs=2), *cores])
+    barrier = shapely.union_all([walls, *leaves]) if leaves else walls
+    outline = None
     if "outline" in metric:
         outline = as_polygon(shapely.polygonize(shapely.get_parts(_union(metric["outline"]))))
-        enclosed = True
         if outline is None:
-            out.issues.append(MapIssue("outline_not_closed", "the outline layer has no closed polyline; the hull "
-                                       "of the walls is used"))
-            outline, enclosed = walls.convex_hull, False
-    else:
-        outline, enclosed = walls.convex_hull, False
+            out.issues.append(MapIssue("outline_not_closed", "the outline layer has no closed polyline; the "
+                                       "footprint of the walls is used"))
+    if outline is None:
+        outline = _footprint(walls, FACADE_GAP)
     free = outline.difference(barrier).simplify(0.01)
-    hull_edge = outline.exterior
-    if not enclosed:  # what touches the hull lies outside the building
-        free = shapely.union_all([p for p in shapely.get_parts(free) if p.distance(hull_edge) > 0.01])
-    # opening by min_width: door gaps and wall cores (between the two faces of a wall) fall out
-    seeds = [p for p in shapely.get_parts(free.buffer(-min_width)) if p.area > 0]
-    grown = [p.buffer(min_width).intersection(free) for p in seeds]
-    tree = shapely.STRtree(grown)
     regions = []
-    for i, g in enumerate(grown):  # what two grown seeds share is the opening between them, not a room
-        others = [grown[j] for j in tree.query(g, predicate="intersects").tolist() if j != i]
-        piece = g.difference(shapely.union_all(others)) if others else g
-        regions.extend(p for p in shapely.get_parts(piece) if p.area >= 2.0)
-    rest = free.difference(shapely.union_all(regions).buffer(0.01)) if regions else shapely.Polygon()
-    rest = rest.buffer(-0.06).buffer(0.06)  # drop the 0.1 m cores between wall faces, keep door gaps
-    necks = [p for p in shapely.get_parts(rest) if p.area >= 0.05]
-    return regions, necks
+    for radius in sorted({door_width / 2, min_width}, reverse=True):
+        rest = free.difference(shapely.union_all(regions)) if regions else free
+        grown = _grown_seeds(rest, radius)
+        tree = shapely.STRtree(grown)
+        for i, g in enumerate(grown):  # what two grown seeds share is the opening between them, not a room
+            others = [grown[j] for j in tree.query(g, predicate="intersects").tolist() if j != i]
+            piece = g.difference(shapely.union_all(others)) if others else g
+            regions.extend(p for p in shapely.get_parts(piece) if p.area >= 2.0)
+    if not regions:
+        return regions, [], walls
+    rest = free.difference(shapely.union_all(regions).buffer(0.01))
+    rest = rest.buffer(-0.005).buffer(0.005)  # drop the slivers along the regions
+    # each leftover piece grown back over the 1 cm seam: one region around it → part of it (corners, alcoves),
+    # more → the neck of an opening between them, none → a wall core or a sliver outside
+    pieces = [p.buffer(0.02, quad_segs=2).intersection(free.intersection(shapely.box(*p.buffer(0.05).bounds)))
+              for p in shapely.get_parts(rest) if p.area >= 0.05]
+    tree = shapely.STRtree(regions)
+    extra, necks = {}, []
+    for piece in pieces:
+        near = tree.query(piece, predicate="intersects").tolist()
+        if len(near) == 1:
+            extra.setdefault(near[0], []).append(piece)
+        elif near:
+            necks.append(piece)
+    for i, more in extra.items():
+        regions[i] = as_polygon(shapely.union_all([regions[i], *more]), min_area=1e-4)
+    return regions, necks, walls
 
 
 def _region_kind(region, stairs, lifts):
@@ -320,21 +361,31 @@ def _region_kind(region, stairs, lifts):
 
 
 def _door_portals(out, openings, level):
-    """A portal in each opening (a narrow neck or door leaf between scenes) that touches two or more."""
+    """A portal in each opening (a narrow neck of free space between scenes) that two or more scenes reach; each of
+    those scenes is extended over its side of the neck (the piece of the neck nearer to it than the portal, in one
+    piece with the portal), so that the portal lies inside them."""
     if not openings or not out.scenes:
         return
     tree = shapely.STRtree([s.geometry for s in out.scenes])
     dropped = 0
     for k, opening in enumerate(openings):
-        near = np.sort(tree.query(opening, predicate="dwithin", distance=0.15)).tolist()
-        if len(near) < 2:
+        centre = opening.centroid if opening.covers(opening.centroid) else opening.representative_point()
+        shares = {}
+        for i in np.sort(tree.query(opening, predicate="intersects")).tolist():
+            region = out.scenes[i].geometry
+            near = opening.intersection(region.buffer(centre.distance(region) + 0.01))
+            part = next((p for p in shapely.get_parts(near) if p.distance(centre) < 1e-6), None)
+            if part is not None and part.intersects(region):  # not a piece reached through a wall
+                shares[i] = part
+        if len(shares) < 2:
             dropped += 1
             continue
+        for i, share in shares.items():
+            out.scenes[i].geometry = as_polygon(shapely.union_all([out.scenes[i].geometry, share]), min_area=1e-4)
         rect = np.asarray(opening.minimum_rotated_rectangle.exterior.coords)
         width = float(np.hypot(*np.diff(rect, axis=0).T).max())
-        centre = opening.centroid if opening.covers(opening.centroid) else opening.representative_point()
         out.portals.append(Portal(f"d{k}@{level:g}", "door", float(level), Point(centre.coords[0]),
-                                  [out.scenes[i].scene_id for i in near], width, "dxf opening"))
+                                  [out.scenes[i].scene_id for i in shares], width, "dxf opening"))
     if dropped:
-        out.issues.append(MapIssue("opening_one_side", f"{dropped} narrow piece(s) of free space touch fewer than "
+        out.issues.append(MapIssue("opening_one_side", f"{dropped} narrow piece(s) of free space reach fewer than "
                                    "two scenes (wall cores, recesses): not portals"))
