@@ -200,8 +200,10 @@ class GraphParticleFilter:
         weighted = (others > 1) if guided else np.zeros(len(node), dtype=bool)
         if self.use_levels and self._has_vertical:
             weighted |= g.node_vertical[node]
-        out = np.empty(len(node), dtype=np.int64)
         heavy = weighted.nonzero()[0]
+        if heavy.size == len(node):  # the usual case past the no-choice lookup of _transitions
+            return self._choose_weighted(node, cur_slot, idx, guided)
+        out = np.empty(len(node), dtype=np.int64)
         if heavy.size:
             out[heavy] = self._choose_weighted(node[heavy], cur_slot[heavy], idx[heavy], guided)
         if heavy.size < len(node):  # uniform among the other segments: draw a slot, skip the arrival slot
