@@ -285,6 +285,12 @@ def _footprint(walls, gap):
     return filled.buffer(-gap / 2, quad_segs=2)
 
 
+def _box_around(geometry, margin=0.0):
+    """The bounding box of ``geometry`` grown by ``margin`` (to clip the floor-wide polygons before an overlay)."""
+    x0, y0, x1, y1 = geometry.bounds
+    return shapely.box(x0 - margin, y0 - margin, x1 + margin, y1 + margin)
+
+
 def _grown_seeds(free, radius):
     """The parts of ``free`` eroded by ``radius``, each dilated back by ``radius`` inside ``free``."""
     seeds = [p for p in shapely.get_parts(free.buffer(-radius, quad_segs=4)) if p.area > 0]
@@ -294,7 +300,7 @@ def _grown_seeds(free, radius):
     for seed in seeds:
         g = seed.buffer(radius, quad_segs=4)
         near = shapely.union_all(parts[tree.query(g, predicate="intersects")])
-        grown.append(g.intersection(near.intersection(shapely.box(*g.bounds))))  # clipped: free is the whole floor
+        grown.append(g.intersection(near.intersection(_box_around(g))))  # clipped: free is the whole floor
     return grown
 
 
@@ -307,7 +313,8 @@ def _wall_regions(metric, leaves, wall_margin, min_width, door_width, out):
     faces = shapely.get_parts(shapely.polygonize(shapely.get_parts(lines)))
     # the closed faces thinner than WALL_CORE are the solid cores between the two faces of a wall
     cores = faces[shapely.is_empty(shapely.buffer(faces, -WALL_CORE / 2, quad_segs=2))]
-    walls = shapely.union_all([lines.buffer(wall_margin, quad_segs=2), *cores])
+    # the union of the buffered segments: GEOS buffers one noded network of thousands of lines 5 × slower
+    walls = shapely.union_all([*shapely.buffer(shapely.get_parts(lines), wall_margin, quad_segs=2), *cores])
     barrier = shapely.union_all([walls, *leaves]) if leaves else walls
     outline = None
     if "outline" in metric:
@@ -333,7 +340,7 @@ def _wall_regions(metric, leaves, wall_margin, min_width, door_width, out):
     rest = rest.buffer(-0.005).buffer(0.005)  # drop the slivers along the regions
     # each leftover piece grown back over the 1 cm seam: one region around it → part of it (corners, alcoves),
     # more → the neck of an opening between them, none → a wall core or a sliver outside
-    pieces = [p.buffer(0.02, quad_segs=2).intersection(free.intersection(shapely.box(*p.buffer(0.05).bounds)))
+    pieces = [p.buffer(0.02, quad_segs=2).intersection(free.intersection(_box_around(p, 0.05)))
               for p in shapely.get_parts(rest) if p.area >= 0.05]
     tree = shapely.STRtree(regions)
     extra, necks = {}, []
@@ -348,6 +355,9 @@ def _wall_regions(metric, leaves, wall_margin, min_width, door_width, out):
     return regions, necks, walls
 
 
+CORRIDOR_WIDTH = 4.0  # m: a long scene no wider than this is a corridor
+
+
 def _region_kind(region, stairs, lifts):
     if lifts is not None and region.intersection(lifts).length > 1.0 and region.area < 20:
         return "elevator"
@@ -356,6 +366,10 @@ def _region_kind(region, stairs, lifts):
     rect = region.minimum_rotated_rectangle
     sides = np.hypot(*np.diff(np.asarray(rect.exterior.coords)[:3], axis=0).T)
     if len(sides) == 2 and min(sides) > 0 and max(sides) / min(sides) >= 3 and min(sides) < 5:
+        return "corridor"
+    # bent or branching corridors: narrow (widest inscribed circle) and long for that width
+    width = 2 * shapely.maximum_inscribed_circle(region, 0.05).length
+    if 0 < width <= CORRIDOR_WIDTH and region.area >= 4 * width ** 2:
         return "corridor"
     return "hall" if region.area > 300 else "room"
 
@@ -373,7 +387,8 @@ def _door_portals(out, openings, level):
         shares = {}
         for i in np.sort(tree.query(opening, predicate="intersects")).tolist():
             region = out.scenes[i].geometry
-            near = opening.intersection(region.buffer(centre.distance(region) + 0.01))
+            reach = centre.distance(region) + 0.01
+            near = opening.intersection(region.intersection(_box_around(opening, reach + 0.05)).buffer(reach))
             part = next((p for p in shapely.get_parts(near) if p.distance(centre) < 1e-6), None)
             if part is not None and part.intersects(region):  # not a piece reached through a wall
                 shares[i] = part
