@@ -2,6 +2,7 @@
 
 from qgis.core import (
     QgsProcessingParameterCrs,
+    QgsProcessingParameterDefinition,
     QgsProcessingParameterEnum,
     QgsProcessingParameterFile,
     QgsProcessingParameterNumber,
@@ -24,6 +25,7 @@ class ImportCad(PedNavAlgorithm):
     GCPS = "GCPS"
     GCP_CRS = "GCP_CRS"
     CRS = "CRS"
+    DOOR_WIDTH = "DOOR_WIDTH"
 
     ALG_ID = "importcad"
     DISPLAY_NAME = "Import CAD plan (scenes and portals)"
@@ -39,10 +41,15 @@ class ImportCad(PedNavAlgorithm):
         "→ doors, *WALL* / *GLAZ* / 墙 → walls, *OUTLINE* / *Contour* / *FACADE* → outline, *ZONE* / *ROOM* "
         "/ *SPACE* / *AREA* → rooms, *Text* → labels (AIA A-WALL, A-DOOR, A-FLOR-STRS, A-EVTR match). When no "
         "layer matches walls or rooms the error lists the layers found.\n"
-        "Closed room outlines become scenes directly. Otherwise the walkable space is the floor outline (or "
-        "what the walls enclose) minus the walls, split at the openings narrower than 1.2 m (door gaps), "
-        "which become door portals; door leaves drawn as swing arcs close their opening. Stairs/elevator "
-        "geometry sets the scene kind; labels name the scenes.\n"
+        "Closed room outlines become scenes directly. Otherwise the walkable space is the floor outline (or, "
+        "without one, the footprint of the walls: the walls closed over gaps narrower than 5 m, so the outside "
+        "does not leak in through doors, windows and entrances) minus the walls grown by 5 cm; linework on "
+        "door/window layers (windows, frames) is an obstacle too, and door leaves drawn as swing arcs close "
+        "their opening. It is split into scenes at the openings narrower than the door width (then, in what "
+        "is left, at those narrower than 1.2 m); each opening becomes a door portal inside the scenes on both "
+        "sides. Long scenes up to 4 m wide are corridors, stairs/elevator geometry sets those kinds; labels "
+        "name the scenes.\n"
+        "Door width (advanced, default 2 m): the widest wall gap that still separates two scenes.\n"
         "Units: auto ($INSUNITS) or mm, cm, m, in, ft. Level: the level of the plan.\n"
         "Georeferencing: GCPS 'x,y>X,Y;...' (drawing coordinates > coordinates in GCP CRS; 2 points: "
         "similarity, 3 or more: affine, least squares, RMS reported); without them CRS gives the projected "
@@ -64,6 +71,10 @@ class ImportCad(PedNavAlgorithm):
                                                     "EPSG:4326", optional=True))
         self.addParameter(QgsProcessingParameterCrs(self.CRS, self.tr("CRS of the drawing (without control points)"),
                                                     optional=True))
+        door = QgsProcessingParameterNumber(self.DOOR_WIDTH, self.tr("Door width: wider gaps do not split scenes (m)"),
+                                            QgsProcessingParameterNumber.Double, 2.0, minValue=0.5, maxValue=10.0)
+        door.setFlags(door.flags() | QgsProcessingParameterDefinition.FlagAdvanced)
+        self.addParameter(door)
         add_scene_outputs(self)
 
     def process(self, parameters, context, feedback):
@@ -82,6 +93,8 @@ class ImportCad(PedNavAlgorithm):
         scene_set = scenes_from_cad(entities, parse_layer_roles(self.parameterAsString(parameters, self.LAYER_ROLES,
                                                                                        context)),
                                     scale, self.parameterAsDouble(parameters, self.LEVEL, context), gcps, gcp_crs,
-                                    None if gcps else crs, progress=progress_callback(feedback, 0, 90))
+                                    None if gcps else crs,
+                                    door_width=self.parameterAsDouble(parameters, self.DOOR_WIDTH, context),
+                                    progress=progress_callback(feedback, 0, 90))
         feedback.pushInfo(f"{len(scene_set.scenes)} scenes, {len(scene_set.portals)} portals")
         return write_scene_outputs(self, parameters, context, scene_set, feedback)
