@@ -2,13 +2,15 @@
 
 import math
 
+import networkx as nx
 import numpy as np
 import pytest
+import shapely
 from shapely.geometry import LineString, Point, Polygon, box
 
 from pednav.core.crs import LocalFrame
 from pednav.core.graphs.common import ScenePaths
-from pednav.core.graphs.portal import build_portal_graph
+from pednav.core.graphs.portal import COVER_RADIUS, build_portal_graph
 from pednav.core.graphs.validate import check_graph
 from pednav.core.maps.scenes import Portal, Scene, SceneSet
 from pednav.core.navgraph import NavGraph
@@ -151,3 +153,26 @@ def test_scene_paths_many_targets_match_pairwise_astar():
         single = ScenePaths(poly, pts).route(0, b)
         assert LineString(coords).length == pytest.approx(LineString(single).length, abs=1e-9)
     assert LineString(sweep[4]).length > 2 * 19  # down and up round the inner wall
+
+
+def test_dead_end_hall_gets_interior_nodes_covering_it():
+    """Two doors at the west end of a 20 m hall: their link runs along the wall, so interior nodes (greedy
+    farthest point) are added until every point of the hall is within COVER_RADIUS of an edge."""
+    hall = box(0, 0, 20, 6)
+    doors = [Portal("a", "door", 0.0, Point(0, 1), ["H"]), Portal("b", "door", 0.0, Point(0, 5), ["H"])]
+    ss = scene_set([Scene("H", "hall", frozenset({0.0}), True, hall)], doors)
+    graph, _, issues = build_portal_graph(ss, PROFILES)
+    interior = np.flatnonzero(graph.node_kind == "interior")
+    assert 1 <= len(interior) <= 6
+    assert set(graph.node_ref[interior]) == {"H"}
+    edges = shapely.union_all(graph.edge_geometry)
+    gx, gy = np.meshgrid(np.arange(0.25, 20, 0.5), np.arange(0.25, 6, 0.5))
+    assert shapely.distance(edges, shapely.points(gx.ravel(), gy.ravel())).max() <= COVER_RADIUS + 0.5
+    assert check_graph(graph, ss).edges_outside == []
+    assert nx.is_connected(graph.to_networkx())
+    assert not [i for i in issues if i.kind == "few_portals"]
+    # a room is entered through its doors only: no interior node
+    ss = scene_set([Scene("R", "room", frozenset({0.0}), True, hall)],
+                   [Portal(p.portal_id, "door", 0.0, p.point, ["R"]) for p in doors])
+    graph, _, _ = build_portal_graph(ss, PROFILES)
+    assert graph.n_edges == 1 and "interior" not in set(graph.node_kind)

@@ -25,7 +25,7 @@ class GraphCheck:
     edges_crossing_walls: list = field(default_factory=list)
     portals_without_scene: list = field(default_factory=list)
     rooms_with_unreachable_doors: list = field(default_factory=list)
-    components_per_level: dict = field(default_factory=dict)  # level -> sizes (nodes) of parts with ≥ 1 edge
+    components_per_level: dict = field(default_factory=dict)  # level -> part sizes (non-interior nodes)
     vertical_levels: set = field(default_factory=set)  # (level_from, level_to) pairs joined by vertical edges
 
 
@@ -71,7 +71,8 @@ def check_graph(graph, scene_set, walls=None, tolerance=0.01, profile=None):
         horizontal = [(int(a), int(b)) for a, b, lf, lt in zip(graph.edge_a, graph.edge_b, graph.edge_level_from,
                                                                 graph.edge_level_to) if lf == lt == level]
         sub = nx.Graph(horizontal)
-        out.components_per_level[float(level)] = sorted((len(c) for c in nx.connected_components(sub)),
+        interior = set(np.flatnonzero(graph.node_kind == "interior").tolist())  # coverage points, not places
+        out.components_per_level[float(level)] = sorted((len(c - interior) for c in nx.connected_components(sub)),
                                                          reverse=True)
     vertical = graph.edge_level_from != graph.edge_level_to
     out.vertical_levels = {(float(a), float(b)) for a, b in zip(graph.edge_level_from[vertical],
