@@ -1,9 +1,12 @@
-"""CAD import on the real ShanghaiTech SIST F1 plan (mm, CJK layers, walls with door gaps, windows on the door
-layer, no floor outline): meaningful scenes and portals, and a portal graph that passes the issue-3 checks."""
+"""CAD import of plans without an outline whose facades have windows and entrances: a constructed one, and the real
+ShanghaiTech SIST F1 plan (mm, CJK layers, walls with door gaps, windows on the door layer): meaningful scenes and
+portals, and a portal graph that passes the issue-3 checks."""
 
 import time
 
+import ezdxf
 import pytest
+import shapely
 from shapely.geometry import Point
 
 from pednav.core.graphs.portal import build_portal_graph
@@ -11,7 +14,40 @@ from pednav.core.graphs.validate import check_graph
 from pednav.core.maps.cad import read_cad, scenes_from_cad
 from pednav.core.profiles import load_profiles
 
-pytestmark = pytest.mark.realdata
+
+def test_facade_with_window_and_entrance_keeps_the_outside_out(tmp_path):
+    """Two 5 × 4 m rooms (0.2 m walls, mm) with a 1 m door between them; the south facade has a 3 m window drawn on
+    the door layer in room A and a 1 m entrance gap in room B."""
+    doc = ezdxf.new("R2010")
+    doc.header["$INSUNITS"] = 4
+    msp = doc.modelspace()
+    wall = {"layer": "A-WALL"}
+    for face in ([(2000, 0), (0, 0), (0, 4400), (10400, 4400), (10400, 0), (8000, 0)], [(7000, 0), (5000, 0)],
+                 [(5100, 2700), (5100, 4200), (200, 4200), (200, 200), (2000, 200)], [(5000, 200), (5100, 200),
+                  (5100, 1700)], [(5300, 2700), (5300, 4200), (10200, 4200), (10200, 200), (8000, 200)],
+                 [(7000, 200), (5300, 200), (5300, 1700)], [(5100, 1700), (5300, 1700)],
+                 [(5100, 2700), (5300, 2700)], [(2000, 0), (2000, 200)], [(5000, 0), (5000, 200)],
+                 [(7000, 0), (7000, 200)], [(8000, 0), (8000, 200)]):
+        msp.add_lwpolyline(face, dxfattribs=wall)
+    for y in (0, 100, 200):  # the window: three glazing lines across the 3 m gap, on the door/window layer
+        msp.add_line((2000, y), (5000, y), dxfattribs={"layer": "A-DOOR"})
+    doc.saveas(tmp_path / "facade.dxf")
+    entities, scale = read_cad(tmp_path / "facade.dxf")
+    ss = scenes_from_cad(entities, scale=scale, crs="EPSG:32632")
+    assert len(ss.scenes) == 2
+    room_a, room_b = sorted(ss.scenes, key=lambda s: s.geometry.centroid.x)
+    inside = shapely.box(0, 0.25, 10.4, 4.4)  # north of the facade's inner face (+ 5 cm wall margin)
+    for room in (room_a, room_b):  # each within its room, plus its side of the door gap
+        assert 18.0 < room.geometry.intersection(inside).area < 4.8 * 3.9 + 0.3 * 0.9 / 2 + 0.01
+    assert room_a.geometry.bounds[1] >= 0.25 - 1e-6  # the window is a wall: room A stops at the facade's inner face
+    threshold = room_b.geometry.difference(inside)  # room B takes the entrance gap, up to the facade line
+    assert threshold.area == pytest.approx(0.9 * 0.25, abs=0.03)
+    assert 6.95 < threshold.bounds[0] < threshold.bounds[2] < 8.05 and threshold.bounds[1] < 0.01
+    doors = [p for p in ss.portals if p.kind == "door"]
+    assert len(doors) == 1 and doors[0].point.distance(Point(5.2, 2.2)) < 0.15
+    graph, _, _ = build_portal_graph(ss, load_profiles())
+    check = check_graph(graph, ss, walls=ss.walls)
+    assert check.edges_outside == [] and check.edges_crossing_walls == []
 
 
 @pytest.fixture(scope="module")
@@ -27,6 +63,7 @@ def sist(data_dir):
     return scene_set, graph, issues
 
 
+@pytest.mark.realdata
 def test_sist_scenes_are_rooms_and_corridors_not_one_region(sist):
     scene_set, _, _ = sist
     areas = sorted(s.geometry.area for s in scene_set.scenes)
@@ -44,6 +81,7 @@ def test_sist_scenes_are_rooms_and_corridors_not_one_region(sist):
     assert all(s.geometry.intersection(walls).area < 1e-3 for s in scene_set.scenes)
 
 
+@pytest.mark.realdata
 def test_sist_portals_open_between_scenes(sist):
     scene_set, _, _ = sist
     index = scene_set.scene_index()
@@ -56,6 +94,7 @@ def test_sist_portals_open_between_scenes(sist):
     assert sum(1 for p in doors if 0.6 <= p.width <= 2.0) >= 0.6 * len(doors)
 
 
+@pytest.mark.realdata
 def test_sist_portal_graph_passes_the_checks(sist):
     scene_set, graph, issues = sist
     assert len(graph.edge_id) > 1000

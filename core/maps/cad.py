@@ -7,12 +7,14 @@ expose the header).  CAD layer names map to roles with glob patterns
 ``stairs``, ``elevators``, ``outline``, ``rooms``, ``labels``, ``ignore``.
 
 - With ``rooms`` polylines, each closed room outline is a scene.
-- Else the walkable space is the floor outline (``outline`` polylines, or the
-  convex hull of the walls, keeping only what is enclosed) minus the walls
-  and door leaves grown by ``wall_margin``, opened by ``min_width`` so that the
-  gaps between the two faces of a wall vanish; its pieces are the scenes, so
-  they split at door openings, and each door (a connected group of door-layer
-  geometry) is a portal joining the scenes on both sides.
+- Else the walkable space is the floor outline (``outline`` polylines, or
+  the footprint of the walls: the obstacles closed over gaps narrower than
+  :data:`FACADE_GAP`, so the outside does not leak in) minus the obstacles:
+  wall and door-layer linework (windows, frames) grown by ``wall_margin``,
+  thin closed wall faces and door leaves.  It is split into scenes at the
+  openings narrower than ``door_width`` (then ``2 × min_width``) by opening
+  (erode, dilate back); the necks left between two scenes are the doors, a
+  portal each, and every scene takes its side of the neck.
 - Scenes crossed by stairs / elevator geometry get those kinds; elongated
   ones are corridors, large ones halls, the rest rooms; text labels inside
   name them.
