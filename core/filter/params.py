@@ -20,7 +20,7 @@ class FilterParams:
     # --- propagation (§V.3.2) ---
     p_uturn: float = 0.02  # p(demi-tour): probability that a particle turns back at a step
     beta_max_deg: float = 15.0  # βmax of β ~ U(−βmax, βmax), redrawn at each step (E. 118)
-    sigma_k_walk: float = 0.01  # σ of the k random walk k ← k + N(0, σ) (E. 121–122; the thesis reuses σk)
+    sigma_k_walk: float = 0.005  # σ of the k random walk k ← k + N(0, σ) (E. 121–122; the thesis reuses σk)
     k_min: float = 0.5  # k is clipped to [k_min, k_max]
     k_max: float = 1.6  # upper bound of k
     alpha_probs: tuple = (0.15, 0.70, 0.15)  # P(α = 0, 1, 2) (E. 123)
