@@ -45,6 +45,9 @@ def test_facade_with_window_and_entrance_keeps_the_outside_out(tmp_path):
     assert 6.95 < threshold.bounds[0] < threshold.bounds[2] < 8.05 and threshold.bounds[1] < 0.01
     doors = [p for p in ss.portals if p.kind == "door"]
     assert len(doors) == 1 and doors[0].point.distance(Point(5.2, 2.2)) < 0.15
+    entrances = [p for p in ss.portals if p.kind == "building_entrance"]  # the 1 m gap; the window is no entrance
+    assert len(entrances) == 1 and entrances[0].scenes == [room_b.scene_id]
+    assert entrances[0].point.distance(Point(7.5, 0.0)) < 0.01 and entrances[0].width == pytest.approx(0.9, abs=0.05)
     graph, _, _ = build_portal_graph(ss, load_profiles())
     check = check_graph(graph, ss, walls=ss.walls)
     assert check.edges_outside == [] and check.edges_crossing_walls == []
@@ -82,7 +85,7 @@ def test_sist_scenes_are_rooms_and_corridors_not_one_region(sist):
 
 
 @pytest.mark.realdata
-def test_sist_portals_open_between_scenes(sist):
+def test_sist_portals_open_between_scenes_and_to_the_outside(sist):
     scene_set, _, _ = sist
     index = scene_set.scene_index()
     doors = [p for p in scene_set.portals if p.kind == "door"]
@@ -90,6 +93,8 @@ def test_sist_portals_open_between_scenes(sist):
     assert all(len(p.scenes) >= 2 for p in doors)
     assert all(index[sid].geometry.distance(p.point) <= 0.004 for p in scene_set.portals for sid in p.scenes)
     assert all(p.width > 0.3 for p in doors)
+    entrances = [p for p in scene_set.portals if p.kind == "building_entrance"]
+    assert 10 <= len(entrances) <= 80 and all(len(p.scenes) == 1 for p in entrances)
     # most door openings are door-sized (0.6–2 m); a few necks are long seams inside open space
     assert sum(1 for p in doors if 0.6 <= p.width <= 2.0) >= 0.6 * len(doors)
 

@@ -14,7 +14,9 @@ expose the header).  CAD layer names map to roles with glob patterns
   thin closed wall faces and door leaves.  It is split into scenes at the
   openings narrower than ``door_width`` (then ``2 × min_width``) by opening
   (erode, dilate back); the necks left between two scenes are the doors, a
-  portal each, and every scene takes its side of the neck.
+  portal each, and every scene takes its side of the neck.  Without an
+  outline, gaps in the facade open onto one scene: ``building_entrance``
+  portals.
 - Scenes crossed by stairs / elevator geometry get those kinds; elongated
   ones are corridors, large ones halls, the rest rooms; text labels inside
   name them.
@@ -30,6 +32,7 @@ from contextlib import contextmanager
 
 import numpy as np
 import shapely
+import shapely.ops
 from shapely.geometry import Point
 
 from ..crs import LocalFrame, parse_crs
@@ -205,9 +208,10 @@ def scenes_from_cad(entities, layer_roles=None, scale=None, level=0.0, gcps=None
         regions = _closed_outlines(metric["rooms"])
         doors = []
         walls = _union(metric["walls"]).buffer(wall_margin) if "walls" in metric else None
+        floor = None
     else:
         leaves = [d for d in (_door_leaf(a) for a in metric.pop("swings", [])) if d is not None]
-        regions, doors, walls = _wall_regions(metric, leaves, wall_margin, min_width, door_width, out)
+        regions, doors, walls, floor = _wall_regions(metric, leaves, wall_margin, min_width, door_width, out)
     stairs = _union(metric.get("stairs", [])) if "stairs" in metric else None
     lifts = _union(metric.get("elevators", [])) if "elevators" in metric else None
     for k, region in enumerate(regions):
@@ -217,6 +221,8 @@ def scenes_from_cad(entities, layer_roles=None, scale=None, level=0.0, gcps=None
                                 "dxf region", None, ("stairs",) if kind == "stairs" else ()))
     progress(0.7, "doors")
     _door_portals(out, doors, level)
+    if floor is not None:
+        _entrance_portals(out, floor, walls, level)
     connect_open_scenes(out, prefix=f"c{level:g}_")
     glue_portals(out)
     if walls is not None:
@@ -308,8 +314,8 @@ def _grown_seeds(free, radius):
 
 def _wall_regions(metric, leaves, wall_margin, min_width, door_width, out):
     """Walkable pieces between the walls, split at the openings narrower than ``door_width`` (then, in what is
-    left, at those narrower than ``2 × min_width``: narrow corridors); returns (regions, openings, walls) with each
-    opening a polygon joining regions and ``walls`` the obstacle polygons."""
+    left, at those narrower than ``2 × min_width``: narrow corridors); returns (regions, openings, walls, floor)
+    with each opening a polygon joining regions, ``walls`` the obstacle polygons and ``floor`` the floor polygon."""
     # windows and frames on the door layer are obstacles too: a door is the gap they leave in the wall
     lines = _union([*metric["walls"], *metric.get("doors", [])]).simplify(0.002)
     faces = shapely.get_parts(shapely.polygonize(shapely.get_parts(lines)))
@@ -337,7 +343,7 @@ def _wall_regions(metric, leaves, wall_margin, min_width, door_width, out):
             piece = g.difference(shapely.union_all(others)) if others else g
             regions.extend(p for p in shapely.get_parts(piece) if p.area >= 2.0)
     if not regions:
-        return regions, [], walls
+        return regions, [], walls, outline
     rest = free.difference(shapely.union_all(regions).buffer(0.01))
     rest = rest.buffer(-0.005).buffer(0.005)  # drop the slivers along the regions
     # each leftover piece grown back over the 1 cm seam: one region around it → part of it (corners, alcoves),
@@ -354,7 +360,7 @@ def _wall_regions(metric, leaves, wall_margin, min_width, door_width, out):
             necks.append(piece)
     for i, more in extra.items():
         regions[i] = as_polygon(shapely.union_all([regions[i], *more]), min_area=1e-4)
-    return regions, necks, walls
+    return regions, necks, walls, outline
 
 
 CORRIDOR_WIDTH = 4.0  # m: a long scene no wider than this is a corridor
@@ -406,3 +412,25 @@ def _door_portals(out, openings, level):
     if dropped:
         out.issues.append(MapIssue("opening_one_side", f"{dropped} narrow piece(s) of free space reach fewer than "
                                    "two scenes (wall cores, recesses): not portals"))
+
+
+MIN_ENTRANCE = 0.6  # m: narrower gaps in the facade are not passable
+
+
+def _entrance_portals(out, floor, walls, level):
+    """A ``building_entrance`` portal on each stretch of the floor's edge that is no wall (a gap in the facade
+    between MIN_ENTRANCE and FACADE_GAP wide), at its middle, in the one scene that reaches it."""
+    clearance = 0.03  # m: off the walls, so that the floor's edge along a wall is no gap
+    gaps = shapely.line_merge(floor.boundary.difference(walls.buffer(clearance, quad_segs=2)))
+    scenes = out.scenes
+    tree = shapely.STRtree([s.geometry for s in scenes])
+    for k, gap in enumerate(p for p in shapely.get_parts(gaps) if p.length + 2 * clearance >= MIN_ENTRANCE):
+        middle = gap.interpolate(0.5, normalized=True)
+        near = tree.query(middle, predicate="dwithin", distance=0.05).tolist()
+        if len(near) != 1:  # reached by no scene (a recess outside) or by several (no single room behind it)
+            continue
+        region = scenes[near[0]].geometry
+        point = shapely.ops.nearest_points(region, middle)[0]
+        out.portals.append(Portal(f"e{k}@{level:g}", "building_entrance", float(level), Point(point.coords[0]),
+                                  [scenes[near[0]].scene_id], float(gap.length + 2 * clearance),
+                                  "dxf facade gap"))
