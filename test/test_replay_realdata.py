@@ -43,8 +43,9 @@ def test_hcu_graph_filter_beats_pdr_and_follows_the_floors(hcu, realdata):
     r = run_replay(trace, graph, ReplayConfig(seed=1), steps=steps, walkable=realdata.walkable_of(scenes))
     g, pdr = r.stats["graph"], r.stats["pdr"]
     assert g["n"] > 170
-    assert g["mean"] < 0.8 * pdr["mean"] and g["p75"] < 0.85 * pdr["p75"]
-    assert g["mean"] < 6.5
+    # measured over seeds 1-20: mean 3.44 m (max 4.12) vs PDR 7.50 m; p75 4.40 m (max 5.57) vs 9.47 m
+    assert g["mean"] < 0.6 * pdr["mean"] and g["p75"] < 0.65 * pdr["p75"]
+    assert g["mean"] < 4.5
     # floors: EG, then 1OG after the stairs, then 4OG after the lift, as the barometer says
     assert r.level[0] == 0 and r.level[-1] == 4
     assert set(np.unique(r.level)) == {0.0, 1.0, 4.0}
@@ -57,6 +58,33 @@ def test_hcu_graph_filter_beats_pdr_and_follows_the_floors(hcu, realdata):
     wrong = r.t[np.abs(r.level - r.reference_level) > 0.5]
     assert np.count_nonzero((wrong < t_change - 1e-6) | (wrong >= t_1og)) <= 3
     assert r.stats["surface"]["n"] == g["n"]
+
+
+def test_hcu_portal_graph_reaches_the_walk(hcu):
+    """The walk is near the portal graph of its floor: the start, in the dead end of the EG hall, was 6.8 m
+    from every portal link before the interior nodes; the waypoints include both ends of the stairs."""
+    import shapely
+
+    graph, _, trace, _ = hcu
+    ref, waypoints = trace.reference, trace.meta["waypoints"]
+    geoms = np.asarray(graph.edge_geometry, dtype=object)
+    flat = graph.edge_level_from == graph.edge_level_to
+
+    def distance(x, y, level):
+        return shapely.distance(geoms[flat & (graph.edge_level_from == level)], shapely.Point(x, y)).min()
+
+    assert distance(ref.x[0], ref.y[0], 0.0) <= 4.5
+    assert max(distance(x, y, lv) for x, y, lv in zip(waypoints.x, waypoints.y, waypoints.level)) < 3.0
+
+
+def test_hcu_mesh_graph_beats_pdr(hcu, realdata):
+    from pednav.core.replay import ReplayConfig, run_replay
+
+    _, scenes, trace, steps = hcu
+    mesh = realdata.build_graph("mesh", scenes)
+    r = run_replay(trace, mesh, ReplayConfig(seed=1), steps=steps)
+    g, pdr = r.stats["graph"], r.stats["pdr"]
+    assert g["mean"] < 0.75 * pdr["mean"] and r.level[-1] == 4
 
 
 def test_hcu_landmarks_and_determinism(hcu):
