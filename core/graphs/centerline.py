@@ -21,12 +21,12 @@ from .common import (
     GraphAssembly,
     ScenePaths,
     edge_obstacles,
+    finish_graph,
     grow,
     portal_nodes,
     scene_centre,
     vertical_edges_only,
 )
-from .portal import report_levels
 
 
 def skeleton(polygon, spacing=0.25, prune=1.0):
@@ -115,10 +115,7 @@ def build_centerline_graph(scene_set, profiles, spacing=0.25, prune=1.0, progres
             _scene_centerline(asm, scene, level, members, scene_set.portals, node_of, skel, obstacles, issues)
     progress(0.9, "vertical links")
     vertical_edges_only(asm, scene_set, node_of, in_scene, issues)
-    graph, extras = asm.finish(profiles)
-    report_levels(graph, issues)
-    progress(1.0, f"{graph.n_nodes} nodes, {graph.n_edges} edges")
-    return graph, extras, issues
+    return finish_graph(asm, profiles, issues, progress)
 
 
 def _scene_centerline(asm, scene, level, members, portals, node_of, skel, obstacles, issues):

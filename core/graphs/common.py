@@ -441,3 +441,25 @@ def vertical_edges_only(asm, scene_set, node_of, in_scene, issues):
                       {k: len(members) + t for t, k in enumerate(ks)})
     for k, link in enumerate(links):
         add_vertical_edges(asm, scene_set, link, k, paths, node_of, issues)
+
+
+def report_levels(graph, issues):
+    """Report levels whose graph falls apart into several components."""
+    g = graph.to_networkx()
+    for level in np.unique(graph.node_level):
+        nodes = [int(n) for n, lv in zip(graph.node_id, graph.node_level) if lv == level]
+        sub = g.subgraph(nodes)
+        parts = [c for c in nx.connected_components(sub) if len(c) > 1]
+        if len(parts) > 1:
+            sizes = sorted((len(c) for c in parts), reverse=True)
+            issues.append(MapIssue("level_split", f"level {level:g}: {len(parts)} connected parts "
+                                   f"(sizes {', '.join(map(str, sizes[:8]))}{'…' if len(sizes) > 8 else ''})"))
+
+
+def finish_graph(asm, profiles, issues, progress):
+    """The assembled ``NavGraph`` with its per-profile costs, the level-split report and the last progress:
+    (graph, extras, issues), what every builder returns."""
+    graph, extras = asm.finish(profiles)
+    report_levels(graph, issues)
+    progress(1.0, f"{graph.n_nodes} nodes, {graph.n_edges} edges")
+    return graph, extras, issues

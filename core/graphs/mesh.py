@@ -15,8 +15,15 @@ from scipy.spatial import cKDTree
 from ..errors import InputError
 from ..maps.scenes import MapIssue
 from ..progress import no_progress
-from .common import GraphAssembly, ScenePaths, edge_obstacles, grow, portal_nodes, vertical_edges_only
-from .portal import report_levels
+from .common import (
+    GraphAssembly,
+    ScenePaths,
+    edge_obstacles,
+    finish_graph,
+    grow,
+    portal_nodes,
+    vertical_edges_only,
+)
 
 SHAPES = ("square", "hex")
 
@@ -67,10 +74,7 @@ def build_mesh_graph(scene_set, profiles, cell_size=1.0, shape="square", progres
                                    p.portal_id))
     progress(0.9, "vertical links")
     vertical_edges_only(asm, scene_set, node_of, in_scene, issues)
-    graph, extras = asm.finish(profiles)
-    report_levels(graph, issues)
-    progress(1.0, f"{graph.n_nodes} nodes, {graph.n_edges} edges")
-    return graph, extras, issues
+    return finish_graph(asm, profiles, issues, progress)
 
 
 def _mesh_scene(asm, scene, level, members, portals, node_of, cell_size, shape, radius):

@@ -12,7 +12,6 @@ through the shaft or flight.  Each edge gets per-profile costs from the
 profile table.
 """
 
-import networkx as nx
 import numpy as np
 import shapely
 from shapely.geometry import MultiLineString
@@ -25,6 +24,7 @@ from .common import (
     add_vertical_edges,
     edge_obstacles,
     edge_width,
+    finish_graph,
     grow,
     portal_nodes,
     vertical_links,
@@ -86,10 +86,7 @@ def build_portal_graph(scene_set, profiles, progress=None):
     progress(0.9, "vertical links")
     for k, link in enumerate(links):
         add_vertical_edges(asm, scene_set, link, k, paths, node_of, issues)
-    graph, extras = asm.finish(profiles)
-    report_levels(graph, issues)
-    progress(1.0, f"{graph.n_nodes} nodes, {graph.n_edges} edges")
-    return graph, extras, issues
+    return finish_graph(asm, profiles, issues, progress)
 
 
 def _join_pairs(asm, scene, sp, ends, firsts, issues):
@@ -159,16 +156,3 @@ def _link_distance(free, pts, i, j, samples):
     if not len(seen):
         return np.full(len(samples), np.inf)
     return shapely.distance(shapely.multilinestrings(seen), samples)
-
-
-def report_levels(graph, issues):
-    """Report levels whose graph falls apart into several components."""
-    g = graph.to_networkx()
-    for level in np.unique(graph.node_level):
-        nodes = [int(n) for n, lv in zip(graph.node_id, graph.node_level) if lv == level]
-        sub = g.subgraph(nodes)
-        parts = [c for c in nx.connected_components(sub) if len(c) > 1]
-        if len(parts) > 1:
-            sizes = sorted((len(c) for c in parts), reverse=True)
-            issues.append(MapIssue("level_split", f"level {level:g}: {len(parts)} connected parts "
-                                   f"(sizes {', '.join(map(str, sizes[:8]))}{'…' if len(sizes) > 8 else ''})"))
