@@ -8,6 +8,7 @@ error across runs and traces (Figure 104), time series of k (Figure 99) and
 import base64
 import html
 import io
+import textwrap
 from dataclasses import dataclass, field
 
 import matplotlib
@@ -129,13 +130,15 @@ def _boxplots(traces):
         for run, (_t, e) in tr.errors.items():
             if np.isfinite(e).any():
                 data.append(e[np.isfinite(e)])
-                labels.append(f"{tr.name}\n{run}")
+                # one trace: its name is in the title; several: wrapped so that the labels do not overlap
+                labels.append(run if len(traces) == 1 else f"{textwrap.fill(tr.name, 18)}\n{run}")
     if not data:
         return ""
-    fig, ax = plt.subplots(figsize=(max(5, 1.3 * len(data)), 4))
+    fig, ax = plt.subplots(figsize=(max(5, 1.8 * len(data)), 4.4))
     ax.boxplot(data, labels=labels, sym="r+")
     ax.set_ylabel("planimetric error (m)")
-    ax.set_title("error per run and trace (Figure 104)")
+    ax.set_title(f"error per run (Figure 104): {traces[0].name}" if len(traces) == 1
+                 else "error per run and trace (Figure 104)", fontsize=9)
     plt.setp(ax.get_xticklabels(), fontsize=7)
     return _png(fig)
 
