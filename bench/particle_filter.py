@@ -58,6 +58,7 @@ class LoopFilter:
     """The same model as GraphParticleFilter, one particle at a time (no numpy over particles)."""
 
     def __init__(self, ga, params, n, seed):
+        self.uniform = params.branch_proposal == "uniform"
         # Python lists: element access is cheaper than on numpy arrays, which is fair to the loop
         self.g = SimpleNamespace(**{k: getattr(ga, k).tolist() for k in (
             "length", "seg_a", "seg_b", "azimuth", "sigma_heading", "indptr", "indices")})
@@ -76,7 +77,10 @@ class LoopFilter:
         self.gamma = [off * (2 * self.r.random() - 1) for _ in range(n)]
 
     def pick(self, cands, node, aim, sigma_pdr):
-        """The heading branch model (branch_proposal="heading"): ∝ heading likelihood of leaving along it."""
+        """The branch at ``node``: uniform (the thesis, Figure 80) or the heading branch model
+        (branch_proposal="heading"): ∝ heading likelihood of leaving along it."""
+        if self.uniform:
+            return cands[int(self.r.random() * len(cands))]
         g = self.g
         weights = []
         for c in cands:
@@ -150,10 +154,10 @@ def timed(fn, repeat):
     return min(wall), min(cpu)
 
 
-def bench_vectorised(ga, steps, start, n, repeat):
+def bench_vectorised(ga, steps, start, n, repeat, params):
     """(best wall p-steps/s, best CPU p-steps/s, peak traced bytes of one more run)."""
     def one():
-        GraphParticleFilter(ga, FilterParams(), n, np.random.default_rng(1)).run(steps, start, cloud_size=200)
+        GraphParticleFilter(ga, params, n, np.random.default_rng(1)).run(steps, start, cloud_size=200)
 
     wall, cpu = timed(one, repeat)
     tracemalloc.start()
@@ -163,13 +167,13 @@ def bench_vectorised(ga, steps, start, n, repeat):
     return len(steps) * n / wall, len(steps) * n / cpu, peak
 
 
-def bench_loop(ga, steps, start, n, max_seconds, repeat):
+def bench_loop(ga, steps, start, n, max_seconds, repeat, params):
     """(best wall p-steps/s, best CPU p-steps/s) of the loop, each run stopping after ``max_seconds``."""
     dist, dp = ga.project(*start)
     near = np.flatnonzero(dist <= 10.0)
     best_wall = best_cpu = 0.0
     for _ in range(repeat):
-        flt = LoopFilter(ga, FilterParams(), n, 1)
+        flt = LoopFilter(ga, params, n, 1)
         flt.init(near, dp[near])
         done, t0, c0 = 0, time.perf_counter(), time.process_time()
         for i in range(len(steps)):
@@ -208,7 +212,10 @@ def main():
     ap.add_argument("--repeat", type=int, default=5, help="runs per figure (the best is printed)")
     ap.add_argument("--graph", choices=("hcu", "synthetic"), default="hcu")
     ap.add_argument("--loop-seconds", type=float, default=3.0, help="time budget of each loop run")
+    ap.add_argument("--branch", choices=("heading", "uniform"), default="heading",
+                    help="branch choice at nodes: PedNav's heading model (default) or the thesis's uniform one")
     args = ap.parse_args()
+    params = FilterParams(branch_proposal=args.branch)
     if args.graph == "hcu":
         graph, why = hcu_graph()
         if graph is None:
@@ -226,13 +233,13 @@ def main():
     steps = type(steps)(*(getattr(steps, f)[:args.steps] for f in ("t", "length", "frequency", "heading",
                                                                     "height", "level_change")))
     print(f"graph: {label}: {graph.n_nodes} nodes, {graph.n_edges} edges, {ga.n_segments} segments, "
-          f"max degree {ga.max_degree}; {len(steps)} steps; best of {args.repeat} runs")
+          f"max degree {ga.max_degree}; {len(steps)} steps; best of {args.repeat} runs; {args.branch} branch choice")
     print(f"shared machine: {os.cpu_count()} cores, load average (1/5/15 min) {load()} before the runs")
     print(f"{'particles':>10} {'vectorised p-steps/s':>22} {'loop p-steps/s':>16} {'ratio':>7} "
           f"{'vec CPU p-steps/s':>18} {'loop CPU':>9} {'CPU ratio':>9} {'peak MiB':>9}")
     for n in (1_000, 10_000, 100_000):
-        vec, vec_cpu, peak = bench_vectorised(ga, steps, path[0], n, args.repeat if n < 100_000 else 3)
-        loop, loop_cpu = bench_loop(ga, steps, path[0], n, args.loop_seconds, 3)
+        vec, vec_cpu, peak = bench_vectorised(ga, steps, path[0], n, args.repeat if n < 100_000 else 3, params)
+        loop, loop_cpu = bench_loop(ga, steps, path[0], n, args.loop_seconds, 3, params)
         print(f"{n:>10} {vec:>22.3g} {loop:>16.3g} {vec / loop:>7.0f} {vec_cpu:>18.3g} {loop_cpu:>9.3g} "
               f"{vec_cpu / loop_cpu:>9.0f} {peak / 2**20:>9.1f}")
     if args.graph == "hcu":
@@ -242,7 +249,7 @@ def main():
                   "likelihood and stairs/lift transfers; the loop has no barometer model, so no ratio here)")
             for n in (1_000, 10_000, 100_000):
                 def one(n=n):
-                    GraphParticleFilter(ga, FilterParams(), n, np.random.default_rng(1)).run(real, start, 0.0)
+                    GraphParticleFilter(ga, params, n, np.random.default_rng(1)).run(real, start, 0.0)
 
                 wall, cpu = timed(one, args.repeat if n < 100_000 else 2)
                 print(f"{n:>10} {len(real) * n / wall:>22.3g} p-steps/s wall, {len(real) * n / cpu:.3g} CPU")
