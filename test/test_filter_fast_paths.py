@@ -14,11 +14,13 @@ AZIMUTHS = [0.0, 10.0, 75.0, 180.0, 250.0, 345.0]  # degrees, clockwise from nor
 SIGMAS = [15.0, 10.0, 15.0, 15.0, 10.0, 15.0]  # σθ of each branch
 
 
-def star(kinds=None, levels=None):
-    """Six 20 m branches leaving the centre node, each with its own heading σ."""
-    lines = [[(X0, Y0), (X0 + 20 * np.sin(np.radians(a)), Y0 + 20 * np.cos(np.radians(a)))] for a in AZIMUTHS]
+def star(kinds=None, levels=None, azimuths=AZIMUTHS, sigmas=SIGMAS, lengths=None):
+    """Branches (default: six of 20 m) leaving the centre node, each with its own heading σ."""
+    lengths = lengths or [20.0] * len(azimuths)
+    lines = [[(X0, Y0), (X0 + d * np.sin(np.radians(a)), Y0 + d * np.cos(np.radians(a)))]
+             for a, d in zip(azimuths, lengths)]
     g = graph_from_lines(lines, kinds=kinds, levels=levels)
-    g.edge_sigma_heading = np.array(SIGMAS)
+    g.edge_sigma_heading = np.array(sigmas)
     return GraphArrays.from_navgraph(g)
 
 
@@ -31,14 +33,14 @@ def choices(ga, aim_deg, sigma_pdr_deg, arrival, n=200_000, seed=4, use_levels=F
     flt.use_levels = use_levels
     flt._aim = (np.radians(aim_deg), np.radians(sigma_pdr_deg) ** 2)
     centre = int(ga.seg_a[0])
-    slot = int(ga.slot_a[arrival])
-    seg = flt._choose(np.full(n, centre), np.full(n, slot), np.arange(n), guided=True)
-    return np.bincount(ga.edge_row[seg], minlength=6) / n
+    end = 2 * arrival  # end A of the arrival branch is the centre
+    seg = flt._choose(np.full(n, centre), np.full(n, end), np.arange(n), guided=True)
+    return np.bincount(ga.edge_row[seg], minlength=len(ga.edge_id)) / n
 
 
-def expected(aim_deg, sigma_pdr_deg, arrival, factor=None):
-    r = (aim_deg - np.array(AZIMUTHS) + 180.0) % 360.0 - 180.0
-    w = np.exp(-0.5 * r ** 2 / (np.array(SIGMAS) ** 2 + sigma_pdr_deg ** 2))
+def expected(aim_deg, sigma_pdr_deg, arrival, factor=None, azimuths=AZIMUTHS, sigmas=SIGMAS):
+    r = (aim_deg - np.array(azimuths) + 180.0) % 360.0 - 180.0
+    w = np.exp(-0.5 * r ** 2 / (np.array(sigmas) ** 2 + sigma_pdr_deg ** 2))
     w[arrival] = 0.0
     if factor is not None:
         w *= factor
@@ -56,9 +58,21 @@ def test_branch_choice_follows_the_heading_model_exactly():
         assert_close(choices(ga, aim, sigma_pdr, arrival), expected(aim, sigma_pdr, arrival))
 
 
+def test_overlapping_branches_are_drawn_as_bundles_with_the_same_probabilities():
+    # three branches leave along 10° (one bundle of three segments), two along 250°: the arrival on one of
+    # the 10° ones leaves two there; each segment keeps its own probability
+    azimuths, sigmas = [0.0, 10.0, 10.0, 10.0, 250.0, 250.0], [15.0, 10.0, 10.0, 10.0, 12.0, 12.0]
+    ga = star(azimuths=azimuths, sigmas=sigmas, lengths=[20.0, 20.0, 25.0, 30.0, 20.0, 35.0])
+    assert ga.bundle_degree[int(ga.seg_a[0])] == 3
+    for aim, sigma_pdr, arrival in [(5.0, 3.0, 2), (300.0, 30.0, 4), (10.0, 0.0, 0)]:
+        freq = choices(ga, aim, sigma_pdr, arrival)
+        assert freq[arrival] == 0.0
+        assert_close(freq, expected(aim, sigma_pdr, arrival, azimuths=azimuths, sigmas=sigmas))
+
+
 def test_no_branch_fitting_the_heading_falls_back_on_the_uniform_choice():
     ga = star()
-    ga.csr_leave_var[:, 1] = -2.0 * np.radians(0.5) ** 2  # σθ 0.5°: 80° off is beyond float precision
+    ga.bundle_leave_var[:, 1] = -2.0 * np.radians(0.5) ** 2  # σθ 0.5°: 80° off is beyond float precision
     freq = choices(ga, 130.0, 0.0, 0)
     assert freq[0] == 0.0
     assert_close(freq, np.r_[0.0, np.full(5, 0.2)])

@@ -9,14 +9,28 @@ nodes; extra nodes follow.  Adjacency node → incident segments is CSR
 """
 
 from dataclasses import dataclass
+from functools import cached_property
 
+import networkx as nx
 import numpy as np
+from scipy.spatial import cKDTree
 
 from ..angles import azimuth
 from ..errors import InputError
 from ..navgraph import VERTICAL_KINDS
 
 _EPS = 1e-9
+
+
+@dataclass
+class Connectors:
+    """Nodes touching stairs/lift segments, and for each the node reached on every level of the graph."""
+
+    node: np.ndarray  # (m,) node indices
+    xy: np.ndarray  # (m, 2) relative to the graph arrays' origin
+    level: np.ndarray  # (m,)
+    reach: np.ndarray  # (m, n_levels): node of the same stairs/lift on each level, −1 where it does not go
+    tree: cKDTree = None  # over ``xy`` (None when there is no connector)
 
 
 @dataclass
@@ -69,6 +83,7 @@ class GraphArrays:
         self.csr_far_level = np.where(at, self.level_b[self.indices], self.level_a[self.indices])
         self.csr_vertical = self.vertical[self.indices]
         self._pack_fast()
+        self._bundle()
 
     def _pack_fast(self):
         """float32 copies for the filter's hot loop: per-segment rows of 8 values (32 bytes: numpy gathers
@@ -81,17 +96,51 @@ class GraphArrays:
         self.length32 = self.length.astype(np.float32)
         self.degree = np.diff(self.indptr)
         self.end_node = np.column_stack([self.seg_a, self.seg_b]).ravel()  # [2·s + at_b]
-        self.end_slot = np.column_stack([self.slot_a, self.slot_b]).ravel()
-        # per CSR entry: leaving azimuth in [0, 2π) and −2·σθ² (float32 pairs: one 8-byte gather per candidate)
-        leave = np.mod(self.csr_leave, 2 * np.pi)
-        self.csr_leave_var = np.column_stack([leave, -2.0 * self.csr_var]).astype(np.float32)
+        # [2·s + at_b]: slot of segment s in its node's adjacency; the extra last entry (−1) stands for "no
+        # arrival segment" (index −1)
+        self.end_slot = np.append(np.column_stack([self.slot_a, self.slot_b]).ravel(), -1)
         # [2·s + at_b]: the segment beyond that end when its node has exactly one other way on (no choice to
         # make; −1 otherwise and at stairs/lift nodes, where the barometric weighting applies)
         other = np.full(2 * len(self.seg_a), -1, dtype=np.int64)
-        node, slot = self.end_node, self.end_slot
+        node, slot = self.end_node, self.end_slot[:-1]
         ok = (self.degree[node] == 2) & (slot >= 0) & ~self.node_vertical[node]
         other[ok] = self.indices[self.indptr[node[ok]] + 1 - slot[ok]]
         self.end_through = other
+
+    def _bundle(self):
+        """Group the segments leaving each node alike into *bundles*: same leaving azimuth (to 0.01°), heading
+        variance, stairs/lift flag and far-end level, hence the same branch weight.  The portal graph joins
+        every pair of portals of a scene, so the segments leaving a door mostly overlap: on HCU a node crossing
+        weighs ~7 bundles instead of ~80 segments.  The filter draws a bundle ∝ weight × members, then a member
+        uniformly (the same distribution as drawing a segment ∝ its weight)."""
+        n_nodes = len(self.indptr) - 1
+        owner = np.repeat(np.arange(n_nodes), self.degree)
+        leave = np.mod(self.csr_leave, 2 * np.pi)
+        keys = np.column_stack([owner, np.round(np.degrees(leave) * 100.0), np.nan_to_num(self.csr_var, posinf=-1.0),
+                                self.csr_vertical, np.nan_to_num(self.csr_far_level)])
+        first, bundle, count = np.unique(keys, axis=0, return_index=True, return_inverse=True,
+                                         return_counts=True)[1:]
+        bundle = bundle.ravel()  # numpy < 2 and ≥ 2 shape the inverse differently
+        self.bundle_ptr = np.searchsorted(owner[first], np.arange(n_nodes + 1))  # bundles of node n: [ptr[n], ptr[n+1])
+        self.bundle_degree = np.diff(self.bundle_ptr)
+        self.bundle_count = count.astype(np.float32)
+        self.bundle_start = np.cumsum(count) - count  # members of bundle b: members[start[b]:start[b] + count[b]]
+        order = np.argsort(bundle, kind="stable")
+        self.bundle_members = self.indices[order]
+        rank = np.empty(len(bundle), dtype=np.int64)
+        rank[order] = np.arange(len(bundle)) - self.bundle_start[bundle[order]]
+        # [2·s + at_b] (−1: no arrival): the arrival segment's bundle, relative to its node's first bundle, and
+        # its rank in it
+        has = self.end_slot[:-1] >= 0
+        csr = self.indptr[self.end_node[has]] + self.end_slot[:-1][has]
+        self.end_bundle = np.full(len(self.end_slot), -1, dtype=np.int64)
+        self.end_bundle[:-1][has] = bundle[csr] - self.bundle_ptr[self.end_node[has]]
+        self.end_rank = np.zeros(len(self.end_slot), dtype=np.int64)
+        self.end_rank[:-1][has] = rank[csr]
+        # per bundle: leaving azimuth in [0, 2π) and −2·σθ² (float32 pairs: one 8-byte gather per bundle)
+        self.bundle_leave_var = np.column_stack([leave[first], -2.0 * self.csr_var[first]]).astype(np.float32)
+        self.bundle_vertical = self.csr_vertical[first]
+        self.bundle_far_level = self.csr_far_level[first]
 
     def _pack(self):
         """Columns: ax, ay, ux, uy (A→B unit vector, 0 for a lift shaft), level_a, level slope per metre,
@@ -100,6 +149,28 @@ class GraphArrays:
         var = np.where(self.length > 0, self.sigma_heading ** 2, np.inf)
         return np.column_stack([self.ax, self.ay, (self.bx - self.ax) * inv, (self.by - self.ay) * inv,
                                 self.level_a, (self.level_b - self.level_a) * inv, self.azimuth, var])
+
+    @cached_property
+    def connectors(self):
+        """:class:`Connectors` of the graph (computed once; the filter's stairs/lift transfers use them)."""
+        vert = np.flatnonzero(self.vertical)
+        if vert.size == 0:
+            return Connectors(np.zeros(0, np.int64), np.zeros((0, 2)), np.zeros(0),
+                              np.zeros((0, len(self.levels)), np.int64))
+        vg = nx.Graph()
+        vg.add_edges_from(zip(self.seg_a[vert].tolist(), self.seg_b[vert].tolist()))
+        nodes = np.array(sorted(vg.nodes), dtype=np.int64)
+        reach = np.full((len(nodes), len(self.levels)), -1, dtype=np.int64)
+        row = np.searchsorted(nodes, np.arange(len(self.node_xy))).clip(0, len(nodes) - 1)
+        for comp in nx.connected_components(vg):  # few stairs/lifts: a Python loop once per graph
+            comp = np.array(sorted(comp), dtype=np.int64)
+            for li, level in enumerate(self.levels):
+                on = comp[np.abs(self.node_level[comp] - level) < 0.25]
+                if on.size:  # each node of the flight reaches the nearest of its nodes on that level
+                    d = np.hypot(*(self.node_xy[comp][:, None, :] - self.node_xy[on][None, :, :]).transpose(2, 0, 1))
+                    reach[row[comp], li] = on[np.argmin(d, axis=1)]
+        xy = self.node_xy[nodes] - self.origin
+        return Connectors(nodes, xy, self.node_level[nodes], reach, cKDTree(xy))
 
     @property
     def n_segments(self):

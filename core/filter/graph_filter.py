@@ -14,7 +14,6 @@ log weights stay float64), positions are computed relative to the graph's ``orig
 are handled on the overrunning particles only.
 """
 
-import networkx as nx
 import numpy as np
 from scipy.spatial import cKDTree
 
@@ -64,36 +63,7 @@ class GraphParticleFilter:
         self.edge_ids = np.zeros(self.n_edges, dtype=np.int64)
         self.edge_ids[arrays.edge_row] = arrays.edge_id
         self._level_mids = ((arrays.levels[1:] + arrays.levels[:-1]) / 2.0).astype(np.float32)
-        self._build_connectors()
-
-    # ----------------------------------------------------------------- set-up
-    def _build_connectors(self):
-        """Nodes touching stairs/lift segments, and for each the node reached on every level."""
-        g = self.g
-        vert = np.flatnonzero(g.vertical)
-        if vert.size == 0:
-            self.conn_node = np.zeros(0, dtype=np.int64)
-            self.conn_reach = np.zeros((0, len(g.levels)), dtype=np.int64)
-            return
-        vg = nx.Graph()
-        vg.add_edges_from(zip(g.seg_a[vert].tolist(), g.seg_b[vert].tolist()))
-        nodes = np.array(sorted(vg.nodes), dtype=np.int64)
-        reach = np.full((len(nodes), len(g.levels)), -1, dtype=np.int64)
-        row = {int(n): i for i, n in enumerate(nodes)}
-        for comp in nx.connected_components(vg):  # few stairs/lifts: a Python loop at set-up only
-            comp = np.array(sorted(comp), dtype=np.int64)
-            for li, level in enumerate(g.levels):
-                on = comp[np.abs(g.node_level[comp] - level) < 0.25]
-                if on.size == 0:
-                    continue
-                for c in comp:
-                    d = np.hypot(*(g.node_xy[on] - g.node_xy[c]).T)
-                    reach[row[int(c)], li] = on[np.argmin(d)]
-        self.conn_node = nodes
-        self._conn_xy = g.node_xy[nodes] - g.origin
-        self._conn_tree = cKDTree(self._conn_xy)
-        self._conn_level = g.node_level[nodes]
-        self.conn_reach = reach
+        self.conn = arrays.connectors  # cached on the graph arrays: built once per graph, not per run
 
     # ----------------------------------------------------------- init / reset
     def candidates(self, x, y, radius, level=np.nan):
@@ -184,9 +154,9 @@ class GraphParticleFilter:
             self._arange = np.arange(max(size, 2 * self._arange.size))
         return self._arange[:size]
 
-    def _choose(self, node, cur_slot, idx, guided):
-        """Next segment at ``node`` for particles ``idx`` arriving through the segment in slot ``cur_slot``
-        of the node's adjacency (−1: none); −1 for a dead end (the caller bounces back).
+    def _choose(self, node, end, idx, guided):
+        """Next segment at ``node`` for particles ``idx`` arriving through segment end ``end`` (2·segment +
+        at_b; −1: none); −1 for a dead end (the caller bounces back).
 
         With ``branch_proposal="uniform"`` (Figure 80): uniform among the other incident segments.
         With ``"heading"`` (default, addition, ``guided``): in proportion to the heading likelihood of
@@ -196,16 +166,17 @@ class GraphParticleFilter:
         thesis reports, §VI.2.2.2.3).  Either way stairs/lift segments leading away from the barometric
         target level are ``vertical_wrong_weight`` times as likely."""
         g = self.g
+        cur_slot = g.end_slot[end]
         others = g.degree[node] - (cur_slot >= 0)
         weighted = (others > 1) if guided else np.zeros(len(node), dtype=bool)
         if self.use_levels and self._has_vertical:
             weighted |= g.node_vertical[node]
         heavy = weighted.nonzero()[0]
         if heavy.size == len(node):  # the usual case past the no-choice lookup of _transitions
-            return self._choose_weighted(node, cur_slot, idx, guided)
+            return self._choose_weighted(node, end, idx, guided)
         out = np.empty(len(node), dtype=np.int64)
         if heavy.size:
-            out[heavy] = self._choose_weighted(node[heavy], cur_slot[heavy], idx[heavy], guided)
+            out[heavy] = self._choose_weighted(node[heavy], end[heavy], idx[heavy], guided)
         if heavy.size < len(node):  # uniform among the other segments: draw a slot, skip the arrival slot
             plain = (~weighted).nonzero()[0]
             nd, cs, k = node[plain], cur_slot[plain], others[plain]
@@ -216,50 +187,50 @@ class GraphParticleFilter:
             out[plain] = np.where(k > 0, g.indices[np.minimum(g.indptr[nd] + j, len(g.indices) - 1)], -1)
         return out
 
-    def _choose_weighted(self, node, cur_slot, idx, guided):
-        """:meth:`_choose` with per-candidate weights, over the ragged list of the nodes' incident
-        segments (flat arrays: cost ∝ the candidates, not particles × max degree)."""
+    def _choose_weighted(self, node, end, idx, guided):
+        """:meth:`_choose` with per-candidate weights, over the ragged list of the nodes' *bundles* of alike
+        leaving segments (:meth:`GraphArrays._bundle`; flat arrays: cost ∝ the bundles, not particles × max
+        degree).  A bundle is drawn ∝ its weight × its members (less the arrival segment), then a member
+        uniformly from the position of the draw inside the bundle's share (no second random number)."""
         g = self.g
         m = len(node)
-        deg = g.degree[node]  # ≥ 1: a node is reached through one of its segments
+        deg = g.bundle_degree[node]  # ≥ 1: a node is reached through one of its segments
         ends = np.cumsum(deg)
         offs = ends - deg
         total = int(ends[-1])
-        # one repeat for two per-particle values: (first CSR position − offset, int32 | aim, float32)
+        # one repeat for two per-particle values: (first bundle − offset, int32 | aim, float32)
         packed = np.empty((m, 2), dtype=np.int32)
-        packed[:, 0] = g.indptr[node] - offs
-        if guided:  # heading model: leaving azimuth of each candidate vs the particle's aim θ_PDR − β − γ
+        packed[:, 0] = g.bundle_ptr[node] - offs
+        if guided:  # heading model: leaving azimuth of each bundle vs the particle's aim θ_PDR − β − γ
             heading, sigma2 = self._aim
             aim = F32(heading) - self.beta[idx]
             aim -= self.gamma[idx]
             packed.view(F32)[:, 1] = np.mod(aim, F32(TWO_PI))
         spread = np.repeat(packed.view(np.int64).ravel(), deg).view(np.int32).reshape(total, 2)
-        pos = spread[:, 0] + self._ramp(total)
+        pos = spread[:, 0] + self._ramp(total)  # bundle ids
+        members = g.bundle_count.take(pos)
+        arrival = g.end_bundle[end]  # the arrival segment is not a way on: one member less in its bundle
+        has = (arrival >= 0).nonzero()[0]
+        members[offs[has] + arrival[has]] -= F32(1.0)
         if guided:
-            leave_var = g.csr_leave_var.take(pos, axis=0)  # [0, 2π), −2σθ²
+            leave_var = g.bundle_leave_var.take(pos, axis=0)  # [0, 2π), −2σθ²
             w = spread.view(F32)[:, 1] - leave_var[:, 0]  # in (−2π, 2π)
             np.abs(w, out=w)
             np.minimum(w, F32(TWO_PI) - w, out=w)  # |residual| wrapped to [0, π]
             w *= w
             w /= leave_var[:, 1] - F32(2.0 * sigma2)
             np.exp(w, out=w)
+            # where no branch fits the heading (every weight underflows) this floor makes the choice uniform;
+            # elsewhere it shifts the probabilities by < 1e-25 of the smallest weight float32 keeps
+            w += F32(1e-30)
+            w *= members
         else:
-            w = np.ones(total, dtype=F32)
-        arrival = (offs + cur_slot)[cur_slot >= 0]
-        w[arrival] = 0.0
-        factor = None
+            w = members.copy()
         if self.use_levels and self._has_vertical and g.node_vertical[node].any():
             target = np.repeat(self.target[idx], deg)
-            toward = (np.abs(g.csr_far_level[pos] - target)
+            toward = (np.abs(g.bundle_far_level[pos] - target)
                       < np.abs(np.repeat(g.node_level[node], deg) - target) - 1e-6)
-            factor = np.where(g.csr_vertical[pos] & ~toward, self.p.vertical_wrong_weight, 1.0).astype(F32)
-            w *= factor
-        if guided:
-            fits = np.add.reduceat(w, offs) > 0.0
-            if not fits.all():  # no branch fits the heading: the uniform choice
-                lost = np.repeat(~fits, deg)
-                w[lost] = 1.0 if factor is None else factor[lost]
-                w[arrival] = 0.0
+            w *= np.where(g.bundle_vertical[pos] & ~toward, F32(self.p.vertical_wrong_weight), F32(1.0))
         cum = np.empty(total + 1)
         cum[0] = 0.0
         np.cumsum(w, dtype=np.float64, out=cum[1:])
@@ -270,7 +241,17 @@ class GraphParticleFilter:
         pick = np.searchsorted(cum, threshold, side="right") - 1
         np.maximum(pick, offs, out=pick)
         np.minimum(pick, ends - 1, out=pick)
-        return np.where(hi > lo, g.indices[pos[pick]], -1)
+        start = cum[pick]
+        inside = threshold - start  # the draw's place in the picked bundle's share, scaled to its members
+        inside *= members[pick]
+        inside /= np.maximum(cum[pick + 1] - start, 1e-300)
+        j = inside.astype(np.int64)  # uniform in [0, members): the member's rank, the arrival one skipped
+        pick -= offs
+        own = (pick == arrival).nonzero()[0]
+        j[own] += j[own] >= g.end_rank[end[own]]
+        pick += g.bundle_ptr[node]
+        return np.where(hi > lo, g.bundle_members[np.minimum(g.bundle_start[pick] + j, len(g.bundle_members) - 1)],
+                        -1)
 
     def _transitions(self, du):
         """Carry every particle whose DU left its segment over the nodes (remainder carried, repeated)."""
@@ -288,7 +269,7 @@ class GraphParticleFilter:
             new = g.end_through[end]  # a node with one way on: no choice
             choice = (new < 0).nonzero()[0]
             if choice.size:
-                new[choice] = self._choose(node[choice], g.end_slot[end[choice]], idx[choice], guided)
+                new[choice] = self._choose(node[choice], end[choice], idx[choice], guided)
                 new = np.where(new < 0, s, new)  # dead end: turn back on the same segment
             from_a = g.seg_a[new] == node
             ln = length[new]
@@ -343,7 +324,8 @@ class GraphParticleFilter:
         level that leads to the target, go through it (the walker stood in a lift: no step moved them).
         ``x``, ``y``: positions relative to the graph's ``origin``."""
         g = self.g
-        if self.conn_node.size == 0 or g.levels.size == 0:
+        conn = self.conn
+        if conn.node.size == 0 or g.levels.size == 0:
             return 0
         wrong = (np.abs(level - self.target) > self.p.level_deadzone).nonzero()[0]
         if wrong.size == 0:
@@ -352,13 +334,13 @@ class GraphParticleFilter:
         # costs tens of ms when the whole cloud is off-level after a lift ride)
         radius = self.p.vertical_transfer_radius
         pxy = np.column_stack([x[wrong], y[wrong]]).astype(float)
-        pairs = self._conn_tree.sparse_distance_matrix(cKDTree(pxy), radius * (1 + 1e-9) + 1e-9,
+        pairs = conn.tree.sparse_distance_matrix(cKDTree(pxy), radius * (1 + 1e-9) + 1e-9,
                                                        output_type="ndarray")
         ci, pi = pairs["i"].astype(np.int64), pairs["j"].astype(np.int64)
         tli = np.searchsorted(g.levels, self.target[wrong]).clip(0, len(g.levels) - 1)
-        dest = self.conn_reach[ci, tli[pi]]  # node reached on the target level
-        d = np.hypot(pxy[pi, 0] - self._conn_xy[ci, 0], pxy[pi, 1] - self._conn_xy[ci, 1])
-        keep = (np.abs(self._conn_level[ci] - level[wrong][pi]) < 0.5) & (dest >= 0) & (d <= radius)
+        dest = conn.reach[ci, tli[pi]]  # node reached on the target level
+        d = np.hypot(pxy[pi, 0] - conn.xy[ci, 0], pxy[pi, 1] - conn.xy[ci, 1])
+        keep = (np.abs(conn.level[ci] - level[wrong][pi]) < 0.5) & (dest >= 0) & (d <= radius)
         if not keep.any():
             return 0
         ci, pi, d, dest = ci[keep], pi[keep], d[keep], dest[keep]
