@@ -100,10 +100,11 @@ class GnssObservations:
 GAUSS16 = ndtri((np.arange(65536) + 0.5) / 65536.0).astype(np.float32)
 
 
-def random_fields(rng, n):
-    """(2, n, 4) uint16: eight uniform 16-bit random fields per particle from one call of the seeded ``rng``
-    (2n raw 64-bit draws); a uniform is (field + ½)/65 536, a Gaussian ``GAUSS16[field]``."""
-    return rng.bit_generator.random_raw(2 * n).view(np.uint16).reshape(2, n, 4)
+def random_fields(rng, n, k=6):
+    """(k, n) uint16: ``k`` uniform 16-bit random fields per particle from one call of the seeded ``rng``
+    (⌈n·k/4⌉ raw 64-bit draws); a uniform is (field + ½)/65 536, a Gaussian ``GAUSS16[field]``."""
+    raw = rng.bit_generator.random_raw(-(-n * k // 4))
+    return raw.view(np.uint16)[:n * k].reshape(k, n)  # rows: contiguous fields
 
 
 def snap_level_change(current, change, levels):

@@ -99,13 +99,72 @@ class GraphArrays:
         # [2·s + at_b]: slot of segment s in its node's adjacency; the extra last entry (−1) stands for "no
         # arrival segment" (index −1)
         self.end_slot = np.append(np.column_stack([self.slot_a, self.slot_b]).ravel(), -1)
-        # [2·s + at_b]: the segment beyond that end when its node has exactly one other way on (no choice to
-        # make; −1 otherwise and at stairs/lift nodes, where the barometric weighting applies)
-        other = np.full(2 * len(self.seg_a), -1, dtype=np.int64)
-        node, slot = self.end_node, self.end_slot[:-1]
-        ok = (self.degree[node] == 2) & (slot >= 0) & ~self.node_vertical[node]
-        other[ok] = self.indices[self.indptr[node[ok]] + 1 - slot[ok]]
-        self.end_through = other
+        self._chain()
+
+    def _chain(self):
+        """Join the segments meeting at *through* nodes (two segments, no stairs/lift, no self-loop: no choice
+        to make there) into *chains*, laid end to end on one global abscissa ``chain_cum`` (1 m apart), so
+        that a particle crossing through nodes is located on its chain by one search instead of one node at a
+        time (the portal graph's polylines have ~4 vertices, and short stubs at every door).
+
+        Per segment: ``seg_chain``, ``seg_pos`` (its index in ``chain_seg``), ``seg_fwd`` (A→B runs along the
+        chain).  Per chain: ``chain_lo`` / ``chain_hi`` (global abscissae of its ends), ``chain_node`` (2·c:
+        node at the lo end, 2·c + 1: at the hi end) and ``chain_arrival`` (the same, as the segment end of the
+        chain's first / last segment there).  A ring of through nodes is cut at one of them."""
+        n_seg = len(self.seg_a)
+        loop = self.seg_a == self.seg_b
+        loop_node = np.zeros(len(self.indptr) - 1, dtype=bool)
+        loop_node[self.seg_a[loop]] = True
+        through = (self.degree == 2) & ~self.node_vertical & ~loop_node
+        first = self.indices[self.indptr[:-1].clip(max=len(self.indices) - 1)]
+        second = self.indices[(self.indptr[:-1] + 1).clip(max=len(self.indices) - 1)]
+        # segment beyond end A / end B of each segment (−1 when that end is not a through node)
+        beyond = np.full((n_seg, 2), -1, dtype=np.int64)
+        for col, node in ((0, self.seg_a), (1, self.seg_b)):
+            ok = through[node]
+            other = np.where(first[node] == np.arange(n_seg), second[node], first[node])
+            beyond[ok, col] = other[ok]
+        order, fwd, chain_of, starts = [], np.zeros(n_seg, dtype=bool), np.full(n_seg, -1, dtype=np.int64), []
+        seg_a, beyond_l = self.seg_a.tolist(), beyond.tolist()
+        # walk each chain from an end segment, then the rings (a Python walk over segments, once per graph: the
+        # chain order is inherently sequential)
+        ends_first = np.flatnonzero((beyond[:, 0] < 0) | (beyond[:, 1] < 0)).tolist()
+        for start in ends_first + list(range(n_seg)):
+            if chain_of[start] >= 0:
+                continue
+            c = len(starts)
+            starts.append(len(order))
+            # orientation of the first segment: leave its chain end (or, in a ring, any end) behind
+            forward = beyond_l[start][0] < 0 or beyond_l[start][1] >= 0
+            s = start
+            while s >= 0 and chain_of[s] < 0:
+                chain_of[s] = c
+                fwd[s] = forward
+                order.append(s)
+                nxt = beyond_l[s][1 if forward else 0]
+                if nxt < 0:
+                    break
+                node = self.seg_b[s] if forward else seg_a[s]
+                forward = seg_a[nxt] == node
+                s = nxt
+        order = np.asarray(order, dtype=np.int64)
+        n_chain = len(starts)
+        starts = np.asarray(starts + [len(order)], dtype=np.int64)
+        lengths = self.length[order]
+        chain_len = np.add.reduceat(lengths, starts[:-1]) if n_chain else np.zeros(0)
+        base = np.concatenate([[0.0], np.cumsum(chain_len + 1.0)])[:-1]  # 1 m between consecutive chains
+        run = np.concatenate([[0.0], np.cumsum(lengths)])[:-1]
+        cum = run + np.repeat(base - run[starts[:-1]], np.diff(starts))  # global abscissa of each segment's start
+        self.chain_seg, self.chain_cum, self.chain_top = order, cum, cum + lengths  # top: end of each segment
+        self.seg_chain, self.seg_fwd = chain_of, fwd
+        self.seg_pos = np.empty(n_seg, dtype=np.int64)
+        self.seg_pos[order] = np.arange(len(order))
+        self.chain_lo, self.chain_hi = base, base + chain_len
+        first_seg, last_seg = order[starts[:-1]], order[starts[1:] - 1]
+        lo_end = 2 * first_seg + ~fwd[first_seg]  # lo end of the first segment: A when it runs forward
+        hi_end = 2 * last_seg + fwd[last_seg]
+        self.chain_arrival = np.column_stack([lo_end, hi_end]).ravel()
+        self.chain_node = self.end_node[self.chain_arrival]
 
     def _bundle(self):
         """Group the segments leaving each node alike into *bundles*: same leaving azimuth (to 0.01°), heading

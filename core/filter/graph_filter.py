@@ -47,11 +47,14 @@ class GraphParticleFilter:
         self.g = arrays
         self.p = params.validate()
         self.n = int(n_particles)
-        self.rng = rng
+        # SFC64, seeded from ``rng``: same seed, same run; its raw bits come twice as fast as PCG64's
+        self.rng = np.random.Generator(np.random.SFC64(rng.integers(0, 2 ** 63)))
         alpha_cum = np.cumsum(np.asarray(params.alpha_probs, dtype=float) / np.sum(params.alpha_probs))
         # thresholds on the 16-bit random fields (see propagate)
         self._uturn16 = params.p_uturn * 65536.0
-        self._alpha16 = alpha_cum[:2] * 65536.0
+        fields16 = np.arange(65536)
+        self._alpha_table = ((fields16 >= alpha_cum[0] * 65536.0).astype(F32)
+                             + (fields16 >= alpha_cum[1] * 65536.0).astype(F32))  # α of each 16-bit field
         beta_max = np.radians(params.beta_max_deg)
         self._beta_span = F32(2.0 * beta_max / 65536.0)
         self._beta_low = F32(-beta_max + beta_max / 65536.0)
@@ -112,9 +115,10 @@ class GraphParticleFilter:
                              f"the nearest is {self.nearest_distance(x, y, level):.1f} m away "
                              "(check the start point, the graph and their CRS, or raise init_radius)")
         self.k = np.clip(1.0 + p.sigma_k_init * self.rng.standard_normal(n), p.k_min, p.k_max).astype(F32)  # E. 120
-        self.alpha = np.ones(n, dtype=np.uint8)
+        self.alpha = np.ones(n, dtype=F32)
         self.beta = np.zeros(n, dtype=F32)
         self.gamma = (np.radians(p.heading_offset_deg) * (2.0 * self.rng.random(n) - 1.0)).astype(F32)
+        self._gamma_bound = np.radians(p.heading_offset_deg)  # ≥ max |γ| (see propagate)
         self.logw = np.full(n, -np.log(n), dtype=F32)
 
     def _resample_to_uniform(self, w=None, names=STATE):
@@ -254,34 +258,60 @@ class GraphParticleFilter:
                         -1)
 
     def _transitions(self, du):
-        """Carry every particle whose DU left its segment over the nodes (remainder carried, repeated)."""
+        """Carry every particle whose DU left its segment along its chain of through nodes and over the
+        branching nodes at the chain ends (remainder carried, repeated; see :meth:`GraphArrays._chain`)."""
         g = self.g
-        seg, delta, length = self.seg, self.delta, g.length32
+        idx = ((du < 0.0) | (du > g.length32.take(self.seg))).nonzero()[0]
+        if idx.size == 0:
+            self.dp = du
+            return
         guided = self._aim is not None
-        idx = ((du < 0.0) | (du > length.take(seg))).nonzero()[0]
-        passes = 0
-        while idx.size and passes < MAX_PASSES:
-            s, u = seg[idx], du[idx]
-            ls = length[s]
-            at_b = u > ls
-            end = 2 * s + at_b
-            node = g.end_node[end]
-            new = g.end_through[end]  # a node with one way on: no choice
-            choice = (new < 0).nonzero()[0]
-            if choice.size:
-                new[choice] = self._choose(node[choice], end[choice], idx[choice], guided)
-                new = np.where(new < 0, s, new)  # dead end: turn back on the same segment
-            from_a = g.seg_a[new] == node
-            ln = length[new]
-            u = np.where(at_b, u - ls, -u)  # remainder past the node
-            u = np.where(from_a, u, ln - u)
-            seg[idx] = new
-            delta[idx] = np.where(from_a, F32(1.0), F32(-1.0))
-            du[idx] = u
-            idx = idx[(u < 0.0) | (u > ln)]
-            passes += 1
-        if idx.size:
-            du[idx] = np.clip(du[idx], 0.0, length[seg[idx]])
+        s = self.seg[idx]
+        u = du[idx].astype(np.float64)
+        fwd = g.seg_fwd[s]
+        up = (u > g.length[s]) == fwd  # travelling towards the chain's hi end
+        where = g.chain_cum[g.seg_pos[s]] + np.where(fwd, u, g.length[s] - u)  # global abscissa on the chain
+        chain = g.seg_chain[s]
+        pos = g.seg_pos[s]  # position in chain order, sought from here at the end
+        active = np.arange(idx.size)
+        for _ in range(MAX_PASSES):
+            c, at = chain[active], where[active]
+            past_hi = at > g.chain_hi[c]
+            leaving = (past_hi | (at < g.chain_lo[c])).nonzero()[0]
+            if leaving.size == 0:
+                break
+            active, c, at, past_hi = active[leaving], c[leaving], at[leaving], past_hi[leaving]
+            rest = np.where(past_hi, at - g.chain_hi[c], g.chain_lo[c] - at)  # remainder past the chain's end
+            end = 2 * c + past_hi
+            node, arrival = g.chain_node[end], g.chain_arrival[end]
+            new = self._choose(node, arrival, idx[active], guided)
+            new = np.where(new < 0, arrival // 2, new)  # dead end: turn back on the same segment
+            f = g.seg_fwd[new]
+            entering_up = (g.seg_a[new] == node) == f
+            start = g.chain_cum[g.seg_pos[new]]
+            where[active] = np.where(entering_up, start + rest, start + g.length[new] - rest)
+            up[active] = entering_up
+            chain[active] = g.seg_chain[new]
+            pos[active] = g.seg_pos[new]
+        else:  # a step crossing more than MAX_PASSES branching nodes: stop at the last one
+            c = chain[active]
+            where[active] = np.minimum(np.maximum(where[active], g.chain_lo[c]), g.chain_hi[c])
+        # locate every moved particle on its chain, walking from the segment it entered it by (a step crosses
+        # a few through nodes: cheaper than a binary search over all chains)
+        todo = np.arange(idx.size)
+        while todo.size:
+            p, at = pos[todo], where[todo]
+            below, above = at < g.chain_cum[p], at > g.chain_top[p]
+            moving = (below | above).nonzero()[0]
+            todo = todo[moving]
+            pos[todo] += above[moving].view(np.int8) - below[moving].view(np.int8)
+        new = g.chain_seg[pos]
+        off = where - g.chain_cum[pos]
+        f = g.seg_fwd[new]
+        ln = g.length[new]
+        self.seg[idx] = new
+        du[idx] = np.minimum(np.maximum(np.where(f, off, ln - off), 0.0), ln)
+        self.delta[idx] = np.where(f == up, F32(1.0), F32(-1.0))
         self.dp = du
 
     def propagate(self, step_length, heading=None, sigma_pdr=0.0):
@@ -291,19 +321,19 @@ class GraphParticleFilter:
         one call for the step (:func:`.common.random_fields`)."""
         p, n = self.p, self.n
         self._aim = (heading, sigma_pdr ** 2) if heading is not None and p.branch_proposal == "heading" else None
-        u, z = random_fields(self.rng, n)  # fields u[:, 0..2] and z[:, 0..2] are used
-        self.delta = np.where(u[:, 0] < self._uturn16, -self.delta, self.delta)
-        beta = np.multiply(u[:, 1], self._beta_span, dtype=F32)  # E. 118: U(−βmax, βmax)
+        f = random_fields(self.rng, n)
+        np.negative(self.delta, out=self.delta, where=f[0] < self._uturn16)
+        beta = np.multiply(f[1], self._beta_span, dtype=F32)  # E. 118: U(−βmax, βmax)
         beta += self._beta_low
         self.beta = beta
-        self.alpha = (u[:, 2] >= self._alpha16[0]).view(np.uint8) + (u[:, 2] >= self._alpha16[1]).view(np.uint8)
-        k = GAUSS16.take(z[:, 0])  # E. 121–122 (one 256 KB table: it stays in cache)
+        self.alpha = self._alpha_table.take(f[2])  # E. 123
+        k = GAUSS16.take(f[3])  # E. 121–122 (one 256 KB table: it stays in cache)
         k *= F32(p.sigma_k_walk)
         k += self.k
         np.maximum(k, F32(p.k_min), out=k)
         np.minimum(k, F32(p.k_max), out=k)
         self.k = k
-        du = GAUSS16.take(z[:, 1])  # E. 124: DU = k·s·δ·α + n_G + Dp
+        du = GAUSS16.take(f[4])  # E. 124: DU = k·s·δ·α + n_G + Dp
         du *= F32(p.graph_noise)
         du += self.dp
         move = k * F32(step_length)
@@ -312,11 +342,15 @@ class GraphParticleFilter:
         du += move
         self._transitions(du)
         if p.heading_offset_walk_deg > 0:
-            gamma = GAUSS16.take(z[:, 2])
+            gamma = GAUSS16.take(f[5])
             gamma *= F32(np.radians(p.heading_offset_walk_deg))
             gamma += self.gamma
-            if gamma.max() > np.pi or gamma.min() < -np.pi:  # keep γ in [−π, π)
+            # keep γ in [−π, π): |γ| is bounded by its initial bound plus the largest increment of each step,
+            # so the arrays need looking at only once that bound passes π (after thousands of steps)
+            self._gamma_bound += float(GAUSS16[-1]) * np.radians(p.heading_offset_walk_deg)
+            if self._gamma_bound > np.pi:
                 gamma = (np.mod(gamma + np.pi, TWO_PI) - np.pi).astype(F32)
+                self._gamma_bound = np.pi
             self.gamma = gamma
 
     def transfer_vertically(self, x, y, level):
@@ -431,12 +465,15 @@ class GraphParticleFilter:
             lvl = float(g.levels[int(np.argmax(per_level))])
         else:
             lvl = float(g.levels[0]) if g.levels.size else 0.0
-        a0, a2 = float(w @ (self.alpha == 0)), float(w @ (self.alpha == 2))
+        # mass of α = 0, 1, 2 from its first two moments (two dot products; a bincount costs 6×)
+        m1 = float(w @ self.alpha)
+        m2 = float(w @ np.square(self.alpha))
+        alpha_mass = (1.0 - 1.5 * m1 + 0.5 * m2, 2.0 * m1 - m2, 0.5 * (m2 - m1))
         return {"x": mx + ox, "y": my + oy, "spread": spread, "best_x": bx + ox, "best_y": by + oy,
                 "edge": int(self.edge_ids[best]), "level": lvl, "k": float(w @ self.k),
                 "beta": float(w @ self.beta),
                 "heading_offset": float(w @ self.gamma),  # γ is kept in [−π, π) and stays far from ±π
-                "alpha": int(np.argmax([a0, 1.0 - a0 - a2, a2]))}
+                "alpha": int(np.argmax(alpha_mass))}
 
     # -------------------------------------------------------------------- run
     def _positions(self):
@@ -501,7 +538,7 @@ class GraphParticleFilter:
             saved_logw = self.logw
             w, m = self._normalise(ll)  # m = log Σ ω·L (the weights summed to 1)
             history.append(m)
-            lost = len(history) >= window and np.mean(history[-window:]) < lost_log
+            lost = len(history) >= window and sum(history[-window:]) < window * lost_log
             recovered = bool(ll.max() < vanish or lost)
             if recovered:  # the particles contradict the measurements: re-spread around the last estimate
                 history.clear()
