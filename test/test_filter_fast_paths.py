@@ -78,6 +78,23 @@ def test_no_branch_fitting_the_heading_falls_back_on_the_uniform_choice():
     assert_close(freq, np.r_[0.0, np.full(5, 0.2)])
 
 
+def test_a_particle_whose_branches_all_underflow_still_chooses_uniformly_among_others_that_fit():
+    # particles alternate between an aim on branch 1 (weight ≈ 1) and one 130° off every branch (all weights
+    # underflow): the cumulated weights of the first kind must not swallow the uniform fallback of the second
+    ga = star()
+    ga.bundle_leave_var[:, 1] = -2.0 * np.radians(0.5) ** 2
+    n = 100_000
+    flt = GraphParticleFilter(ga, FilterParams(), n, np.random.default_rng(5))
+    flt.beta = np.where(np.arange(n) % 2 == 0, np.radians(-10.0), np.radians(-130.0)).astype(np.float32)
+    flt.gamma = np.zeros(n, dtype=np.float32)
+    flt.use_levels = False
+    flt._aim = (0.0, 0.0)
+    seg = flt._choose(np.full(n, int(ga.seg_a[0])), np.full(n, 0), np.arange(n), guided=True)  # arriving on 0
+    assert (seg >= 0).all()
+    assert (ga.edge_row[seg[0::2]] == 1).all()
+    assert_close(np.bincount(ga.edge_row[seg[1::2]], minlength=6) / (n // 2), np.r_[0.0, np.full(5, 0.2)], n // 2)
+
+
 def test_stairs_away_from_the_barometric_level_are_less_likely():
     ga = star(kinds=["corridor", "stairs", "corridor", "corridor", "stairs", "corridor"],
               levels=[0.0, (0.0, 1.0), 0.0, 0.0, (0.0, -1.0), 0.0])

@@ -52,9 +52,7 @@ class GraphParticleFilter:
         alpha_cum = np.cumsum(np.asarray(params.alpha_probs, dtype=float) / np.sum(params.alpha_probs))
         # thresholds on the 16-bit random fields (see propagate)
         self._uturn16 = params.p_uturn * 65536.0
-        fields16 = np.arange(65536)
-        self._alpha_table = ((fields16 >= alpha_cum[0] * 65536.0).astype(F32)
-                             + (fields16 >= alpha_cum[1] * 65536.0).astype(F32))  # α of each 16-bit field
+        self._alpha16 = alpha_cum[:2] * 65536.0
         beta_max = np.radians(params.beta_max_deg)
         self._beta_span = F32(2.0 * beta_max / 65536.0)
         self._beta_low = F32(-beta_max + beta_max / 65536.0)
@@ -160,7 +158,7 @@ class GraphParticleFilter:
 
     def _choose(self, node, end, idx, guided):
         """Next segment at ``node`` for particles ``idx`` arriving through segment end ``end`` (2·segment +
-        at_b; −1: none); −1 for a dead end (the caller bounces back).
+        at_b; None: no arrival segment); −1 for a dead end (the caller bounces back).
 
         With ``branch_proposal="uniform"`` (Figure 80): uniform among the other incident segments.
         With ``"heading"`` (default, addition, ``guided``): in proportion to the heading likelihood of
@@ -170,17 +168,17 @@ class GraphParticleFilter:
         thesis reports, §VI.2.2.2.3).  Either way stairs/lift segments leading away from the barometric
         target level are ``vertical_wrong_weight`` times as likely."""
         g = self.g
-        cur_slot = g.end_slot[end]
+        cur_slot = np.full(len(node), -1) if end is None else g.end_slot[end]
         others = g.degree[node] - (cur_slot >= 0)
         weighted = (others > 1) if guided else np.zeros(len(node), dtype=bool)
         if self.use_levels and self._has_vertical:
             weighted |= g.node_vertical[node]
         heavy = weighted.nonzero()[0]
-        if heavy.size == len(node):  # the usual case past the no-choice lookup of _transitions
+        if heavy.size == len(node):  # the usual case at the ends of chains
             return self._choose_weighted(node, end, idx, guided)
         out = np.empty(len(node), dtype=np.int64)
         if heavy.size:
-            out[heavy] = self._choose_weighted(node[heavy], end[heavy], idx[heavy], guided)
+            out[heavy] = self._choose_weighted(node[heavy], None if end is None else end[heavy], idx[heavy], guided)
         if heavy.size < len(node):  # uniform among the other segments: draw a slot, skip the arrival slot
             plain = (~weighted).nonzero()[0]
             nd, cs, k = node[plain], cur_slot[plain], others[plain]
@@ -213,9 +211,9 @@ class GraphParticleFilter:
         spread = np.repeat(packed.view(np.int64).ravel(), deg).view(np.int32).reshape(total, 2)
         pos = spread[:, 0] + self._ramp(total)  # bundle ids
         members = g.bundle_count.take(pos)
-        arrival = g.end_bundle[end]  # the arrival segment is not a way on: one member less in its bundle
-        has = (arrival >= 0).nonzero()[0]
-        members[offs[has] + arrival[has]] -= F32(1.0)
+        if end is not None:  # the arrival segment is not a way on: one member less in its bundle
+            arrival = g.end_bundle[end]
+            members[offs + arrival] -= F32(1.0)
         if guided:
             leave_var = g.bundle_leave_var.take(pos, axis=0)  # [0, 2π), −2σθ²
             w = spread.view(F32)[:, 1] - leave_var[:, 0]  # in (−2π, 2π)
@@ -224,17 +222,24 @@ class GraphParticleFilter:
             w *= w
             w /= leave_var[:, 1] - F32(2.0 * sigma2)
             np.exp(w, out=w)
-            # where no branch fits the heading (every weight underflows) this floor makes the choice uniform;
-            # elsewhere it shifts the probabilities by < 1e-25 of the smallest weight float32 keeps
-            w += F32(1e-30)
             w *= members
         else:
             w = members.copy()
+        factor = None
         if self.use_levels and self._has_vertical and g.node_vertical[node].any():
             target = np.repeat(self.target[idx], deg)
             toward = (np.abs(g.bundle_far_level[pos] - target)
                       < np.abs(np.repeat(g.node_level[node], deg) - target) - 1e-6)
-            w *= np.where(g.bundle_vertical[pos] & ~toward, F32(self.p.vertical_wrong_weight), F32(1.0))
+            factor = np.where(g.bundle_vertical[pos] & ~toward, F32(self.p.vertical_wrong_weight), F32(1.0))
+            w *= factor
+        # each particle's weights scaled to a largest of 1: no particle's draw is lost in the rounding of the
+        # cumulated sum over all of them
+        top = np.maximum.reduceat(w, offs)
+        if guided and not (top > 0.0).all():  # no branch fits the heading: the uniform choice
+            lost = np.repeat(top <= 0.0, deg)
+            w[lost] = members[lost] if factor is None else members[lost] * factor[lost]
+            top = np.maximum.reduceat(w, offs)
+        w /= np.repeat(np.maximum(top, F32(1e-30)), deg)
         cum = np.empty(total + 1)
         cum[0] = 0.0
         np.cumsum(w, dtype=np.float64, out=cum[1:])
@@ -246,13 +251,15 @@ class GraphParticleFilter:
         np.maximum(pick, offs, out=pick)
         np.minimum(pick, ends - 1, out=pick)
         start = cum[pick]
+        count = members[pick]
         inside = threshold - start  # the draw's place in the picked bundle's share, scaled to its members
-        inside *= members[pick]
+        inside *= count
         inside /= np.maximum(cum[pick + 1] - start, 1e-300)
-        j = inside.astype(np.int64)  # uniform in [0, members): the member's rank, the arrival one skipped
+        j = np.minimum(inside, count - 1.0).astype(np.int64)  # uniform in [0, members): the member's rank
         pick -= offs
-        own = (pick == arrival).nonzero()[0]
-        j[own] += j[own] >= g.end_rank[end[own]]
+        if end is not None:  # skip the arrival segment's rank in its bundle
+            own = (pick == arrival).nonzero()[0]
+            j[own] += j[own] >= g.end_rank[end[own]]
         pick += g.bundle_ptr[node]
         return np.where(hi > lo, g.bundle_members[np.minimum(g.bundle_start[pick] + j, len(g.bundle_members) - 1)],
                         -1)
@@ -269,10 +276,11 @@ class GraphParticleFilter:
         s = self.seg[idx]
         u = du[idx].astype(np.float64)
         fwd = g.seg_fwd[s]
-        up = (u > g.length[s]) == fwd  # travelling towards the chain's hi end
-        where = g.chain_cum[g.seg_pos[s]] + np.where(fwd, u, g.length[s] - u)  # global abscissa on the chain
-        chain = g.seg_chain[s]
+        ls = g.length[s]
+        up = (u > ls) == fwd  # travelling towards the chain's hi end
         pos = g.seg_pos[s]  # position in chain order, sought from here at the end
+        where = g.chain_cum[pos] + np.where(fwd, u, ls - u)  # global abscissa on the chain
+        chain = g.seg_chain[s]
         active = np.arange(idx.size)
         for _ in range(MAX_PASSES):
             c, at = chain[active], where[active]
@@ -326,7 +334,9 @@ class GraphParticleFilter:
         beta = np.multiply(f[1], self._beta_span, dtype=F32)  # E. 118: U(−βmax, βmax)
         beta += self._beta_low
         self.beta = beta
-        self.alpha = self._alpha_table.take(f[2])  # E. 123
+        alpha = (f[2] >= self._alpha16[0]).astype(F32)  # E. 123
+        alpha += f[2] >= self._alpha16[1]
+        self.alpha = alpha
         k = GAUSS16.take(f[3])  # E. 121–122 (one 256 KB table: it stays in cache)
         k *= F32(p.sigma_k_walk)
         k += self.k
@@ -382,7 +392,7 @@ class GraphParticleFilter:
         first = order[np.r_[True, pi[order][1:] != pi[order][:-1]]]
         moved = wrong[pi[first]]
         node = dest[first]
-        new = self._choose(node, np.full(moved.size, -1), moved, guided=False)
+        new = self._choose(node, None, moved, guided=False)
         valid = new >= 0
         moved, node, new = moved[valid], node[valid], new[valid]
         from_a = g.seg_a[new] == node
@@ -457,12 +467,12 @@ class GraphParticleFilter:
         mass = np.bincount(rows, weights=w, minlength=self.n_edges)
         best = int(np.argmax(mass))
         wb = np.multiply(w, rows == best, dtype=F32)
-        wb /= F32(max(mass[best], 1e-30))
-        bx, by = float(wb @ x), float(wb @ y)
+        on_best = max(float(mass[best]), 1e-30)
+        bx, by = float(wb @ x) / on_best, float(wb @ y) / on_best
         if len(g.levels) > 1:  # mass above each boundary between levels → mass per level
-            above = [float(w @ (level > mid)) for mid in self._level_mids]
-            per_level = -np.diff(np.array([1.0] + above + [0.0]))
-            lvl = float(g.levels[int(np.argmax(per_level))])
+            above = [1.0] + [float(w @ (level > mid)) for mid in self._level_mids] + [0.0]
+            per_level = [hi - lo for hi, lo in zip(above, above[1:])]
+            lvl = float(g.levels[per_level.index(max(per_level))])
         else:
             lvl = float(g.levels[0]) if g.levels.size else 0.0
         # mass of α = 0, 1, 2 from its first two moments (two dot products; a bincount costs 6×)
@@ -473,7 +483,7 @@ class GraphParticleFilter:
                 "edge": int(self.edge_ids[best]), "level": lvl, "k": float(w @ self.k),
                 "beta": float(w @ self.beta),
                 "heading_offset": float(w @ self.gamma),  # γ is kept in [−π, π) and stays far from ±π
-                "alpha": int(np.argmax(alpha_mass))}
+                "alpha": alpha_mass.index(max(alpha_mass))}
 
     # -------------------------------------------------------------------- run
     def _positions(self):
