@@ -5,11 +5,14 @@
 Prints particle-steps per second for 1 000, 10 000 and 100 000 particles,
 for ``GraphParticleFilter`` (propagation with node transitions, heading
 likelihood, estimates, resampling) and for a straightforward loop over
-particles of the same model (the thesis's pseudo-algorithm), side by side:
+particles of the same model with the same per-step outputs (weighted mean
+and spread, position on the edge of most weight, k̂, β̂, γ̂, α̂: the
+thesis's pseudo-algorithm), side by side:
 best of ``--repeat`` runs in wall-clock time and in CPU time of this process
 (the machine is shared: other jobs inflate wall-clock time; the load average
 is printed before and after), their ratio, and the peak memory (tracemalloc,
 in a separate run: tracing slows every allocation down) of the vectorised run.
+The loop runs in a forked child process, so that its garbage does not slow the next runs down.
 The graph is the HCU portal graph built from its floor plans
 (../shared/data/ipin21data-hcu-hamburg); without that data the HCU bench is
 skipped (it says so); ``--graph synthetic`` runs on a square mesh instead.
@@ -17,6 +20,7 @@ skipped (it says so); ``--graph synthetic`` runs on a square mesh instead.
 
 import argparse
 import math
+import multiprocessing
 import os
 import sys
 import tempfile
@@ -61,7 +65,9 @@ class LoopFilter:
         self.uniform = params.branch_proposal == "uniform"
         # Python lists: element access is cheaper than on numpy arrays, which is fair to the loop
         self.g = SimpleNamespace(**{k: getattr(ga, k).tolist() for k in (
-            "length", "seg_a", "seg_b", "azimuth", "sigma_heading", "indptr", "indices")})
+            "length", "seg_a", "seg_b", "azimuth", "sigma_heading", "indptr", "indices", "ax", "ay", "edge_row")})
+        self.g.ux = ((ga.bx - ga.ax) / np.maximum(ga.length, 1e-12)).tolist()
+        self.g.uy = ((ga.by - ga.ay) / np.maximum(ga.length, 1e-12)).tolist()
         self.p, self.n = params, n
         self.rng = np.random.default_rng(seed)
         self.r = __import__("random").Random(seed)
@@ -102,12 +108,14 @@ class LoopFilter:
         g, p, r = self.g, self.p, self.r
         bmax = math.radians(p.beta_max_deg)
         c0, c1 = p.alpha_probs[0], p.alpha_probs[0] + p.alpha_probs[1]
+        betas, alphas = [0.0] * self.n, [0] * self.n
         for i in range(self.n):
             if r.random() < p.p_uturn:
                 self.delta[i] = -self.delta[i]
             beta = bmax * (2 * r.random() - 1)
             u = r.random()
             alpha = 0 if u < c0 else (1 if u < c1 else 2)
+            betas[i], alphas[i] = beta, alpha
             self.k[i] = min(max(self.k[i] + p.sigma_k_walk * r.gauss(0, 1), p.k_min), p.k_max)
             seg = self.seg[i]
             du = self.k[i] * s * self.delta[i] * alpha + p.graph_noise * r.gauss(0, 1) + self.dp[i]
@@ -133,6 +141,7 @@ class LoopFilter:
         total = sum(self.w) or 1.0
         self.w = [w / total for w in self.w]
         neff = 1.0 / sum(w * w for w in self.w)
+        self.estimate(betas, alphas)
         if neff < p.resample_threshold * self.n:
             keep = systematic_resample(np.array(self.w), self.rng)
             self.seg = [self.seg[j] for j in keep]
@@ -141,6 +150,48 @@ class LoopFilter:
             self.k = [self.k[j] for j in keep]
             self.gamma = [self.gamma[j] for j in keep]
             self.w = [1.0 / self.n] * self.n
+
+
+    def estimate(self, betas, alphas):
+        """The per-step outputs the vectorised filter gives: weighted mean position and spread, position on the
+        edge holding the most weight, k̂, β̂, γ̂ and the majority α."""
+        g = self.g
+        xs, ys = [], []
+        mx = my = k = beta = gamma = 0.0
+        mass, alpha_mass = {}, [0.0, 0.0, 0.0]
+        for i, w in enumerate(self.w):
+            s, dp = self.seg[i], self.dp[i]
+            x, y = g.ax[s] + dp * g.ux[s], g.ay[s] + dp * g.uy[s]
+            xs.append(x)
+            ys.append(y)
+            mx += w * x
+            my += w * y
+            k += w * self.k[i]
+            beta += w * betas[i]
+            gamma += w * self.gamma[i]
+            alpha_mass[alphas[i]] += w
+            mass[g.edge_row[s]] = mass.get(g.edge_row[s], 0.0) + w
+        best = max(mass, key=mass.get)
+        spread = bx = by = 0.0
+        for i, w in enumerate(self.w):
+            spread += w * ((xs[i] - mx) ** 2 + (ys[i] - my) ** 2)
+            if g.edge_row[self.seg[i]] == best:
+                bx += w * xs[i]
+                by += w * ys[i]
+        return {"x": mx, "y": my, "spread": math.sqrt(spread), "best_x": bx / mass[best], "best_y": by / mass[best],
+                "k": k, "beta": beta, "heading_offset": gamma, "alpha": alpha_mass.index(max(alpha_mass))}
+
+
+def isolated(fn, *args):
+    """``fn(*args)`` in a forked child process, which leaves this process's heap as it was (the loop's millions
+    of Python objects, once freed, slow the next numpy runs down by up to a third)."""
+    ctx = multiprocessing.get_context("fork")
+    parent, child = ctx.Pipe(duplex=False)
+    proc = ctx.Process(target=lambda: child.send(fn(*args)))
+    proc.start()
+    result = parent.recv()
+    proc.join()
+    return result
 
 
 def timed(fn, repeat):
@@ -239,7 +290,7 @@ def main():
           f"{'vec CPU p-steps/s':>18} {'loop CPU':>9} {'CPU ratio':>9} {'peak MiB':>9}")
     for n in (1_000, 10_000, 100_000):
         vec, vec_cpu, peak = bench_vectorised(ga, steps, path[0], n, args.repeat if n < 100_000 else 3, params)
-        loop, loop_cpu = bench_loop(ga, steps, path[0], n, args.loop_seconds, 3, params)
+        loop, loop_cpu = isolated(bench_loop, ga, steps, path[0], n, args.loop_seconds, 3, params)
         print(f"{n:>10} {vec:>22.3g} {loop:>16.3g} {vec / loop:>7.0f} {vec_cpu:>18.3g} {loop_cpu:>9.3g} "
               f"{vec_cpu / loop_cpu:>9.0f} {peak / 2**20:>9.1f}")
     if args.graph == "hcu":

@@ -70,29 +70,30 @@ def test_overlapping_branches_are_drawn_as_bundles_with_the_same_probabilities()
         assert_close(freq, expected(aim, sigma_pdr, arrival, azimuths=azimuths, sigmas=sigmas))
 
 
-def test_no_branch_fitting_the_heading_falls_back_on_the_uniform_choice():
+def test_a_heading_far_from_every_branch_is_shared_exactly_between_the_least_bad_ones():
+    # σθ 2°: the two branches 52.5° off (75° and 180°) have likelihoods ~1e-150, below float32's range, and the
+    # others are ~1e-300 times less likely still: the exact model sends half the particles down each of the two
     ga = star()
-    ga.bundle_leave_var[:, 1] = -2.0 * np.radians(0.5) ** 2  # σθ 0.5°: 80° off is beyond float precision
-    freq = choices(ga, 130.0, 0.0, 0)
-    assert freq[0] == 0.0
-    assert_close(freq, np.r_[0.0, np.full(5, 0.2)])
+    ga.bundle_leave_var[:, 1] = -2.0 * np.radians(2.0) ** 2
+    assert_close(choices(ga, 127.5, 0.0, 0), np.r_[0.0, 0.0, 0.5, 0.5, 0.0, 0.0])
 
 
-def test_a_particle_whose_branches_all_underflow_still_chooses_uniformly_among_others_that_fit():
-    # particles alternate between an aim on branch 1 (weight ≈ 1) and one 130° off every branch (all weights
-    # underflow): the cumulated weights of the first kind must not swallow the uniform fallback of the second
+def test_particles_far_from_every_branch_keep_their_share_beside_particles_that_fit():
+    # particles alternate between an aim on branch 1 (likelihood 1) and one 52.5° from branches 2 and 3 (all
+    # likelihoods far below float32's range): the first kind must not swallow the second's draw in the
+    # cumulated sum over all particles
     ga = star()
-    ga.bundle_leave_var[:, 1] = -2.0 * np.radians(0.5) ** 2
+    ga.bundle_leave_var[:, 1] = -2.0 * np.radians(2.0) ** 2
     n = 100_000
     flt = GraphParticleFilter(ga, FilterParams(), n, np.random.default_rng(5))
-    flt.beta = np.where(np.arange(n) % 2 == 0, np.radians(-10.0), np.radians(-130.0)).astype(np.float32)
+    flt.beta = np.where(np.arange(n) % 2 == 0, np.radians(-10.0), np.radians(-127.5)).astype(np.float32)
     flt.gamma = np.zeros(n, dtype=np.float32)
     flt.use_levels = False
     flt._aim = (0.0, 0.0)
     seg = flt._choose(np.full(n, int(ga.seg_a[0])), np.full(n, 0), np.arange(n), guided=True)  # arriving on 0
-    assert (seg >= 0).all()
     assert (ga.edge_row[seg[0::2]] == 1).all()
-    assert_close(np.bincount(ga.edge_row[seg[1::2]], minlength=6) / (n // 2), np.r_[0.0, np.full(5, 0.2)], n // 2)
+    assert_close(np.bincount(ga.edge_row[seg[1::2]], minlength=6) / (n // 2), np.r_[0.0, 0.0, 0.5, 0.5, 0.0, 0.0],
+                 n // 2)
 
 
 def test_stairs_away_from_the_barometric_level_are_less_likely():

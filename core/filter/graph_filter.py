@@ -162,10 +162,11 @@ class GraphParticleFilter:
 
         With ``branch_proposal="uniform"`` (Figure 80): uniform among the other incident segments.
         With ``"heading"`` (default, addition, ``guided``): in proportion to the heading likelihood of
-        leaving along each (the walker follows its heading at junctions).  Under the uniform model every
-        node crossing costs the particle the mean branch likelihood (1/3 at a crossroads), which favours
-        particles that cross fewer nodes: k drifts low on dense graphs (the divergence of k on meshes the
-        thesis reports, §VI.2.2.2.3).  Either way stairs/lift segments leading away from the barometric
+        leaving along each (the walker follows its heading at junctions), computed relative to the particle's
+        best way on, so that a heading fitting no way on still picks the least bad ones exactly.  Under the
+        uniform model every node crossing costs the particle the mean branch likelihood (1/3 at a crossroads),
+        which favours particles that cross fewer nodes: k drifts low on dense graphs (the divergence of k on
+        meshes the thesis reports, §VI.2.2.2.3).  Either way stairs/lift segments leading away from the barometric
         target level are ``vertical_wrong_weight`` times as likely."""
         g = self.g
         cur_slot = np.full(len(node), -1) if end is None else g.end_slot[end]
@@ -220,26 +221,21 @@ class GraphParticleFilter:
             np.abs(w, out=w)
             np.minimum(w, F32(TWO_PI) - w, out=w)  # |residual| wrapped to [0, π]
             w *= w
-            w /= leave_var[:, 1] - F32(2.0 * sigma2)
+            w /= leave_var[:, 1] - F32(2.0 * sigma2)  # log heading likelihood
+            with np.errstate(divide="ignore"):  # an emptied bundle (the arrival alone): log 0 = −∞
+                w += np.log(members)
+                if self._vertical_here(node):
+                    w += np.log(self._vertical_factor(node, idx, pos, deg))
+            # relative to each particle's best way on (exact, where the plain likelihoods of a particle whose
+            # heading fits no way on would all underflow, or vanish in the rounding of the cumulated sum)
+            top = np.maximum.reduceat(w, offs)
+            np.maximum(top, F32(-1e30), out=top)  # a dead end (every log weight −∞) stays all zero
+            w -= np.repeat(top, deg)
             np.exp(w, out=w)
-            w *= members
         else:
             w = members.copy()
-        factor = None
-        if self.use_levels and self._has_vertical and g.node_vertical[node].any():
-            target = np.repeat(self.target[idx], deg)
-            toward = (np.abs(g.bundle_far_level[pos] - target)
-                      < np.abs(np.repeat(g.node_level[node], deg) - target) - 1e-6)
-            factor = np.where(g.bundle_vertical[pos] & ~toward, F32(self.p.vertical_wrong_weight), F32(1.0))
-            w *= factor
-        # each particle's weights scaled to a largest of 1: no particle's draw is lost in the rounding of the
-        # cumulated sum over all of them
-        top = np.maximum.reduceat(w, offs)
-        if guided and not (top > 0.0).all():  # no branch fits the heading: the uniform choice
-            lost = np.repeat(top <= 0.0, deg)
-            w[lost] = members[lost] if factor is None else members[lost] * factor[lost]
-            top = np.maximum.reduceat(w, offs)
-        w /= np.repeat(np.maximum(top, F32(1e-30)), deg)
+            if self._vertical_here(node):
+                w *= self._vertical_factor(node, idx, pos, deg)
         cum = np.empty(total + 1)
         cum[0] = 0.0
         np.cumsum(w, dtype=np.float64, out=cum[1:])
@@ -263,6 +259,19 @@ class GraphParticleFilter:
         pick += g.bundle_ptr[node]
         return np.where(hi > lo, g.bundle_members[np.minimum(g.bundle_start[pick] + j, len(g.bundle_members) - 1)],
                         -1)
+
+    def _vertical_here(self, node):
+        """Whether the barometric weighting applies to any of ``node``."""
+        return self.use_levels and self._has_vertical and bool(self.g.node_vertical[node].any())
+
+    def _vertical_factor(self, node, idx, pos, deg):
+        """Per flat (particle, bundle) entry: ``vertical_wrong_weight`` for a stairs/lift bundle leading away
+        from the particle's barometric target level, 1 otherwise."""
+        g = self.g
+        target = np.repeat(self.target[idx], deg)
+        toward = (np.abs(g.bundle_far_level[pos] - target)
+                  < np.abs(np.repeat(g.node_level[node], deg) - target) - 1e-6)
+        return np.where(g.bundle_vertical[pos] & ~toward, F32(self.p.vertical_wrong_weight), F32(1.0))
 
     def _transitions(self, du):
         """Carry every particle whose DU left its segment along its chain of through nodes and over the
