@@ -83,12 +83,27 @@ def campus_walk(seed, back):
     return trace
 
 
-def train(n_walks, trees):
+def ipin_labelled():
+    """The IPIN 2023 training logs (real phones with a barometer) labelled from their landmarks."""
+    from pednav.core.motion.datasets import from_reference
+    from pednav.core.traces import load_trace
+
+    out = []
+    for path in sorted((DATA / "ipin2023-track3-nuremberg" / "logfiles").glob("*.txt")):
+        lt, report = from_reference(load_trace(path), group=f"ipin:{path.stem}")
+        print(f"  {report.summary()}")
+        out.append(lt)
+    return out
+
+
+def train(n_walks, trees, real=True):
     from pednav.core.motion.datasets import from_simulated, read_iphone_coremotion
     from pednav.core.motion.training import train_model
 
     walks = [from_simulated(campus_walk(TRAIN_SEED0 + i, i % 2 == 1)) for i in range(n_walks)]
     labelled = walks + read_iphone_coremotion(DATA / "iphone-coremotion-change-floor")
+    if real:
+        labelled += ipin_labelled()
     model, evs, S, _, _ = train_model(labelled, None, "MI", "RF", selectors=["MI"], classifiers=["RF"],
                                       n_trees=trees, pressure_offset_hpa=40.0, online_lengths=True)
     print(f"model {model.meta['selector']}-{model.meta['classifier']} on {', '.join(model.channels)}: "
@@ -153,7 +168,10 @@ def main():
     ap.add_argument("--radius", type=float, default=10.0)
     ap.add_argument("--min-probability", type=float, default=None)
     ap.add_argument("--confirm", type=int, default=None)
+    ap.add_argument("--no-keep", action="store_true", help="resets re-initialise every particle (thesis §V.3.5)")
+    ap.add_argument("--settle", type=float, default=None, help="settle_s of a top/bottom of stairs (0: off)")
     ap.add_argument("--no-hcu", action="store_true")
+    ap.add_argument("--no-ipin", action="store_true", help="train without the real IPIN 2023 logs")
     ap.add_argument("--detail", action="store_true", help="print every accepted / no-POI detection")
     args = ap.parse_args()
     from pednav.core.motion.detection import DetectionParams
@@ -161,10 +179,13 @@ def main():
     params = DetectionParams(radius_m=args.radius)
     if args.min_probability is not None:
         params.min_probability = args.min_probability
+    params.keep_consistent = not args.no_keep
+    if args.settle is not None:
+        params.settle_s = args.settle
     if args.confirm is not None:
         params.confirm = args.confirm
     t0 = time.perf_counter()
-    model = train(args.train_walks, args.trees)
+    model = train(args.train_walks, args.trees, not args.no_ipin)
     graph, records = campus_site()
     counts = {t: sum(r["type"] == t for r in records) for t in ("Co", "US", "DS", "E", "Do")}
     print(f"campus: {graph.n_edges} edges, {len(records)} POIs from the map {counts}")

@@ -129,10 +129,34 @@ def test_barometer_rejects_a_lift_without_climb_and_a_landing():
              Candidate(23.0, "NW>US", "DS", 1.0, 1.5, "sequence", event_t=20.5),  # foot of the flight
              Candidate(33.0, "NW>US", "DS", 1.0, 1.5, "sequence", event_t=31.0),  # a landing mid-flight
              Candidate(42.0, "US>NW", "US", 1.0, 1.5, "sequence", event_t=40.0),  # top: 4 m climbed
-             Candidate(50.0, "DS>NW", "DS", 1.0, 1.5, "sequence", event_t=48.0)]  # no descent at all
+             Candidate(50.0, "DS>NW", "DS", 1.0, 1.5, "sequence", event_t=48.0),  # no descent at all
+             Candidate(35.0, "US>NW", "US", 1.0, 1.5, "sequence", event_t=33.0)]  # a pause, then 1.4 m more
     out = check_vertical_speed(cands, trace, params)
-    assert [bool(c.reason) for c in out] == [True, False, True, False, True]
+    assert [bool(c.reason) for c in out] == [True, False, True, False, True, True]
     assert "not a lift" in out[0].reason and "landing" in out[2].reason and "no flight" in out[4].reason
+    assert "climbs 0.8 m more" in out[5].reason
+    assert out[3].t == 40.0 + params.settle_s  # the top is decided once the height stayed flat
     lift = [Candidate(30.0, "EU", "E", 1.0, 1.5, "class")]
     trace.pressure = SensorSeries(t, 1000.0 - np.clip(t - 28.0, 0, None) / 8.3, "hPa")  # 1 m/s from 28 s
     assert not check_vertical_speed(lift, trace, params)[0].reason
+
+
+def test_a_reset_keeps_the_particles_already_at_the_poi():
+    """keep_consistent: the weight share m within the radius is resampled from those particles (their
+    direction kept), 1 − m is re-initialised there; with no particle inside it is the thesis's reset."""
+    g = graph_from_lines([[(X0, Y0), (X0 + 100.0, Y0)]], crs="EPSG:32632")
+    arrays = GraphArrays.from_navgraph(g)
+    flt = GraphParticleFilter(arrays, FilterParams(), 3000, np.random.default_rng(1))
+    flt.initialise(X0 + 20.0, Y0, 0.0)
+    far = np.arange(flt.n) % 3 == 0  # a third of the cloud 60 m away
+    flt.dp[far] = flt.dp[far] + 60.0
+    flt.delta[:] = 1.0
+    assert flt.reset_at(X0 + 20.0, Y0, 4.0, 0.0, keep_consistent=True)
+    x, _, _, _ = flt.g.positions(flt.seg, flt.dp)
+    assert np.abs(x - (X0 + 20.0)).max() < 10.0  # the far third is gone
+    kept = np.mean(flt.delta == 1.0)  # the consistent 2/3 kept δ = +1, the fresh third is ±1 at random
+    assert 2 / 3 + 1 / 6 - 0.05 < kept < 2 / 3 + 1 / 6 + 0.05
+    flt.delta[:] = 1.0
+    assert flt.reset_at(X0 + 70.0, Y0, 4.0, 0.0, keep_consistent=True)  # nobody there: re-initialised
+    x, _, _, _ = flt.g.positions(flt.seg, flt.dp)
+    assert np.abs(np.median(x) - (X0 + 70.0)) < 1.0 and 0.45 < np.mean(flt.delta == 1.0) < 0.55

@@ -156,8 +156,25 @@ class GraphParticleFilter:
             setattr(self, name, getattr(self, name).take(keep))
         self.logw = np.full(self.n, -np.log(self.n), dtype=F32)
 
-    def reset_at(self, x, y, radius, level=np.nan):
-        """Re-initialise every particle around (x, y), keeping the k and γ statistics (POI reset, recovery)."""
+    def reset_at(self, x, y, radius, level=np.nan, keep_consistent=False):
+        """Re-initialise every particle around (x, y), keeping the k and γ statistics (POI reset, recovery).
+
+        With ``keep_consistent`` (POI resets): the particles already within ``radius`` of (x, y) on ``level``
+        hold a weight share m; the new cloud is a share m resampled from them (the observation's indicator
+        likelihood: they keep their direction and abscissa) and 1 − m re-initialised around (x, y)."""
+        if keep_consistent:
+            px, py, lv, _ = self._positions()
+            inside = np.hypot(px - (x - self.g.origin[0]), py - (y - self.g.origin[1])) <= radius
+            if np.isfinite(level):
+                inside &= np.abs(lv - level) < 0.5
+            w, _ = normalise_log(self.logw)
+            mass = float(w[inside].sum())
+            if mass > 0:
+                self._resample_to_uniform(np.where(inside, w, 0.0) / mass)
+                fresh = np.flatnonzero(self.rng.random(self.n) >= mass)
+                if fresh.size:
+                    self._place(x, y, radius, level, fresh)
+                return True
         self._resample_to_uniform()
         saved = (self.seg.copy(), self.dp.copy(), self.delta.copy(), self.target.copy())
         if not self._place(x, y, radius, level, np.arange(self.n)):
@@ -505,8 +522,9 @@ class GraphParticleFilter:
                 w, _ = normalise_log(self.logw)
                 lvl = float(self._snap_level(np.array([w @ lv]))[0])
                 xy = (float(w @ x) + origin[0], float(w @ y) + origin[1])
+                keep = bool(getattr(observer, "keep_consistent", False))  # POIObserver: see reset_at
                 for ob in observer.observe(i, float(t[i]), xy, lvl) or ():
-                    if self.reset_at(ob.x, ob.y, ob.radius, ob.level):
+                    if self.reset_at(ob.x, ob.y, ob.radius, ob.level, keep):
                         n_obs += 1
                     else:
                         LOG.info("step %d: observation %s has no graph edge within %.1f m; ignored",

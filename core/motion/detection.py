@@ -46,8 +46,10 @@ class DetectionParams:
     lift_speed_mps: float = 0.35  # an E event needs this barometric vertical speed (stairs climb slower)
     flight_rise_m: float = 1.5  # a top/bottom of stairs needs this height change over flight_span_s (30 % at
     flight_span_s: float = 15.0  # the foot of a flight, where the climb has just begun)
+    settle_s: float = 4.0  # a top/bottom is decided once the barometer stayed flat this long after it (landings)
     refractory_s: float = 6.0  # one event per class (or sequence) within this time
     level_tolerance: float = 1.0  # |level − POI level| allowed for stairs POIs (E: any level)
+    keep_consistent: bool = True  # a reset keeps the particles already within its radius, in proportion to their weight
 
     def validate(self):
         for name in ("hop_s", "radius_m", "reset_radius_m", "max_match_m"):
@@ -319,6 +321,11 @@ class POIObserver:
     _next: int = 0  # the reset carries the POI forward by the PDR displacement walked since (decision lag)
     _history: list = field(default_factory=list)
 
+    @property
+    def keep_consistent(self):
+        """Read by the graph filter: see ``GraphParticleFilter.reset_at``."""
+        return self.params.keep_consistent
+
     def observe(self, step_index, t, estimate_xy, level):
         from ..filter.observations import PositionObservation
 
@@ -393,7 +400,8 @@ def candidates_for(trace, model, params=None):
     """Classified windows → candidates for ``trace`` (what :class:`POIObserver` consumes), with the
     barometric check of elevator events (:func:`check_vertical_speed`)."""
     params = (params or DetectionParams()).validate()
-    return check_vertical_speed(find_candidates(classify_windows(trace, model, params), params), trace, params)
+    cands = check_vertical_speed(find_candidates(classify_windows(trace, model, params), params), trace, params)
+    return sorted(cands, key=lambda c: c.t)  # a settled top/bottom of stairs is decided later
 
 
 def check_vertical_speed(candidates, trace, params, span_s=2.0, metres_per_hpa=8.3):
@@ -424,6 +432,14 @@ def check_vertical_speed(candidates, trace, params, span_s=2.0, metres_per_hpa=8
             if rise < need:
                 c.reason = (f"barometric {'rise' if up else 'descent'} {rise:.1f} m over the last "
                             f"{params.flight_span_s:g} s < {need:.1f} m: no flight of stairs")
+            elif end_of_flight and c.event_t is not None and params.settle_s > 0:
+                # the end of a flight, not a landing: the height stays flat for settle_s; decided then
+                c.t = max(c.t, float(c.event_t) + params.settle_s)
+                a, b = np.interp([c.event_t, c.event_t + params.settle_s], tp, hp)
+                more = (b - a) if up else (a - b)
+                if more >= 0.3 * params.flight_rise_m:
+                    c.reason = (f"{'climbs' if up else 'descends'} {more:.1f} m more in the {params.settle_s:g} s "
+                                "after: a landing, not the end of the stairs")
             elif not end_of_flight and c.event_t is not None:  # the foot of a flight follows flat walking
                 a, b = np.interp([c.event_t - params.flight_span_s, c.event_t], tp, hp)
                 before = (b - a) if up else (a - b)
