@@ -71,6 +71,23 @@ def trained(tmp_path_factory):
                           feedback=QgsProcessingFeedback())
 
 
+def test_trainmotionmodel_online_options(run_alg, trained, tmp_path):
+    """PRESSURE_OFFSET_HPA and ONLINE_LENGTHS reach train_model: the defaults (40 hPa, on) are recorded in the
+    model; turned off, the model has fewer windows (no extra lengths) and no offset."""
+    from pednav.core.motion.model import load_model
+
+    default = load_model(trained["OUTPUT_MODEL"]).meta
+    assert default["pressure_offset_hpa"] == 40.0 and default["online_lengths"] is True
+    res = run_alg("trainmotionmodel", {"TRAINING": str(WALKS / "campus_tour"),
+                                       "VALIDATION": str(WALKS / "campus_tour_back"), "SELECTOR": 2, "CLASSIFIER": 0,
+                                       "TREES": 5, "EVALUATE_ALL": False, "PRESSURE_OFFSET_HPA": 0,
+                                       "ONLINE_LENGTHS": False, "OUTPUT_MODEL": str(tmp_path / "m.skops"),
+                                       "OUTPUT_REPORT": str(tmp_path / "r.html")})
+    off = load_model(res["OUTPUT_MODEL"]).meta
+    assert off["pressure_offset_hpa"] == 0.0 and off["online_lengths"] is False
+    assert off["windows_total"] < default["windows_total"]
+
+
 def test_trainmotionmodel_writes_model_and_report(provider, trained):
     assert Path(trained["OUTPUT_MODEL"]).stat().st_size > 0
     html = Path(trained["OUTPUT_REPORT"]).read_text()

@@ -4,6 +4,7 @@ from pathlib import Path
 
 from qgis.core import (
     QgsProcessingParameterBoolean,
+    QgsProcessingParameterDefinition,
     QgsProcessingParameterEnum,
     QgsProcessingParameterFile,
     QgsProcessingParameterFileDestination,
@@ -34,6 +35,8 @@ class TrainMotionModel(PedNavAlgorithm):
     TREES = "TREES"
     SEED = "SEED"
     EVALUATE_ALL = "EVALUATE_ALL"
+    PRESSURE_OFFSET_HPA = "PRESSURE_OFFSET_HPA"
+    ONLINE_LENGTHS = "ONLINE_LENGTHS"
     OUTPUT_MODEL = "OUTPUT_MODEL"
     OUTPUT_REPORT = "OUTPUT_REPORT"
 
@@ -57,7 +60,14 @@ class TrainMotionModel(PedNavAlgorithm):
         "Grad_AccUpEnv); a trace lacking one is left out. Empty: the channels every trace can give (a set without "
         "barometer or magnetometer removes those channels; nothing is ever filled with zeros).\n"
         "SELECTOR / CLASSIFIER: the model written to OUTPUT_MODEL. EVALUATE_ALL: also cross-validate and "
-        "validate every other selector × classifier for the report.\n\n"
+        "validate every other selector × classifier for the report.\n"
+        "PRESSURE_OFFSET_HPA (advanced, default 40): each training trace's pressure is shifted by a seeded offset "
+        "in ± this many hPa, so that the absolute pressure (site altitude, weather) cannot tell one data set from "
+        "another; 0: off.\n"
+        "ONLINE_LENGTHS (advanced, default on): every class is also cut at the other online segmentation lengths "
+        "(1.5 s and the mean corner and door durations), as pednav:detectpois and the POI resets of pednav:replay "
+        "segment the signal; without it a model tends to recognise a window's length rather than the motion. "
+        "Turn both off to reproduce the thesis's offline tables.\n\n"
         "OUTPUT_MODEL: a skops file holding the pipeline, the feature definition, the classes and channels (loaded "
         "with a type allow-list, never as a plain pickle). OUTPUT_REPORT: HTML with, per selector × classifier, "
         "the sensitivity and precision tables of grouped cross-validation and of the unseen validation (per class "
@@ -85,6 +95,13 @@ class TrainMotionModel(PedNavAlgorithm):
                                                        QgsProcessingParameterNumber.Integer, 0, minValue=0))
         self.addParameter(QgsProcessingParameterBoolean(self.EVALUATE_ALL, self.tr("Evaluate every combination"),
                                                         True))
+        offset = QgsProcessingParameterNumber(self.PRESSURE_OFFSET_HPA, self.tr("Pressure offset per trace (± hPa)"),
+                                              QgsProcessingParameterNumber.Double, 40.0, minValue=0.0)
+        online = QgsProcessingParameterBoolean(self.ONLINE_LENGTHS, self.tr("Train at every online window length"),
+                                               True)
+        for p in (offset, online):
+            p.setFlags(p.flags() | QgsProcessingParameterDefinition.FlagAdvanced)
+            self.addParameter(p)
         self.addParameter(QgsProcessingParameterFileDestination(self.OUTPUT_MODEL, self.tr("Model file"),
                                                                 self.tr("skops models (*.skops)")))
         self.addParameter(QgsProcessingParameterFileDestination(self.OUTPUT_REPORT, self.tr("Evaluation report"),
@@ -113,7 +130,9 @@ class TrainMotionModel(PedNavAlgorithm):
         model, evaluations, S, V, report = train_model(
             train, validation, selector, classifier, channels, selectors=None if every else [selector],
             classifiers=None if every else [classifier], seed=seed,
-            n_trees=self.parameterAsInt(parameters, self.TREES, context), progress=progress_callback(feedback, 0, 95))
+            n_trees=self.parameterAsInt(parameters, self.TREES, context), progress=progress_callback(feedback, 0, 95),
+            pressure_offset_hpa=self.parameterAsDouble(parameters, self.PRESSURE_OFFSET_HPA, context),
+            online_lengths=self.parameterAsBool(parameters, self.ONLINE_LENGTHS, context))
         for ev in evaluations:
             if ev.validation:
                 s, m = ev.validation["classes"], ev.validation["merged"]
