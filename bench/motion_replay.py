@@ -4,15 +4,18 @@
 Maps and POIs: the sample campus (resources/sample/campus.osm → scenes_from_osm → build_portal_graph →
 extract_pois) and the HCU floor plans (PlanEG/1OG/4OG.geojson → scenes_from_plan → build_portal_graph →
 extract_pois); the POIs are map-matched onto the graph by the observer.  No POI comes from a ground truth.
-Motion model: RF-MI trained on SIMULATED campus walks (seeds 100…, varied users) plus the real iPhone
-CoreMotion set, pressure shifted per training trace, every class at every online window length
-(core/motion/training.py).  Test walks: fresh SIMULATED campus walks with other seeds and users (never
+Motion model: RF-MI trained on SIMULATED campus walks (seeds 100…, varied users), the real iPhone
+CoreMotion set and the two real IPIN 2023 logs labelled from their landmarks (``--no-ipin``: without them),
+pressure shifted per training trace, every class at every online window length (core/motion/training.py).
+The HCU walk is never trained on.  ``--no-keep --settle 0 --no-ipin`` reproduces the resets before the
+consistent-particle reset and the settled top/bottom of stairs.
+Test walks: fresh SIMULATED campus walks with other seeds and users (never
 trained on) and the real HCU Zero2four walk.  Prints, per walk and filter seed, mean / p75 / max error
 without and with resets, accepted / rejected detections and the largest jump, and checks that no accepted
 detection moves the estimate to a POI farther than R.
 
     .venv/bin/python bench/motion_replay.py [--particles 1000] [--seeds 1 2] [--trees 100] [--train-walks 8]
-        [--test-walks 4] [--radius 10] [--detail]
+        [--test-walks 4] [--radius 10] [--no-keep] [--settle S] [--no-ipin] [--no-hcu] [--detail]
 """
 
 import argparse
