@@ -4,15 +4,18 @@
 Maps and POIs: the sample campus (resources/sample/campus.osm → scenes_from_osm → build_portal_graph →
 extract_pois) and the HCU floor plans (PlanEG/1OG/4OG.geojson → scenes_from_plan → build_portal_graph →
 extract_pois); the POIs are map-matched onto the graph by the observer.  No POI comes from a ground truth.
-Motion model: RF-MI trained on SIMULATED campus walks (seeds 100…, varied users) plus the real iPhone
-CoreMotion set, pressure shifted per training trace, every class at every online window length
-(core/motion/training.py).  Test walks: fresh SIMULATED campus walks with other seeds and users (never
+Motion model: RF-MI trained on SIMULATED campus walks (seeds 100…, varied users), the real iPhone
+CoreMotion set and the two real IPIN 2023 logs labelled from their landmarks (``--no-ipin``: without them),
+pressure shifted per training trace, every class at every online window length (core/motion/training.py).
+The HCU walk is never trained on.  ``--no-keep --settle 0 --no-ipin`` reproduces the resets before the
+consistent-particle reset and the settled top/bottom of stairs.
+Test walks: fresh SIMULATED campus walks with other seeds and users (never
 trained on) and the real HCU Zero2four walk.  Prints, per walk and filter seed, mean / p75 / max error
 without and with resets, accepted / rejected detections and the largest jump, and checks that no accepted
 detection moves the estimate to a POI farther than R.
 
     .venv/bin/python bench/motion_replay.py [--particles 1000] [--seeds 1 2] [--trees 100] [--train-walks 8]
-        [--test-walks 4] [--radius 10] [--detail]
+        [--test-walks 4] [--radius 10] [--no-keep] [--settle S] [--no-ipin] [--no-hcu] [--detail]
 """
 
 import argparse
@@ -83,12 +86,27 @@ def campus_walk(seed, back):
     return trace
 
 
-def train(n_walks, trees):
+def ipin_labelled():
+    """The IPIN 2023 training logs (real phones with a barometer) labelled from their landmarks."""
+    from pednav.core.motion.datasets import from_reference
+    from pednav.core.traces import load_trace
+
+    out = []
+    for path in sorted((DATA / "ipin2023-track3-nuremberg" / "logfiles").glob("*.txt")):
+        lt, report = from_reference(load_trace(path), group=f"ipin:{path.stem}")
+        print(f"  {report.summary()}")
+        out.append(lt)
+    return out
+
+
+def train(n_walks, trees, real=True):
     from pednav.core.motion.datasets import from_simulated, read_iphone_coremotion
     from pednav.core.motion.training import train_model
 
     walks = [from_simulated(campus_walk(TRAIN_SEED0 + i, i % 2 == 1)) for i in range(n_walks)]
     labelled = walks + read_iphone_coremotion(DATA / "iphone-coremotion-change-floor")
+    if real:
+        labelled += ipin_labelled()
     model, evs, S, _, _ = train_model(labelled, None, "MI", "RF", selectors=["MI"], classifiers=["RF"],
                                       n_trees=trees, pressure_offset_hpa=40.0, online_lengths=True)
     print(f"model {model.meta['selector']}-{model.meta['classifier']} on {', '.join(model.channels)}: "
@@ -153,7 +171,10 @@ def main():
     ap.add_argument("--radius", type=float, default=10.0)
     ap.add_argument("--min-probability", type=float, default=None)
     ap.add_argument("--confirm", type=int, default=None)
+    ap.add_argument("--no-keep", action="store_true", help="resets re-initialise every particle (thesis §V.3.5)")
+    ap.add_argument("--settle", type=float, default=None, help="settle_s of a top/bottom of stairs (0: off)")
     ap.add_argument("--no-hcu", action="store_true")
+    ap.add_argument("--no-ipin", action="store_true", help="train without the real IPIN 2023 logs")
     ap.add_argument("--detail", action="store_true", help="print every accepted / no-POI detection")
     args = ap.parse_args()
     from pednav.core.motion.detection import DetectionParams
@@ -161,10 +182,13 @@ def main():
     params = DetectionParams(radius_m=args.radius)
     if args.min_probability is not None:
         params.min_probability = args.min_probability
+    params.keep_consistent = not args.no_keep
+    if args.settle is not None:
+        params.settle_s = args.settle
     if args.confirm is not None:
         params.confirm = args.confirm
     t0 = time.perf_counter()
-    model = train(args.train_walks, args.trees)
+    model = train(args.train_walks, args.trees, not args.no_ipin)
     graph, records = campus_site()
     counts = {t: sum(r["type"] == t for r in records) for t in ("Co", "US", "DS", "E", "Do")}
     print(f"campus: {graph.n_edges} edges, {len(records)} POIs from the map {counts}")
