@@ -5,7 +5,7 @@ This is the API of the replay dock and of ``pednav:replay``::
 
     result = run_replay(trace, graph, ReplayConfig(particles=2000, seed=1), reference=trace.reference)
     result.x[i], result.y[i]          # filtered position at step i (graph CRS)
-    result.cloud_xy[i], cloud_w[i]    # ≤ cloud_size particles of step i (float32) for drawing
+    result.cloud_xy[i], cloud_w[i]    # ≤ cloud_size particles of step i (x, y float64) for drawing
     result.stats["graph"]["p75"]      # error statistics when a reference is given
 
 Everything is in the graph's metric CRS (a graph in a geographic CRS is
@@ -67,7 +67,7 @@ class ReplayResult:
     t: np.ndarray
     steps: object
     filtered: dict
-    cloud_xy: np.ndarray  # (n, m, 2) float32
+    cloud_xy: np.ndarray  # (n, m, 2) float64 map coordinates
     cloud_w: np.ndarray  # (n, m) float32, weights × Np (1 = average)
     pdr_xy: np.ndarray  # (n, 2): PDR-only position after each step
     pdr_level: np.ndarray  # (n,): PDR-only level: start level + barometric changes

@@ -39,7 +39,7 @@ def test_outputs_and_baselines(case):
     assert len(r) == n and r.start_source == "start"
     for name in PER_STEP_FIELDS:
         assert r.filtered[name].shape == (n,)
-    assert r.cloud_xy.shape == (n, 200, 2) and r.cloud_xy.dtype == np.float32
+    assert r.cloud_xy.shape == (n, 200, 2) and r.cloud_xy.dtype == np.float64  # UTM coordinates to the mm
     assert r.cloud_w.shape == (n, 200) and r.cloud_w.dtype == np.float32
     assert set(r.stats) == {"graph", "pdr", "surface"}
     assert r.stats["graph"]["mean"] < 3.0

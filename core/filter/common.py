@@ -178,7 +178,7 @@ class StepRecords:
             self.fields[name] = np.full(self.n, -1, dtype=np.int64)
         for name in self.BOOL:
             self.fields[name] = np.zeros(self.n, dtype=bool)
-        self.fields["cloud_xy"] = np.zeros((self.n, self.cloud_size, 2), dtype=np.float32)
+        self.fields["cloud_xy"] = np.zeros((self.n, self.cloud_size, 2))  # float64: map coordinates to the mm
         self.fields["cloud_w"] = np.zeros((self.n, self.cloud_size), dtype=np.float32)
 
     def set(self, i, **values):

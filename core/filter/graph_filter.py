@@ -542,6 +542,7 @@ class GraphParticleFilter:
         cloud_size = min(cloud_size, self.n)
         cloud = np.random.default_rng(0).choice(self.n, cloud_size, replace=False)  # fixed subsample slots
         rec = StepRecords(n_steps, cloud_size)
+        cloud_xy = rec.fields["cloud_xy"]
         origin = self.g.origin
         vanish = np.log(self.p.vanish_likelihood) if self.p.vanish_likelihood > 0 else -np.inf
         last = {"x": float(start_xy[0]), "y": float(start_xy[1]), "level": start_level}
@@ -591,9 +592,9 @@ class GraphParticleFilter:
                 w, _ = self._normalise(ll)
             neff = float(1.0 / (w @ w))
             est = self.estimate(w, x, y, lv)
-            rec.fields["cloud_xy"][i, :, 0] = x[cloud] + origin[0]
-            rec.fields["cloud_xy"][i, :, 1] = y[cloud] + origin[1]
-            rec.fields["cloud_w"][i] = w[cloud] * self.n
+            cloud_xy[i, :, 0] = x.take(cloud)  # relative to the origin until the end
+            cloud_xy[i, :, 1] = y.take(cloud)
+            rec.fields["cloud_w"][i] = w.take(cloud)
             resampled = neff < self.p.resample_threshold * self.n
             if resampled:
                 self._resample_to_uniform(w, CARRIED)
@@ -601,4 +602,6 @@ class GraphParticleFilter:
                     observations=n_obs, gnss_fix=fi, **est)
             last = est
             progress((i + 1) / n_steps)
+        cloud_xy += origin
+        rec.fields["cloud_w"] *= self.n
         return rec.fields
