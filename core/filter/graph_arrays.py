@@ -318,16 +318,15 @@ class GraphArrays:
         return x, y, level, rows
 
     def local_positions(self, seg, dp):
-        """float32 (x, y, level, rows) of particles, x and y relative to ``origin``; ``rows`` is the
-        gathered ``fast_table`` (ax, ay, ux, uy, level_a, level slope, azimuth, σθ²)."""
+        """float32 (x, y, level, rows) of particles, x and y relative to ``origin`` (rows of one (3, n)
+        array: ``x.base`` stacks them for one matrix product); ``rows`` is the gathered ``fast_table``
+        (ax, ay, ux, uy, level_a, level slope, azimuth, σθ²)."""
         rows = self.fast_table.take(seg, axis=0)
-        x = rows[:, 2] * dp
-        x += rows[:, 0]
-        y = rows[:, 3] * dp
-        y += rows[:, 1]
-        level = rows[:, 5] * dp
-        level += rows[:, 4]
-        return x, y, level, rows
+        xyl = np.empty((3, len(seg)), dtype=np.float32)
+        for i, (start, slope) in enumerate(((0, 2), (1, 3), (4, 5))):
+            np.multiply(rows[:, slope], dp, out=xyl[i])
+            xyl[i] += rows[:, start]
+        return xyl[0], xyl[1], xyl[2], rows
 
     def level_index(self, level):
         """Index into ``levels`` of the nearest graph level of each value."""

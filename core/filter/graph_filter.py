@@ -303,9 +303,10 @@ class GraphParticleFilter:
         u = du[idx].astype(np.float64)
         fwd = g.seg_fwd[s]
         ls = g.length[s]
-        up = (u > ls) == fwd  # travelling towards the chain's hi end
+        along = np.where(fwd, u, ls - u)  # abscissa along the chain's direction, beyond [0, ls]
+        up = along > ls  # travelling towards the chain's hi end
         pos = g.seg_pos[s]  # position in chain order, sought from here at the end
-        where = g.chain_cum[pos] + np.where(fwd, u, ls - u)  # global abscissa on the chain
+        where = g.chain_cum[pos] + along  # global abscissa on the chain
         chain = g.seg_chain[s]
         active = np.arange(idx.size)
         for _ in range(MAX_PASSES):
@@ -482,19 +483,17 @@ class GraphParticleFilter:
         """Weighted estimates of one step (see :class:`StepRecords`); ``x``, ``y`` relative to the origin."""
         g = self.g
         ox, oy = g.origin
-        mx, my = float(w @ x), float(w @ y)
-        dx = x - F32(mx)
-        dx *= dx
-        dy = y - F32(my)
-        dy *= dy
-        dx += dy
-        spread = float(np.sqrt(max(float(w @ dx), 0.0)))
+        xy = x.base[:2] if x.base is not None and x.base is y.base else np.stack([x, y])  # (2, n)
+        mean = xy @ w
+        mx, my = float(mean[0]), float(mean[1])
+        d = xy - mean.astype(F32)[:, None]
+        d *= d
+        spread = float(np.sqrt(max(float((d @ w).sum()), 0.0)))
         rows = g.edge_row.take(self.seg)
         mass = np.bincount(rows, weights=w, minlength=self.n_edges)
         best = int(np.argmax(mass))
-        wb = np.multiply(w, rows == best, dtype=F32)
-        on_best = max(float(mass[best]), 1e-30)
-        bx, by = float(wb @ x) / on_best, float(wb @ y) / on_best
+        on_best = xy @ np.multiply(w, rows == best, dtype=F32)
+        bx, by = on_best / max(float(mass[best]), 1e-30)
         if len(g.levels) > 1:  # mass above each boundary between levels → mass per level
             above = [1.0] + [float(w @ (level > mid)) for mid in self._level_mids] + [0.0]
             per_level = [hi - lo for hi, lo in zip(above, above[1:])]
@@ -505,7 +504,7 @@ class GraphParticleFilter:
         m1 = float(w @ self.alpha)
         m2 = float(w @ np.square(self.alpha))
         alpha_mass = (1.0 - 1.5 * m1 + 0.5 * m2, 2.0 * m1 - m2, 0.5 * (m2 - m1))
-        return {"x": mx + ox, "y": my + oy, "spread": spread, "best_x": bx + ox, "best_y": by + oy,
+        return {"x": mx + ox, "y": my + oy, "spread": spread, "best_x": float(bx) + ox, "best_y": float(by) + oy,
                 "edge": int(self.edge_ids[best]), "level": lvl, "k": float(w @ self.k),
                 "beta": float(w @ self.beta),
                 "heading_offset": float(w @ self.gamma),  # γ is kept in [−π, π) and stays far from ±π
