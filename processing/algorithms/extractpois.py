@@ -2,6 +2,7 @@
 
 from qgis.core import QgsProcessingParameterFeatureSink, QgsProcessingParameterNumber, QgsWkbTypes
 
+from ...core.pois import CORNER_MERGE as DEFAULT_CORNER_MERGE
 from ...core.pois import POI_FIELDS, extract_pois, poi_features
 from ..base import PedNavAlgorithm, write_features
 from ._maps_io import add_graph_inputs, add_scene_inputs, output_crs, read_graph, read_scene_set, reproject
@@ -9,6 +10,7 @@ from ._maps_io import add_graph_inputs, add_scene_inputs, output_crs, read_graph
 
 class ExtractPois(PedNavAlgorithm):
     CORNER_ANGLE = "CORNER_ANGLE"
+    CORNER_MERGE = "CORNER_MERGE"
     OUTPUT_POIS = "OUTPUT_POIS"
 
     ALG_ID = "extractpois"
@@ -19,13 +21,20 @@ class ExtractPois(PedNavAlgorithm):
     HELP = (
         "Builds the POI database of the thesis (§IV.4.2.1, Table 5) from scenes, portals and a navigation "
         "graph:\n"
-        "E: centre of each elevator shaft, one per level it serves;\n"
-        "US / DS: top / bottom of stairs: the upper / lower end of every vertical stairs edge, and the "
-        "top / bottom ends of single-level flights (from incline);\n"
+        "E: centre of each elevator shaft, one per level it serves: every level the graph's elevator edges "
+        "reach (a shaft drawn on each floor plan, even labelled as a room on some, is one lift) or where a "
+        "portal opens into it; centres closer than 1.5 m on one level are one shaft;\n"
+        "US / DS: top / bottom of stairs: the upper / lower end of every vertical stairs edge, with the "
+        "level of that end, and the top / bottom ends of flights oriented by incline (a bottom only on the "
+        "lowest level of its flight, a top only on the highest; an edge end that is an oriented end of the "
+        "other kind is not used);\n"
         "Do: each building entrance (centre of the threshold);\n"
         "Co: corners where the walkable direction turns by more than CORNER_ANGLE (default 60°) along "
         "corridors, halls, footways and sidewalks: bends of the edge polylines (they bend at obstacle "
-        "corners) and graph nodes joining two such edges; corners closer than 1 m are merged.\n\n"
+        "corners) and graph nodes joining two such edges. On each level the two closest corners are merged "
+        f"until none is closer than CORNER_MERGE (default {DEFAULT_CORNER_MERGE:g} m; 0 keeps them all): each "
+        "cluster is one POI (its member nearest the cluster centroid), so that a corner detection is not "
+        "ambiguous.\n\n"
         "Output: points with poi_id, type, level, source (what it came from), x, y, in the project CRS. It "
         "is a database: edit it by hand afterwards."
     )
@@ -36,12 +45,16 @@ class ExtractPois(PedNavAlgorithm):
         self.addParameter(QgsProcessingParameterNumber(self.CORNER_ANGLE, self.tr("Corner angle (degrees)"),
                                                        QgsProcessingParameterNumber.Double, 60.0, minValue=1.0,
                                                        maxValue=179.0))
+        self.addParameter(QgsProcessingParameterNumber(self.CORNER_MERGE, self.tr("Corner merge distance (m)"),
+                                                       QgsProcessingParameterNumber.Double, DEFAULT_CORNER_MERGE,
+                                                       minValue=0.0))
         self.addParameter(QgsProcessingParameterFeatureSink(self.OUTPUT_POIS, self.tr("POIs")))
 
     def process(self, parameters, context, feedback):
         scene_set = read_scene_set(self, parameters, context, feedback)
         graph, frame, _ = read_graph(self, parameters, context, feedback, frame=scene_set.frame)
-        pois = extract_pois(scene_set, graph, self.parameterAsDouble(parameters, self.CORNER_ANGLE, context))
+        pois = extract_pois(scene_set, graph, self.parameterAsDouble(parameters, self.CORNER_ANGLE, context),
+                            self.parameterAsDouble(parameters, self.CORNER_MERGE, context))
         target = output_crs(context, frame.source.to_wkt())
         fs = poi_features(pois, frame)
         reproject(fs, frame.source.to_wkt(), target)
