@@ -48,7 +48,7 @@ class DetectionParams:
     flight_span_s: float = 15.0  # the foot of a flight, where the climb has just begun)
     settle_s: float = 4.0  # a top/bottom is decided once the barometer stayed flat this long after it (landings)
     refractory_s: float = 6.0  # one event per class (or sequence) within this time
-    level_tolerance: float = 1.0  # |level − POI level| allowed for stairs POIs (E: any level)
+    level_tolerance: float = 1.0  # |level − POI level| allowed for stairs POIs (E: its POI on the current level first)
     keep_consistent: bool = True  # a reset keeps the particles already within its radius, in proportion to their weight
 
     def validate(self):
@@ -297,12 +297,18 @@ class POIDatabase:
         cand = np.flatnonzero(self.types == poi_type)
         if not len(cand):
             return None, None
-        if np.isfinite(level) and poi_type != "E":
-            tol = 0.5 if poi_type in ("Co", "Do") else level_tolerance + 0.5
-            cand = np.array([i for i in cand if not self.levels[i] or
-                             min(abs(lv - level) for lv in self.levels[i]) < tol], dtype=int)
-            if not len(cand):
-                return None, None
+        if np.isfinite(level):
+            off = np.array([min((abs(lv - level) for lv in self.levels[i]), default=0.0) for i in cand])
+            if poi_type == "E":  # a lift serves several levels: its POI on the current level first, if in reach
+                d = np.hypot(self.x[cand] - x, self.y[cand] - y)
+                here = (off < 0.5) & (d <= radius)
+                if here.any():
+                    cand = cand[here]
+            else:
+                tol = 0.5 if poi_type in ("Co", "Do") else level_tolerance + 0.5
+                cand = cand[off < tol]
+                if not len(cand):
+                    return None, None
         d = np.hypot(self.x[cand] - x, self.y[cand] - y)
         k = int(np.argmin(d))
         return (int(cand[k]), float(d[k])) if d[k] <= radius else (None, float(d[k]))
