@@ -123,6 +123,19 @@ def test_observer_returns_observations_and_records_every_candidate():
     assert all(r["distance"] is None or not r["accepted"] or r["distance"] <= 12.0 for r in rows)
 
 
+def test_a_lift_event_resets_on_the_level_the_ride_has_reached():
+    # the lift ride was recognised at t = 8 s, 6 s after it began on level 1; by then the barometer has
+    # taken the filter to level 4: the reset uses the lift's POI on level 4, not the departure level's
+    from pednav.core.motion.detection import Candidate
+
+    db = POIDatabase.from_records([{"poi_id": "e1", "type": "E", "level": "1", "x": 0.0, "y": 0.0},
+                                   {"poi_id": "e4", "type": "E", "level": "4", "x": 0.03, "y": 0.0}])
+    obs = POIObserver([Candidate(8.0, "EU", "E", 1.0, 1.5, "class", event_t=2.0)], db, DetectionParams())
+    assert obs.observe(0, 2.0, (0.0, 0.0), 1.0) == []
+    out = obs.observe(1, 8.5, (0.0, 0.0), 4.0)
+    assert [(o.level, o.source) for o in out] == [(4.0, "poi:E:e4")]
+
+
 @pytest.fixture(scope="module")
 def sim_model(tmp_path_factory):
     """A small model trained on the simulated sample walk (10 trees, RF-MI only)."""

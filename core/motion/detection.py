@@ -342,6 +342,8 @@ class POIObserver:
             self._next += 1
             then_t = t if self.steps is None or cand.event_t is None else min(float(cand.event_t), t)
             _, then_xy, then_level = self._at(then_t)
+            if cand.poi_type == "E":  # the ride goes on after the event: the lift on the level the filter is now on
+                then_level = level
             row, idx = self.search(cand, step_index, then_xy, then_level)
             if idx is None:
                 continue
