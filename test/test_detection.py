@@ -90,6 +90,19 @@ def test_poi_search_nearest_of_type_within_radius_and_level():
         POIDatabase.from_records([{"poi_id": 1, "type": "X", "x": 0, "y": 0}])
 
 
+def test_a_lift_is_found_on_the_current_level_first():
+    # one shaft drawn on two floors: its 4th-floor POI is 3 cm nearer, the walker is on the 1st floor
+    db = POIDatabase.from_records([
+        {"poi_id": "e4", "type": "E", "level": "4", "x": 0.0, "y": 0.0},
+        {"poi_id": "e1", "type": "E", "level": "1", "x": 0.03, "y": 0.0},
+        {"poi_id": "far", "type": "E", "level": "1", "x": 30.0, "y": 0.0},
+    ])
+    assert db.nearest("E", -0.5, 0.0, 10.0, level=1)[0] == 1
+    assert db.nearest("E", -0.5, 0.0, 10.0, level=4)[0] == 0
+    assert db.nearest("E", -0.5, 0.0, 10.0, level=2)[0] == 0  # no lift POI on this level: the nearest
+    assert db.nearest("E", 25.0, 0.0, 10.0, level=4)[0] == 2  # the one on this level is out of reach
+
+
 def test_observer_returns_observations_and_records_every_candidate():
     from pednav.core.motion.detection import Candidate
 
@@ -108,6 +121,19 @@ def test_observer_returns_observations_and_records_every_candidate():
     assert rows[0]["jump"] == pytest.approx(9.0) and rows[0]["distance"] <= 12.0
     assert rows[1]["reason"] == "rho x" and rows[2]["reason"].startswith("no E POI within R=12 m (nearest 30.0")
     assert all(r["distance"] is None or not r["accepted"] or r["distance"] <= 12.0 for r in rows)
+
+
+def test_a_lift_event_resets_on_the_level_the_ride_has_reached():
+    # the lift ride was recognised at t = 8 s, 6 s after it began on level 1; by then the barometer has
+    # taken the filter to level 4: the reset uses the lift's POI on level 4, not the departure level's
+    from pednav.core.motion.detection import Candidate
+
+    db = POIDatabase.from_records([{"poi_id": "e1", "type": "E", "level": "1", "x": 0.0, "y": 0.0},
+                                   {"poi_id": "e4", "type": "E", "level": "4", "x": 0.03, "y": 0.0}])
+    obs = POIObserver([Candidate(8.0, "EU", "E", 1.0, 1.5, "class", event_t=2.0)], db, DetectionParams())
+    assert obs.observe(0, 2.0, (0.0, 0.0), 1.0) == []
+    out = obs.observe(1, 8.5, (0.0, 0.0), 4.0)
+    assert [(o.level, o.source) for o in out] == [(4.0, "poi:E:e4")]
 
 
 @pytest.fixture(scope="module")
