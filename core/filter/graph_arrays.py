@@ -99,6 +99,8 @@ class GraphArrays:
         # [2·s + at_b]: slot of segment s in its node's adjacency; the extra last entry (−1) stands for "no
         # arrival segment" (index −1)
         self.end_slot = np.append(np.column_stack([self.slot_a, self.slot_b]).ravel(), -1)
+        # [2·s + at_b]: the node there offers more than one way on to a particle arriving through that end
+        self.end_branching = self.degree[self.end_node] - (self.end_slot[:-1] >= 0) > 1
         self._chain()
 
     def _chain(self):
@@ -334,14 +336,23 @@ class GraphArrays:
             return np.zeros(np.shape(level), dtype=np.int64)
         return np.searchsorted((self.levels[1:] + self.levels[:-1]) / 2.0, level)
 
-    def project(self, x, y):
-        """Project one point on every segment: (distance, abscissa) arrays over segments."""
-        dx, dy = self.bx - self.ax, self.by - self.ay
+    def project(self, x, y, radius=None):
+        """Project one point on every segment: (distance, abscissa) arrays over segments.  With ``radius``,
+        only the segments whose bounding box comes within it are projected (the others: distance ∞)."""
+        if radius is None:
+            sel = slice(None)
+        else:
+            sel = ((np.minimum(self.ax, self.bx) <= x + radius) & (np.maximum(self.ax, self.bx) >= x - radius)
+                   & (np.minimum(self.ay, self.by) <= y + radius) & (np.maximum(self.ay, self.by) >= y - radius))
+        ax, ay = self.ax[sel], self.ay[sel]
+        dx, dy = self.bx[sel] - ax, self.by[sel] - ay
         l2 = dx * dx + dy * dy
-        t = np.divide((x - self.ax) * dx + (y - self.ay) * dy, l2, out=np.zeros_like(l2), where=l2 > 0)
+        t = np.divide((x - ax) * dx + (y - ay) * dy, l2, out=np.zeros_like(l2), where=l2 > 0)
         t = np.clip(t, 0.0, 1.0)
-        px, py = self.ax + t * dx, self.ay + t * dy
-        return np.hypot(px - x, py - y), t * self.length
+        dist, dp = np.full(len(self.ax), np.inf), np.zeros(len(self.ax))
+        dist[sel] = np.hypot(ax + t * dx - x, ay + t * dy - y)
+        dp[sel] = t * self.length[sel]
+        return dist, dp
 
     def segments_on_level(self, level, tolerance=0.5):
         """Mask of segments whose level span comes within ``tolerance`` of ``level``."""

@@ -69,7 +69,7 @@ class GraphParticleFilter:
     # ----------------------------------------------------------- init / reset
     def candidates(self, x, y, radius, level=np.nan):
         """Segments within ``radius`` of (x, y) (on ``level`` if finite): (segments, abscissae, distances)."""
-        dist, dp = self.g.project(x, y)
+        dist, dp = self.g.project(x, y, radius)
         mask = dist <= radius
         if np.isfinite(level):
             mask &= self.g.segments_on_level(level)
@@ -186,14 +186,19 @@ class GraphParticleFilter:
         meshes the thesis reports, §VI.2.2.2.3).  Either way stairs/lift segments leading away from the barometric
         target level are ``vertical_wrong_weight`` times as likely."""
         g = self.g
+        if not guided:
+            weighted = np.zeros(len(node), dtype=bool)
+        elif end is None:
+            weighted = g.degree[node] > 1
+        else:
+            weighted = g.end_branching[end]  # more than one way on past the arrival segment
+        if self.use_levels and self._has_vertical:
+            weighted = weighted | g.node_vertical[node]
+        if weighted.all():  # the usual case at the ends of chains
+            return self._choose_weighted(node, end, idx, guided)
         cur_slot = np.full(len(node), -1) if end is None else g.end_slot[end]
         others = g.degree[node] - (cur_slot >= 0)
-        weighted = (others > 1) if guided else np.zeros(len(node), dtype=bool)
-        if self.use_levels and self._has_vertical:
-            weighted |= g.node_vertical[node]
         heavy = weighted.nonzero()[0]
-        if heavy.size == len(node):  # the usual case at the ends of chains
-            return self._choose_weighted(node, end, idx, guided)
         out = np.empty(len(node), dtype=np.int64)
         if heavy.size:
             out[heavy] = self._choose_weighted(node[heavy], None if end is None else end[heavy], idx[heavy], guided)
