@@ -8,7 +8,7 @@ likelihood, estimates, resampling) and for a straightforward loop over
 particles of the same model with the same per-step outputs (weighted mean
 and spread, position on the edge of most weight, k̂, β̂, γ̂, α̂: the
 thesis's pseudo-algorithm), side by side:
-best of ``--repeat`` runs in wall-clock time and in CPU time of this process
+best of ``--repeat`` runs (the particle counts timed in turns) in wall-clock time and in CPU time of this process
 (the machine is shared: other jobs inflate wall-clock time; the load average
 is printed before and after), their ratio, and the peak memory (tracemalloc,
 in a separate run: tracing slows every allocation down) of the vectorised run.
@@ -205,17 +205,25 @@ def timed(fn, repeat):
     return min(wall), min(cpu)
 
 
-def bench_vectorised(ga, steps, start, n, repeat, params):
-    """(best wall p-steps/s, best CPU p-steps/s, peak traced bytes of one more run)."""
-    def one():
+def bench_vectorised(ga, steps, start, counts, repeat, params):
+    """{n: (best wall p-steps/s, best CPU p-steps/s, peak traced bytes of one more run)} for each particle
+    count; the counts are timed in turns, so that a burst of load on the shared machine hits them all alike."""
+    def one(n):
         GraphParticleFilter(ga, params, n, np.random.default_rng(1)).run(steps, start, cloud_size=200)
 
-    wall, cpu = timed(one, repeat)
-    tracemalloc.start()
-    one()
-    peak = tracemalloc.get_traced_memory()[1]
-    tracemalloc.stop()
-    return len(steps) * n / wall, len(steps) * n / cpu, peak
+    best = dict.fromkeys(counts, (np.inf, np.inf))
+    for _ in range(repeat):
+        for n in counts:
+            wall, cpu = timed(lambda n=n: one(n), 1)
+            best[n] = (min(best[n][0], wall), min(best[n][1], cpu))
+    out = {}
+    for n in counts:
+        tracemalloc.start()
+        one(n)
+        peak = tracemalloc.get_traced_memory()[1]
+        tracemalloc.stop()
+        out[n] = (len(steps) * n / best[n][0], len(steps) * n / best[n][1], peak)
+    return out
 
 
 def bench_loop(ga, steps, start, n, max_seconds, repeat, params):
@@ -288,8 +296,10 @@ def main():
     print(f"shared machine: {os.cpu_count()} cores, load average (1/5/15 min) {load()} before the runs")
     print(f"{'particles':>10} {'vectorised p-steps/s':>22} {'loop p-steps/s':>16} {'ratio':>7} "
           f"{'vec CPU p-steps/s':>18} {'loop CPU':>9} {'CPU ratio':>9} {'peak MiB':>9}")
-    for n in (1_000, 10_000, 100_000):
-        vec, vec_cpu, peak = bench_vectorised(ga, steps, path[0], n, args.repeat if n < 100_000 else 3, params)
+    counts = (1_000, 10_000, 100_000)
+    vectorised = bench_vectorised(ga, steps, path[0], counts, args.repeat, params)
+    for n in counts:
+        vec, vec_cpu, peak = vectorised[n]
         loop, loop_cpu = isolated(bench_loop, ga, steps, path[0], n, args.loop_seconds, 3, params)
         print(f"{n:>10} {vec:>22.3g} {loop:>16.3g} {vec / loop:>7.0f} {vec_cpu:>18.3g} {loop_cpu:>9.3g} "
               f"{vec_cpu / loop_cpu:>9.0f} {peak / 2**20:>9.1f}")
