@@ -84,13 +84,25 @@ def simulate(name, spec):
     return trace
 
 
+def training_specs(count):
+    """``count`` walks of the sample route, both ways, by walkers drawn from seeds other than the sample
+    walks' (the motion model of ``make demo`` learns from them; the sample walks stay unseen)."""
+    rng = np.random.default_rng(100)
+    return {f"training_{i}": {"route": CAMPUS_TOUR if i % 2 == 0 else "reverse", "seed": 100 + i,
+                              "step_scale": float(rng.uniform(0.92, 1.08)),
+                              "user_height": float(rng.uniform(1.6, 1.9)),
+                              "misalignment_deg": float(rng.uniform(-10.0, 10.0))} for i in range(count)}
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--output", type=Path, default=OUT)
+    parser.add_argument("--training", type=int, metavar="COUNT",
+                        help="write COUNT training walks (other walkers and seeds) instead of the sample walks")
     args = parser.parse_args()
     from pednav.core.traces import write_pednav_csv
 
-    for name, spec in WALKS.items():
+    for name, spec in (training_specs(args.training) if args.training else WALKS).items():
         folder = args.output / name
         if folder.exists():
             shutil.rmtree(folder)
