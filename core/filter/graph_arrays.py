@@ -96,18 +96,17 @@ class GraphArrays:
         self.length32 = self.length.astype(np.float32)
         self.degree = np.diff(self.indptr)
         self.end_node = np.column_stack([self.seg_a, self.seg_b]).ravel()  # [2·s + at_b]
-        # [2·s + at_b]: slot of segment s in its node's adjacency; the extra last entry (−1) stands for "no
-        # arrival segment" (index −1)
-        self.end_slot = np.append(np.column_stack([self.slot_a, self.slot_b]).ravel(), -1)
+        # [2·s + at_b]: slot of segment s in its node's adjacency (−1 for a self-loop's end B)
+        self.end_slot = np.column_stack([self.slot_a, self.slot_b]).ravel()
         # [2·s + at_b]: the node there offers more than one way on to a particle arriving through that end
-        self.end_branching = self.degree[self.end_node] - (self.end_slot[:-1] >= 0) > 1
+        self.end_branching = self.degree[self.end_node] - (self.end_slot >= 0) > 1
         self._chain()
 
     def _chain(self):
         """Join the segments meeting at *through* nodes (two segments, no stairs/lift, no self-loop: no choice
         to make there) into *chains*, laid end to end on one global abscissa ``chain_cum`` (1 m apart), so
-        that a particle crossing through nodes is located on its chain by one search instead of one node at a
-        time (the portal graph's polylines have ~4 vertices, and short stubs at every door).
+        that a particle crossing through nodes is carried along its chain in one go and located on it by a short
+        walk (the portal graph's polylines have ~4 vertices, and short stubs at every door).
 
         Per segment: ``seg_chain``, ``seg_pos`` (its index in ``chain_seg``), ``seg_fwd`` (A→B runs along the
         chain).  Per chain: ``chain_lo`` / ``chain_hi`` (global abscissae of its ends), ``chain_node`` (2·c:
@@ -127,7 +126,7 @@ class GraphArrays:
             other = np.where(first[node] == np.arange(n_seg), second[node], first[node])
             beyond[ok, col] = other[ok]
         order, fwd, chain_of, starts = [], np.zeros(n_seg, dtype=bool), np.full(n_seg, -1, dtype=np.int64), []
-        seg_a, beyond_l = self.seg_a.tolist(), beyond.tolist()
+        seg_a, seg_b, beyond_l = self.seg_a.tolist(), self.seg_b.tolist(), beyond.tolist()
         # walk each chain from an end segment, then the rings (a Python walk over segments, once per graph: the
         # chain order is inherently sequential)
         ends_first = np.flatnonzero((beyond[:, 0] < 0) | (beyond[:, 1] < 0)).tolist()
@@ -146,7 +145,7 @@ class GraphArrays:
                 nxt = beyond_l[s][1 if forward else 0]
                 if nxt < 0:
                     break
-                node = self.seg_b[s] if forward else seg_a[s]
+                node = seg_b[s] if forward else seg_a[s]
                 forward = seg_a[nxt] == node
                 s = nxt
         order = np.asarray(order, dtype=np.int64)
@@ -190,14 +189,14 @@ class GraphArrays:
         self.bundle_members = self.indices[order]
         rank = np.empty(len(bundle), dtype=np.int64)
         rank[order] = np.arange(len(bundle)) - self.bundle_start[bundle[order]]
-        # [2·s + at_b] (−1: no arrival): the arrival segment's bundle, relative to its node's first bundle, and
-        # its rank in it
-        has = self.end_slot[:-1] >= 0
-        csr = self.indptr[self.end_node[has]] + self.end_slot[:-1][has]
+        # [2·s + at_b]: the arrival segment's bundle, relative to its node's first bundle (−1 where the end has no
+        # slot), and its rank in it
+        has = self.end_slot >= 0
+        csr = self.indptr[self.end_node[has]] + self.end_slot[has]
         self.end_bundle = np.full(len(self.end_slot), -1, dtype=np.int64)
-        self.end_bundle[:-1][has] = bundle[csr] - self.bundle_ptr[self.end_node[has]]
+        self.end_bundle[has] = bundle[csr] - self.bundle_ptr[self.end_node[has]]
         self.end_rank = np.zeros(len(self.end_slot), dtype=np.int64)
-        self.end_rank[:-1][has] = rank[csr]
+        self.end_rank[has] = rank[csr]
         # per bundle: leaving azimuth in [0, 2π) and −2·σθ² (float32 pairs: one 8-byte gather per bundle)
         self.bundle_leave_var = np.column_stack([leave[first], -2.0 * self.csr_var[first]]).astype(np.float32)
         self.bundle_vertical = self.csr_vertical[first]

@@ -235,8 +235,8 @@ class GraphParticleFilter:
         pos = spread[:, 0] + self._ramp(total)  # bundle ids
         members = g.bundle_count.take(pos)
         if end is not None:  # the arrival segment is not a way on: one member less in its bundle
-            arrival = g.end_bundle[end]
-            members[offs + arrival] -= F32(1.0)
+            arrival = g.end_bundle[end]  # (−1 for a self-loop's end B: the loop stays a way on)
+            members[(offs + arrival)[arrival >= 0]] -= F32(1.0)
         if guided:
             leave_var = g.bundle_leave_var.take(pos, axis=0)  # [0, 2π), −2σθ²
             w = spread.view(F32)[:, 1] - leave_var[:, 0]  # in (−2π, 2π)
@@ -392,7 +392,7 @@ class GraphParticleFilter:
             self._gamma_bound += float(GAUSS16[-1]) * np.radians(p.heading_offset_walk_deg)
             if self._gamma_bound > np.pi:
                 gamma = (np.mod(gamma + np.pi, TWO_PI) - np.pi).astype(F32)
-                self._gamma_bound = np.pi
+                self._gamma_bound = float(np.abs(gamma).max())
             self.gamma = gamma
 
     def transfer_vertically(self, x, y, level):

@@ -297,19 +297,18 @@ class POIDatabase:
         cand = np.flatnonzero(self.types == poi_type)
         if not len(cand):
             return None, None
+        d = np.hypot(self.x[cand] - x, self.y[cand] - y)
         if np.isfinite(level):
             off = np.array([min((abs(lv - level) for lv in self.levels[i]), default=0.0) for i in cand])
             if poi_type == "E":  # a lift serves several levels: its POI on the current level first, if in reach
-                d = np.hypot(self.x[cand] - x, self.y[cand] - y)
-                here = (off < 0.5) & (d <= radius)
-                if here.any():
-                    cand = cand[here]
+                keep = (off < 0.5) & (d <= radius)
+                if not keep.any():
+                    keep = np.ones(len(cand), dtype=bool)
             else:
-                tol = 0.5 if poi_type in ("Co", "Do") else level_tolerance + 0.5
-                cand = cand[off < tol]
-                if not len(cand):
+                keep = off < (0.5 if poi_type in ("Co", "Do") else level_tolerance + 0.5)
+                if not keep.any():
                     return None, None
-        d = np.hypot(self.x[cand] - x, self.y[cand] - y)
+            cand, d = cand[keep], d[keep]
         k = int(np.argmin(d))
         return (int(cand[k]), float(d[k])) if d[k] <= radius else (None, float(d[k]))
 
