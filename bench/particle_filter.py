@@ -12,7 +12,8 @@ best of ``--repeat`` runs (the particle counts timed in turns) in wall-clock tim
 (the machine is shared: other jobs inflate wall-clock time; the load average
 is printed before and after), their ratio, and the peak memory (tracemalloc,
 in a separate run: tracing slows every allocation down) of the vectorised run.
-The loop runs in a forked child process, so that its garbage does not slow the next runs down.
+The loop runs in a forked child process, so that its garbage does not slow the next runs down; so is the
+graph built (its builder leaves this process's heap fragmented, which slowed the filter runs by ~8 %).
 The graph is the HCU portal graph built from its floor plans
 (../shared/data/ipin21data-hcu-hamburg); without that data the HCU bench is
 skipped (it says so); ``--graph synthetic`` runs on a square mesh instead.
@@ -276,7 +277,7 @@ def main():
     args = ap.parse_args()
     params = FilterParams(branch_proposal=args.branch)
     if args.graph == "hcu":
-        graph, why = hcu_graph()
+        graph, why = isolated(hcu_graph)  # built in a child: the builder's garbage would slow the runs here down
         if graph is None:
             print(f"HCU bench skipped: {why} (use --graph synthetic for a square mesh)")
             return

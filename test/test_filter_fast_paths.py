@@ -96,6 +96,24 @@ def test_particles_far_from_every_branch_keep_their_share_beside_particles_that_
                  n // 2)
 
 
+def test_a_dead_end_among_branching_particles_bounces_only_its_own():
+    # particles at the centre (five ways on) and at the far end of branch 0 (arrival on its only segment: no way
+    # on) are drawn together: the dead end gives −1, the others keep the heading model's probabilities
+    ga = star()
+    n = 100_000
+    flt = GraphParticleFilter(ga, FilterParams(), n, np.random.default_rng(6))
+    flt.beta = np.zeros(n, dtype=np.float32)
+    flt.gamma = np.zeros(n, dtype=np.float32)
+    flt._aim = (np.radians(5.0), np.radians(3.0) ** 2)
+    dead = np.arange(n) % 4 == 0
+    node = np.where(dead, int(ga.seg_b[0]), int(ga.seg_a[0]))
+    end = np.where(dead, 1, 2 * 3)  # end B of branch 0 / end A of branch 3
+    seg = flt._choose_weighted(node, end, np.arange(n), guided=True)
+    assert (seg[dead] == -1).all()
+    assert_close(np.bincount(ga.edge_row[seg[~dead]], minlength=6) / (~dead).sum(), expected(5.0, 3.0, 3),
+                 int((~dead).sum()))
+
+
 def test_stairs_away_from_the_barometric_level_are_less_likely():
     ga = star(kinds=["corridor", "stairs", "corridor", "corridor", "stairs", "corridor"],
               levels=[0.0, (0.0, 1.0), 0.0, 0.0, (0.0, -1.0), 0.0])

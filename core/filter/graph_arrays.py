@@ -184,6 +184,10 @@ class GraphArrays:
         self.bundle_ptr = np.searchsorted(owner[first], np.arange(n_nodes + 1))  # bundles of node n: [ptr[n], ptr[n+1])
         self.bundle_degree = np.diff(self.bundle_ptr)
         self.bundle_count = count.astype(np.float32)
+        with np.errstate(divide="ignore"):  # log 0 = −∞: a bundle holding only the arrival segment is no way on
+            # log of the members, and of the members less the arrival segment (the filter draws in the log domain)
+            self.bundle_log_count = np.log(count).astype(np.float32)
+            self.bundle_log_count_less1 = np.log(count - 1.0).astype(np.float32)
         self.bundle_start = np.cumsum(count) - count  # members of bundle b: members[start[b]:start[b] + count[b]]
         order = np.argsort(bundle, kind="stable")
         self.bundle_members = self.indices[order]

@@ -64,6 +64,10 @@ class GraphParticleFilter:
         self.edge_ids = np.zeros(self.n_edges, dtype=np.int64)
         self.edge_ids[arrays.edge_row] = arrays.edge_id
         self._level_mids = ((arrays.levels[1:] + arrays.levels[:-1]) / 2.0).astype(np.float32)
+        with np.errstate(divide="ignore"):  # a weight of 0 forbids the way: log 0 = −∞
+            self._log_wrong_weight = F32(np.log(params.vertical_wrong_weight))
+        # shifted log weight below which a weight divided by the sum (≤ Np) would be denormal (see _normalise)
+        self._log_flush = F32(np.log(np.finfo(np.float32).tiny) + np.log(self.n) + 1.0)
         self.conn = arrays.connectors  # cached on the graph arrays: built once per graph, not per run
 
     # ----------------------------------------------------------- init / reset
@@ -215,8 +219,9 @@ class GraphParticleFilter:
     def _choose_weighted(self, node, end, idx, guided):
         """:meth:`_choose` with per-candidate weights, over the ragged list of the nodes' *bundles* of alike
         leaving segments (:meth:`GraphArrays._bundle`; flat arrays: cost ∝ the bundles, not particles × max
-        degree).  A bundle is drawn ∝ its weight × its members (less the arrival segment), then a member
-        uniformly from the position of the draw inside the bundle's share (no second random number)."""
+        degree).  A bundle is drawn ∝ its weight × its members (less the arrival segment) by the Gumbel-max
+        trick (argmax of log weight + Gumbel noise: exact, in the log domain, so a heading fitting no way on
+        still draws among the least bad ones; no cumulated sum, no search), then a member uniformly."""
         g = self.g
         m = len(node)
         deg = g.bundle_degree[node]  # ≥ 1: a node is reached through one of its segments
@@ -233,10 +238,11 @@ class GraphParticleFilter:
             packed.view(F32)[:, 1] = np.mod(aim, F32(TWO_PI))
         spread = np.repeat(packed.view(np.int64).ravel(), deg).view(np.int32).reshape(total, 2)
         pos = spread[:, 0] + self._ramp(total)  # bundle ids
-        members = g.bundle_count.take(pos)
+        logw = g.bundle_log_count.take(pos)
         if end is not None:  # the arrival segment is not a way on: one member less in its bundle
             arrival = g.end_bundle[end]  # (−1 for a self-loop's end B: the loop stays a way on)
-            members[(offs + arrival)[arrival >= 0]] -= F32(1.0)
+            slot = (offs + arrival)[arrival >= 0]
+            logw[slot] = g.bundle_log_count_less1.take(pos.take(slot))
         if guided:
             leave_var = g.bundle_leave_var.take(pos, axis=0)  # [0, 2π), −2σθ²
             w = spread.view(F32)[:, 1] - leave_var[:, 0]  # in (−2π, 2π)
@@ -244,56 +250,45 @@ class GraphParticleFilter:
             np.minimum(w, F32(TWO_PI) - w, out=w)  # |residual| wrapped to [0, π]
             w *= w
             w /= leave_var[:, 1] - F32(2.0 * sigma2)  # log heading likelihood
-            with np.errstate(divide="ignore"):  # an emptied bundle (the arrival alone): log 0 = −∞
-                w += np.log(members)
-                if self._vertical_here(node):
-                    w += np.log(self._vertical_factor(node, idx, pos, deg))
-            # relative to each particle's best way on (exact, where the plain likelihoods of a particle whose
-            # heading fits no way on would all underflow, or vanish in the rounding of the cumulated sum)
-            top = np.maximum.reduceat(w, offs)
-            np.maximum(top, F32(-1e30), out=top)  # a dead end (every log weight −∞) stays all zero
-            w -= np.repeat(top, deg)
-            np.exp(w, out=w)
-        else:
-            w = members.copy()
-            if self._vertical_here(node):
-                w *= self._vertical_factor(node, idx, pos, deg)
-        cum = np.empty(total + 1)
-        cum[0] = 0.0
-        np.cumsum(w, dtype=np.float64, out=cum[1:])
-        lo, hi = cum[offs], cum[ends]
-        threshold = self.rng.random(m)
-        threshold *= (1.0 - 1e-12) * (hi - lo)
-        threshold += lo
-        pick = np.searchsorted(cum, threshold, side="right") - 1
-        np.maximum(pick, offs, out=pick)
-        np.minimum(pick, ends - 1, out=pick)
-        start = cum[pick]
-        count = members[pick]
-        inside = threshold - start  # the draw's place in the picked bundle's share, scaled to its members
-        inside *= count
-        inside /= np.maximum(cum[pick + 1] - start, 1e-300)
-        j = np.minimum(inside, count - 1.0).astype(np.int64)  # uniform in [0, members): the member's rank
+            logw += w
+        if self._vertical_here(node):
+            logw += self._vertical_log_factor(node, idx, pos, deg)
+        gumbel = self.rng.random(total)  # −log(−log U)
+        np.log(gumbel, out=gumbel)
+        np.negative(gumbel, out=gumbel)
+        np.log(gumbel, out=gumbel)
+        key = logw - gumbel
+        top = np.maximum.reduceat(key, offs)
+        pick = np.flatnonzero(key == np.repeat(top, deg))
+        if pick.size != m:  # a dead end (every key −∞) or a tie: the first maximum of each particle
+            first = np.full(m, total)
+            np.minimum.at(first, np.searchsorted(ends, pick, side="right"), pick)
+            pick = np.minimum(first, ends - 1)
+        count = g.bundle_count.take(pos.take(pick))
         pick -= offs
+        if end is not None:
+            at_arrival = pick == arrival
+            count -= at_arrival
+        j = (self.rng.random(m) * count).astype(np.int64)  # uniform in [0, members): the member's rank
         if end is not None:  # skip the arrival segment's rank in its bundle
-            own = (pick == arrival).nonzero()[0]
+            own = at_arrival.nonzero()[0]
             j[own] += j[own] >= g.end_rank[end[own]]
         pick += g.bundle_ptr[node]
-        return np.where(hi > lo, g.bundle_members[np.minimum(g.bundle_start[pick] + j, len(g.bundle_members) - 1)],
-                        -1)
+        return np.where(top > -np.inf, g.bundle_members[np.minimum(g.bundle_start[pick] + j,
+                                                                   len(g.bundle_members) - 1)], -1)
 
     def _vertical_here(self, node):
         """Whether the barometric weighting applies to any of ``node``."""
         return self.use_levels and self._has_vertical and bool(self.g.node_vertical[node].any())
 
-    def _vertical_factor(self, node, idx, pos, deg):
-        """Per flat (particle, bundle) entry: ``vertical_wrong_weight`` for a stairs/lift bundle leading away
-        from the particle's barometric target level, 1 otherwise."""
+    def _vertical_log_factor(self, node, idx, pos, deg):
+        """Per flat (particle, bundle) entry: log ``vertical_wrong_weight`` for a stairs/lift bundle leading
+        away from the particle's barometric target level, 0 otherwise."""
         g = self.g
         target = np.repeat(self.target[idx], deg)
         toward = (np.abs(g.bundle_far_level[pos] - target)
                   < np.abs(np.repeat(g.node_level[node], deg) - target) - 1e-6)
-        return np.where(g.bundle_vertical[pos] & ~toward, F32(self.p.vertical_wrong_weight), F32(1.0))
+        return np.where(g.bundle_vertical[pos] & ~toward, self._log_wrong_weight, F32(0.0))
 
     def _transitions(self, du):
         """Carry every particle whose DU left its segment along its chain of through nodes and over the
@@ -369,13 +364,14 @@ class GraphParticleFilter:
         alpha = (f[2] >= self._alpha16[0]).astype(F32)  # E. 123
         alpha += f[2] >= self._alpha16[1]
         self.alpha = alpha
-        k = GAUSS16.take(f[3])  # E. 121–122 (one 256 KB table: it stays in cache)
+        gauss = GAUSS16.take(f[3:])  # k, n_G and γ noise (one 256 KB table: it stays in cache)
+        k = gauss[0]  # E. 121–122
         k *= F32(p.sigma_k_walk)
         k += self.k
         np.maximum(k, F32(p.k_min), out=k)
         np.minimum(k, F32(p.k_max), out=k)
         self.k = k
-        du = GAUSS16.take(f[4])  # E. 124: DU = k·s·δ·α + n_G + Dp
+        du = gauss[1]  # E. 124: DU = k·s·δ·α + n_G + Dp
         du *= F32(p.graph_noise)
         du += self.dp
         move = k * F32(step_length)
@@ -384,7 +380,7 @@ class GraphParticleFilter:
         du += move
         self._transitions(du)
         if p.heading_offset_walk_deg > 0:
-            gamma = GAUSS16.take(f[5])
+            gamma = gauss[2]
             gamma *= F32(np.radians(p.heading_offset_walk_deg))
             gamma += self.gamma
             # keep γ in [−π, π): |γ| is bounded by its initial bound plus the largest increment of each step,
@@ -472,11 +468,16 @@ class GraphParticleFilter:
 
     def _normalise(self, ll):
         """Add ``ll`` to the log weights and normalise: (weights summing to 1, log Σ ω·L).  float32 is
-        enough: the log weights are renormalised at every step (the largest is then about −ln Np)."""
+        enough: the log weights are renormalised at every step (the largest is then about −ln Np).
+
+        The weights below float32's normal range once divided by the sum (under e^−87 / Np of the largest) are
+        set to 0, as a CPU's flush-to-zero mode does: arithmetic on denormal floats is 10–50× slower, and a
+        few hundred of them made each dot product of the step's estimates 8× slower."""
         logw = self.logw + ll
         top = float(logw.max())
         logw -= F32(top)
         w = np.exp(logw)
+        w *= logw >= self._log_flush  # flush to zero the weights that would end up denormal
         total = float(w.sum(dtype=np.float64))
         w /= F32(total)
         logw -= F32(np.log(total))
@@ -500,9 +501,8 @@ class GraphParticleFilter:
         on_best = xy @ np.multiply(w, rows == best, dtype=F32)
         bx, by = on_best / max(float(mass[best]), 1e-30)
         if len(g.levels) > 1:  # mass above each boundary between levels → mass per level
-            above = [1.0] + [float(w @ (level > mid)) for mid in self._level_mids] + [0.0]
-            per_level = [hi - lo for hi, lo in zip(above, above[1:])]
-            lvl = float(g.levels[per_level.index(max(per_level))])
+            above = np.concatenate([[1.0], (level > self._level_mids[:, None]) @ w, [0.0]])
+            lvl = float(g.levels[int(np.argmax(above[:-1] - above[1:]))])
         else:
             lvl = float(g.levels[0]) if g.levels.size else 0.0
         # mass of α = 0, 1, 2 from its first two moments (two dot products; a bincount costs 6×)
