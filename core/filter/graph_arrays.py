@@ -160,6 +160,7 @@ class GraphArrays:
         self.seg_chain, self.seg_fwd = chain_of, fwd
         self.seg_pos = np.empty(n_seg, dtype=np.int64)
         self.seg_pos[order] = np.arange(len(order))
+        self.seg_start = cum[self.seg_pos]  # global abscissa of each segment's start (chain_cum by segment)
         self.chain_lo, self.chain_hi = base, base + chain_len
         first_seg, last_seg = order[starts[:-1]], order[starts[1:] - 1]
         lo_end = 2 * first_seg + ~fwd[first_seg]  # lo end of the first segment: A when it runs forward

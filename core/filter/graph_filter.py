@@ -306,7 +306,7 @@ class GraphParticleFilter:
         along = np.where(fwd, u, ls - u)  # abscissa along the chain's direction, beyond [0, ls]
         up = along > ls  # travelling towards the chain's hi end
         pos = g.seg_pos[s]  # position in chain order, sought from here at the end
-        where = g.chain_cum[pos] + along  # global abscissa on the chain
+        where = g.seg_start[s] + along  # global abscissa on the chain
         chain = g.seg_chain[s]
         active = np.arange(idx.size)
         for _ in range(MAX_PASSES):
@@ -323,7 +323,7 @@ class GraphParticleFilter:
             new = np.where(new < 0, arrival // 2, new)  # dead end: turn back on the same segment
             f = g.seg_fwd[new]
             entering_up = (g.seg_a[new] == node) == f
-            start = g.chain_cum[g.seg_pos[new]]
+            start = g.seg_start[new]
             where[active] = np.where(entering_up, start + rest, start + g.length[new] - rest)
             up[active] = entering_up
             chain[active] = g.seg_chain[new]
