@@ -304,6 +304,11 @@ def main():
         loop, loop_cpu = isolated(bench_loop, ga, steps, path[0], n, args.loop_seconds, 3, params)
         print(f"{n:>10} {vec:>22.3g} {loop:>16.3g} {vec / loop:>7.0f} {vec_cpu:>18.3g} {loop_cpu:>9.3g} "
               f"{vec_cpu / loop_cpu:>9.0f} {peak / 2**20:>9.1f}")
+        if n == 10_000:
+            at_10k = (vec, vec / loop)
+    rate, ratio = at_10k
+    print(f"targets at 10 000 particles: >= 1e7 particle-steps/s: {'met' if rate >= 1e7 else 'NOT met'} ({rate:.3g}); "
+          f">= 100x the loop: {'met' if ratio >= 100 else 'NOT met'} ({ratio:.0f}x)")
     if args.graph == "hcu":
         real, start = hcu_walk()
         if real is not None:
