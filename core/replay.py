@@ -46,7 +46,7 @@ class ReplayConfig(FilterParams):
     seed: int = 0  # seed of the numpy Generator: same inputs + seed → same output
     height: float = 1.75  # m: the walker's height h of the step-length model s = h·(a·f + b) + c (E. 15)
     pdr_params: Optional[dict] = None  # PdrParams fields passed to ``run_pdr`` (None: its defaults)
-    cloud_size: int = 200  # particles kept per step for drawing the cloud (subsample, float32)
+    cloud_size: int = 200  # particles kept per step for drawing the cloud (a fixed subsample)
 
     def filter_params(self):
         """The :class:`FilterParams` part."""

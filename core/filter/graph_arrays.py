@@ -47,8 +47,6 @@ class GraphArrays:
     by: np.ndarray
     length: np.ndarray  # metres (0 for a purely vertical elevator segment)
     azimuth: np.ndarray  # A→B, radians clockwise from grid north
-    sin_az: np.ndarray
-    cos_az: np.ndarray
     level_a: np.ndarray
     level_b: np.ndarray
     sigma_heading: np.ndarray  # radians
@@ -88,7 +86,7 @@ class GraphArrays:
     def _pack_fast(self):
         """float32 copies for the filter's hot loop: per-segment rows of 8 values (32 bytes: numpy gathers
         such rows with a fixed-size copy) with coordinates relative to ``origin`` (so that float32 keeps mm),
-        per CSR entry (leaving azimuth, heading variance), flat (segment, end) → node / slot lookups."""
+        flat (segment, end) → node / slot lookups, and the chains (:meth:`_chain`)."""
         self.origin = self.node_xy.mean(axis=0) if len(self.node_xy) else np.zeros(2)
         local = self.table.copy()
         local[:, :2] -= self.origin
@@ -160,7 +158,6 @@ class GraphArrays:
         self.seg_chain, self.seg_fwd = chain_of, fwd
         self.seg_pos = np.empty(n_seg, dtype=np.int64)
         self.seg_pos[order] = np.arange(len(order))
-        self.seg_start = cum[self.seg_pos]  # global abscissa of each segment's start (chain_cum by segment)
         self.chain_lo, self.chain_hi = base, base + chain_len
         first_seg, last_seg = order[starts[:-1]], order[starts[1:] - 1]
         lo_end = 2 * first_seg + ~fwd[first_seg]  # lo end of the first segment: A when it runs forward
@@ -308,7 +305,7 @@ class GraphArrays:
         levels = np.unique(np.concatenate([graph.edge_level_from, graph.edge_level_to]))
         return cls(node_xy=node_xy, node_level=node_level, seg_a=seg_a, seg_b=seg_b,
                    ax=pa[:, 0].copy(), ay=pa[:, 1].copy(), bx=pb[:, 0].copy(), by=pb[:, 1].copy(),
-                   length=length, azimuth=az, sin_az=np.sin(az), cos_az=np.cos(az),
+                   length=length, azimuth=az,
                    level_a=np.concatenate(lev_a), level_b=np.concatenate(lev_b),
                    sigma_heading=sigma_h, sigma_pos=sigma_p, vertical=vertical, edge_row=rows,
                    edge_id=np.asarray(graph.edge_id, dtype=np.int64)[rows],

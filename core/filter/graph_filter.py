@@ -9,9 +9,9 @@ few node-overrun passes of one step.  Each particle also carries the level
 the barometer says it should be on (its start level plus the level changes
 seen since), so an unknown start level is never a problem.
 
-Speed (bench/particle_filter.py): the per-particle state is float32 (abscissae, δ, k, β, γ, levels; the
-log weights stay float64), positions are computed relative to the graph's ``origin``, and node crossings
-are handled on the overrunning particles only.
+Speed (bench/particle_filter.py): the per-particle state is float32 (abscissae, δ, k, β, γ, levels and the
+log weights, renormalised at every step), positions are computed relative to the graph's ``origin``, and
+node crossings are handled on the overrunning particles only.
 """
 
 import numpy as np
@@ -183,12 +183,12 @@ class GraphParticleFilter:
 
         With ``branch_proposal="uniform"`` (Figure 80): uniform among the other incident segments.
         With ``"heading"`` (default, addition, ``guided``): in proportion to the heading likelihood of
-        leaving along each (the walker follows its heading at junctions), computed relative to the particle's
-        best way on, so that a heading fitting no way on still picks the least bad ones exactly.  Under the
-        uniform model every node crossing costs the particle the mean branch likelihood (1/3 at a crossroads),
-        which favours particles that cross fewer nodes: k drifts low on dense graphs (the divergence of k on
-        meshes the thesis reports, §VI.2.2.2.3).  Either way stairs/lift segments leading away from the barometric
-        target level are ``vertical_wrong_weight`` times as likely."""
+        leaving along each (the walker follows its heading at junctions), drawn in the log domain (see
+        :meth:`_choose_weighted`), so that a heading fitting no way on still picks the least bad ones
+        exactly.  Under the uniform model every node crossing costs the particle the mean branch likelihood
+        (1/3 at a crossroads), which favours particles that cross fewer nodes: k drifts low on dense graphs
+        (the divergence of k on meshes the thesis reports, §VI.2.2.2.3).  Either way stairs/lift segments
+        leading away from the barometric target level are ``vertical_wrong_weight`` times as likely."""
         g = self.g
         if not guided:
             weighted = np.zeros(len(node), dtype=bool)
@@ -306,7 +306,7 @@ class GraphParticleFilter:
         along = np.where(fwd, u, ls - u)  # abscissa along the chain's direction, beyond [0, ls]
         up = along > ls  # travelling towards the chain's hi end
         pos = g.seg_pos[s]  # position in chain order, sought from here at the end
-        where = g.seg_start[s] + along  # global abscissa on the chain
+        where = g.chain_cum[pos] + along  # global abscissa on the chain
         chain = g.seg_chain[s]
         active = np.arange(idx.size)
         for _ in range(MAX_PASSES):
@@ -323,7 +323,7 @@ class GraphParticleFilter:
             new = np.where(new < 0, arrival // 2, new)  # dead end: turn back on the same segment
             f = g.seg_fwd[new]
             entering_up = (g.seg_a[new] == node) == f
-            start = g.seg_start[new]
+            start = g.chain_cum[g.seg_pos[new]]
             where[active] = np.where(entering_up, start + rest, start + g.length[new] - rest)
             up[active] = entering_up
             chain[active] = g.seg_chain[new]
