@@ -2,6 +2,7 @@
 samples the heading branch model's probabilities exactly, the systematic resampling is the textbook one."""
 
 import numpy as np
+import pytest
 
 from pednav.core.filter.common import systematic_resample
 from pednav.core.filter.graph_arrays import GraphArrays
@@ -108,17 +109,21 @@ def test_a_dead_end_among_branching_particles_bounces_only_its_own():
     dead = np.arange(n) % 4 == 0
     node = np.where(dead, int(ga.seg_b[0]), int(ga.seg_a[0]))
     end = np.where(dead, 1, 2 * 3)  # end B of branch 0 / end A of branch 3
-    seg = flt._choose_weighted(node, end, np.arange(n), guided=True)
+    seg = flt._choose_weighted(node, end, np.arange(n), guided=True, vertical=False)
     assert (seg[dead] == -1).all()
     assert_close(np.bincount(ga.edge_row[seg[~dead]], minlength=6) / (~dead).sum(), expected(5.0, 3.0, 3),
                  int((~dead).sum()))
 
 
-def test_stairs_away_from_the_barometric_level_are_less_likely():
+@pytest.mark.parametrize("target, away", [(1.0, [4]), (2.0, [4]), (0.0, [1, 4]), (-1.0, [1]), (0.5, [4])])
+def test_stairs_away_from_the_barometric_level_are_less_likely(target, away):
+    # branch 1 climbs to level 1, branch 4 goes down to level −1: a flight is away from the target level unless
+    # it ends strictly nearer to it than the centre (level 0) is
     ga = star(kinds=["corridor", "stairs", "corridor", "corridor", "stairs", "corridor"],
               levels=[0.0, (0.0, 1.0), 0.0, 0.0, (0.0, -1.0), 0.0])
-    factor = np.array([1.0, 1.0, 1.0, 1.0, FilterParams().vertical_wrong_weight, 1.0])  # target: level 1
-    freq = choices(ga, 200.0, 20.0, 3, use_levels=True, target=1.0)
+    factor = np.ones(6)
+    factor[away] = FilterParams().vertical_wrong_weight
+    freq = choices(ga, 200.0, 20.0, 3, use_levels=True, target=target)
     assert_close(freq, expected(200.0, 20.0, 3, factor))
 
 

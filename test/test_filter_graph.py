@@ -265,8 +265,11 @@ def test_mesh_heading_branch_model_keeps_k_unbiased():
     g = grid_graph(20, 20, spacing=2.0, origin=(X0, Y0))
     path = [(X0 + 2, Y0 + 4), (X0 + 32, Y0 + 4), (X0 + 32, Y0 + 32)]
     steps, truth, _ = walk(path, heading_noise=np.radians(3), rng=np.random.default_rng(3))
-    heading = run(g, steps, path[0])
-    uniform = run(g, steps, path[0], FilterParams(branch_proposal="uniform"))
-    assert abs(heading["k"][-10:].mean() - 1.0) < 0.1
-    assert uniform["k"][-10:].mean() < heading["k"][-10:].mean() - 0.1
-    assert err(heading, truth).mean() < err(uniform, truth).mean()
+    seeds = range(1, 7)  # one run's k̂ varies by ±0.05 with the seed: compare means over seeds
+    heading = [run(g, steps, path[0], seed=s) for s in seeds]
+    uniform = [run(g, steps, path[0], FilterParams(branch_proposal="uniform"), seed=s) for s in seeds]
+    k_heading = np.mean([r["k"][-10:].mean() for r in heading])
+    k_uniform = np.mean([r["k"][-10:].mean() for r in uniform])
+    assert abs(k_heading - 1.0) < 0.03
+    assert k_uniform < k_heading - 0.05
+    assert np.mean([err(r, truth).mean() for r in heading]) < np.mean([err(r, truth).mean() for r in uniform])

@@ -201,8 +201,16 @@ class GraphArrays:
         self.end_rank[has] = rank[csr]
         # per bundle: leaving azimuth in [0, 2π) and −2·σθ² (float32 pairs: one 8-byte gather per bundle)
         self.bundle_leave_var = np.column_stack([leave[first], -2.0 * self.csr_var[first]]).astype(np.float32)
-        self.bundle_vertical = self.csr_vertical[first]
-        self.bundle_far_level = self.csr_far_level[first]
+        # the filter's barometric test per bundle: a stairs/lift bundle leads away from a target level T (is
+        # farther from it at its far end than at its node, to 1e-6) unless level_dir·T > away_below, with level_dir
+        # the sign of its level change and away_below = level_dir·(mid-level) + 5e-7; non-vertical bundles:
+        # level_dir 0 and away_below −1, never away
+        rise = self.csr_far_level[first] - self.node_level[owner[first]]
+        vertical = self.csr_vertical[first]
+        self.bundle_level_dir = np.where(vertical, np.sign(rise), 0.0).astype(np.float32)
+        mid = self.node_level[owner[first]] + rise / 2.0
+        self.bundle_away_below = np.where(vertical, self.bundle_level_dir * np.nan_to_num(mid) + 5e-7,
+                                          -1.0).astype(np.float32)
 
     def _pack(self):
         """Columns: ax, ay, ux, uy (A→B unit vector, 0 for a lift shaft), level_a, level slope per metre,

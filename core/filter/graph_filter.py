@@ -196,16 +196,20 @@ class GraphParticleFilter:
             weighted = g.degree[node] > 1
         else:
             weighted = g.end_branching[end]  # more than one way on past the arrival segment
+        vertical = False  # whether the barometric weighting applies to any of the nodes
         if self.use_levels and self._has_vertical:
-            weighted = weighted | g.node_vertical[node]
+            at_vertical = g.node_vertical[node]
+            vertical = bool(at_vertical.any())
+            weighted = weighted | at_vertical
         if weighted.all():  # the usual case at the ends of chains
-            return self._choose_weighted(node, end, idx, guided)
+            return self._choose_weighted(node, end, idx, guided, vertical)
         cur_slot = np.full(len(node), -1) if end is None else g.end_slot[end]
         others = g.degree[node] - (cur_slot >= 0)
         heavy = weighted.nonzero()[0]
         out = np.empty(len(node), dtype=np.int64)
         if heavy.size:
-            out[heavy] = self._choose_weighted(node[heavy], None if end is None else end[heavy], idx[heavy], guided)
+            out[heavy] = self._choose_weighted(node[heavy], None if end is None else end[heavy], idx[heavy], guided,
+                                               vertical)
         if heavy.size < len(node):  # uniform among the other segments: draw a slot, skip the arrival slot
             plain = (~weighted).nonzero()[0]
             nd, cs, k = node[plain], cur_slot[plain], others[plain]
@@ -216,79 +220,71 @@ class GraphParticleFilter:
             out[plain] = np.where(k > 0, g.indices[np.minimum(g.indptr[nd] + j, len(g.indices) - 1)], -1)
         return out
 
-    def _choose_weighted(self, node, end, idx, guided):
+    def _choose_weighted(self, node, end, idx, guided, vertical):
         """:meth:`_choose` with per-candidate weights, over the ragged list of the nodes' *bundles* of alike
         leaving segments (:meth:`GraphArrays._bundle`; flat arrays: cost ∝ the bundles, not particles × max
         degree).  A bundle is drawn ∝ its weight × its members (less the arrival segment) by the Gumbel-max
         trick (argmax of log weight + Gumbel noise: exact, in the log domain, so a heading fitting no way on
-        still draws among the least bad ones; no cumulated sum, no search), then a member uniformly."""
+        still draws among the least bad ones; no cumulated sum, no search), then a member uniformly.
+        ``vertical``: whether the barometric weighting applies to any of the nodes."""
         g = self.g
         m = len(node)
         deg = g.bundle_degree[node]  # ≥ 1: a node is reached through one of its segments
         ends = np.cumsum(deg)
         offs = ends - deg
         total = int(ends[-1])
-        # one repeat for two per-particle values: (first bundle − offset, int32 | aim, float32)
-        packed = np.empty((m, 2), dtype=np.int32)
-        packed[:, 0] = g.bundle_ptr[node] - offs
+        # per flat (particle, bundle) entry: its particle's rank (cheaper than np.repeat, 4× over short runs)
+        owner = np.zeros(total, dtype=np.int64)
+        owner[offs[1:]] = 1
+        np.cumsum(owner, out=owner)
+        pos = (g.bundle_ptr[node] - offs).take(owner)
+        pos += self._ramp(total)  # bundle ids
+        logw = g.bundle_log_count.take(pos)
+        if end is not None:  # the arrival segment is not a way on: one member less in its bundle
+            arrival = g.end_bundle[end]  # (−1 for a self-loop's end B: the loop stays a way on)
+            arrival_entry = offs + arrival  # (for −1, an entry of the previous particle: never picked for this one)
+            slot = arrival_entry[arrival >= 0]
+            logw[slot] = g.bundle_log_count_less1.take(pos.take(slot))
         if guided:  # heading model: leaving azimuth of each bundle vs the particle's aim θ_PDR − β − γ
             heading, sigma2 = self._aim
             aim = F32(heading) - self.beta[idx]
             aim -= self.gamma[idx]
-            packed.view(F32)[:, 1] = np.mod(aim, F32(TWO_PI))
-        spread = np.repeat(packed.view(np.int64).ravel(), deg).view(np.int32).reshape(total, 2)
-        pos = spread[:, 0] + self._ramp(total)  # bundle ids
-        logw = g.bundle_log_count.take(pos)
-        if end is not None:  # the arrival segment is not a way on: one member less in its bundle
-            arrival = g.end_bundle[end]  # (−1 for a self-loop's end B: the loop stays a way on)
-            slot = (offs + arrival)[arrival >= 0]
-            logw[slot] = g.bundle_log_count_less1.take(pos.take(slot))
-        if guided:
+            np.mod(aim, F32(TWO_PI), out=aim)
             leave_var = g.bundle_leave_var.take(pos, axis=0)  # [0, 2π), −2σθ²
-            w = spread.view(F32)[:, 1] - leave_var[:, 0]  # in (−2π, 2π)
+            w = aim.take(owner)
+            w -= leave_var[:, 0]  # in (−2π, 2π)
             np.abs(w, out=w)
             np.minimum(w, F32(TWO_PI) - w, out=w)  # |residual| wrapped to [0, π]
             w *= w
             w /= leave_var[:, 1] - F32(2.0 * sigma2)  # log heading likelihood
             logw += w
-        if self._vertical_here(node):
-            logw += self._vertical_log_factor(node, idx, pos, deg)
-        gumbel = self.rng.random(total)  # −log(−log U)
+        if vertical:  # stairs/lift bundles leading away from the particle's barometric target level
+            toward = self.target[idx].take(owner)
+            toward *= g.bundle_level_dir.take(pos)
+            np.add(logw, self._log_wrong_weight, out=logw, where=toward <= g.bundle_away_below.take(pos))
+        gumbel = self.rng.random(total, dtype=F32)  # −log(−log U), U in (0, 1]
+        np.subtract(F32(1.0), gumbel, out=gumbel)
         np.log(gumbel, out=gumbel)
         np.negative(gumbel, out=gumbel)
         np.log(gumbel, out=gumbel)
         key = logw - gumbel
         top = np.maximum.reduceat(key, offs)
-        pick = np.flatnonzero(key == np.repeat(top, deg))
+        pick = np.flatnonzero(key == top.take(owner))
         if pick.size != m:  # a dead end (every key −∞) or a tie: the first maximum of each particle
             first = np.full(m, total)
-            np.minimum.at(first, np.searchsorted(ends, pick, side="right"), pick)
+            np.minimum.at(first, owner.take(pick), pick)
             pick = np.minimum(first, ends - 1)
-        count = g.bundle_count.take(pos.take(pick))
-        pick -= offs
+        bundle = pos.take(pick)
+        count = g.bundle_count.take(bundle)
         if end is not None:
-            at_arrival = pick == arrival
+            at_arrival = pick == arrival_entry
             count -= at_arrival
         j = (self.rng.random(m) * count).astype(np.int64)  # uniform in [0, members): the member's rank
         if end is not None:  # skip the arrival segment's rank in its bundle
             own = at_arrival.nonzero()[0]
             j[own] += j[own] >= g.end_rank[end[own]]
-        pick += g.bundle_ptr[node]
-        return np.where(top > -np.inf, g.bundle_members[np.minimum(g.bundle_start[pick] + j,
+        return np.where(top > -np.inf, g.bundle_members[np.minimum(g.bundle_start.take(bundle) + j,
                                                                    len(g.bundle_members) - 1)], -1)
-
-    def _vertical_here(self, node):
-        """Whether the barometric weighting applies to any of ``node``."""
-        return self.use_levels and self._has_vertical and bool(self.g.node_vertical[node].any())
-
-    def _vertical_log_factor(self, node, idx, pos, deg):
-        """Per flat (particle, bundle) entry: log ``vertical_wrong_weight`` for a stairs/lift bundle leading
-        away from the particle's barometric target level, 0 otherwise."""
-        g = self.g
-        target = np.repeat(self.target[idx], deg)
-        toward = (np.abs(g.bundle_far_level[pos] - target)
-                  < np.abs(np.repeat(g.node_level[node], deg) - target) - 1e-6)
-        return np.where(g.bundle_vertical[pos] & ~toward, self._log_wrong_weight, F32(0.0))
 
     def _transitions(self, du):
         """Carry every particle whose DU left its segment along its chain of through nodes and over the
