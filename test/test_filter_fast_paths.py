@@ -115,6 +115,33 @@ def test_a_dead_end_among_branching_particles_bounces_only_its_own():
                  int((~dead).sum()))
 
 
+class ExtremeUniforms:
+    """A generator stand-in whose uniforms are all ``u`` (the ends of float32's [0, 1) range)."""
+
+    def __init__(self, u):
+        self.u = u
+
+    def random(self, size, dtype=np.float64):
+        return np.full(size, self.u, dtype=dtype)
+
+
+@pytest.mark.parametrize("u", [0.0, 1.0 - 2.0 ** -24])
+def test_extreme_uniforms_still_draw_a_way_on(u):
+    # arriving on branch 0 at the end of a dead-end spur (a one-member bundle less its arrival segment: log
+    # weight −∞) next to the centre: the Gumbel keys of the other ways on must stay finite (no −∞ for U = 0,
+    # no NaN beside the −∞ for U near 1), so every particle takes a way on
+    ga = star()
+    n = 8
+    flt = GraphParticleFilter(ga, FilterParams(), n, np.random.default_rng(7))
+    flt.beta = np.zeros(n, dtype=np.float32)
+    flt.gamma = np.zeros(n, dtype=np.float32)
+    flt._aim = (np.radians(5.0), np.radians(3.0) ** 2)
+    flt.rng = ExtremeUniforms(u)
+    seg = flt._choose_weighted(np.full(n, int(ga.seg_a[0])), np.full(n, 0), np.arange(n), guided=True,
+                               vertical=False)
+    assert (seg >= 0).all() and (ga.edge_row[seg] != 0).all()
+
+
 @pytest.mark.parametrize("target, away", [(1.0, [4]), (2.0, [4]), (0.0, [1, 4]), (-1.0, [1]), (0.5, [4])])
 def test_stairs_away_from_the_barometric_level_are_less_likely(target, away):
     # branch 1 climbs to level 1, branch 4 goes down to level −1: a flight is away from the target level unless

@@ -68,6 +68,7 @@ class GraphParticleFilter:
             self._log_wrong_weight = F32(np.log(params.vertical_wrong_weight))
         # shifted log weight below which a weight divided by the sum (≤ Np) would be denormal (see _normalise)
         self._log_flush = F32(np.log(np.finfo(np.float32).tiny) + np.log(self.n) + 1.0)
+        self._tiny = np.finfo(np.float32).tiny
         self.conn = arrays.connectors  # cached on the graph arrays: built once per graph, not per run
 
     # ----------------------------------------------------------- init / reset
@@ -262,8 +263,10 @@ class GraphParticleFilter:
             toward = self.target[idx].take(owner)
             toward *= g.bundle_level_dir.take(pos)
             np.add(logw, self._log_wrong_weight, out=logw, where=toward <= g.bundle_away_below.take(pos))
-        gumbel = self.rng.random(total, dtype=F32)  # −log(−log U), U in (0, 1]
-        np.subtract(F32(1.0), gumbel, out=gumbel)
+        # Gumbel noise −log(−log U), U in [0, 1 − 2⁻²⁴] (never 1: no NaN key beside a −∞ log weight), raised to
+        # float32's tiniest normal (U = 0 would give the key −∞: a particle's only way on would look a dead end)
+        gumbel = self.rng.random(total, dtype=F32)
+        np.maximum(gumbel, self._tiny, out=gumbel)
         np.log(gumbel, out=gumbel)
         np.negative(gumbel, out=gumbel)
         np.log(gumbel, out=gumbel)
