@@ -109,7 +109,8 @@ class GraphArrays:
         Per segment: ``seg_chain``, ``seg_pos`` (its index in ``chain_seg``), ``seg_fwd`` (A→B runs along the
         chain).  Per chain: ``chain_lo`` / ``chain_hi`` (global abscissae of its ends), ``chain_node`` (2·c:
         node at the lo end, 2·c + 1: at the hi end) and ``chain_arrival`` (the same, as the segment end of the
-        chain's first / last segment there).  A ring of through nodes is cut at one of them."""
+        chain's first / last segment there), ``chain_len``.  A ring of through nodes is cut at one of them.  A
+        segment leaving a chain-end node is always the first or last of its chain: it is entered at a chain end."""
         n_seg = len(self.seg_a)
         loop = self.seg_a == self.seg_b
         loop_node = np.zeros(len(self.indptr) - 1, dtype=bool)
@@ -158,7 +159,7 @@ class GraphArrays:
         self.seg_chain, self.seg_fwd = chain_of, fwd
         self.seg_pos = np.empty(n_seg, dtype=np.int64)
         self.seg_pos[order] = np.arange(len(order))
-        self.chain_lo, self.chain_hi = base, base + chain_len
+        self.chain_lo, self.chain_hi, self.chain_len = base, base + chain_len, chain_len
         first_seg, last_seg = order[starts[:-1]], order[starts[1:] - 1]
         lo_end = 2 * first_seg + ~fwd[first_seg]  # lo end of the first segment: A when it runs forward
         hi_end = 2 * last_seg + fwd[last_seg]

@@ -307,26 +307,28 @@ class GraphParticleFilter:
         pos = g.seg_pos[s]  # position in chain order, sought from here at the end
         where = g.chain_cum[pos] + along  # global abscissa on the chain
         chain = g.seg_chain[s]
-        active = np.arange(idx.size)
+        past_hi = where > g.chain_hi[chain]
+        active = (past_hi | (where < g.chain_lo[chain])).nonzero()[0]  # particles leaving their chain
+        c, past_hi = chain[active], past_hi[active]
+        rest = np.where(past_hi, where[active] - g.chain_hi[c], g.chain_lo[c] - where[active])  # past its end
+        end = 2 * c + past_hi
         for _ in range(MAX_PASSES):
-            c, at = chain[active], where[active]
-            past_hi = at > g.chain_hi[c]
-            leaving = (past_hi | (at < g.chain_lo[c])).nonzero()[0]
-            if leaving.size == 0:
+            if active.size == 0:
                 break
-            active, c, at, past_hi = active[leaving], c[leaving], at[leaving], past_hi[leaving]
-            rest = np.where(past_hi, at - g.chain_hi[c], g.chain_lo[c] - at)  # remainder past the chain's end
-            end = 2 * c + past_hi
             node, arrival = g.chain_node[end], g.chain_arrival[end]
             new = self._choose(node, arrival, idx[active], guided)
             new = np.where(new < 0, arrival // 2, new)  # dead end: turn back on the same segment
-            f = g.seg_fwd[new]
-            entering_up = (g.seg_a[new] == node) == f
-            start = g.chain_cum[g.seg_pos[new]]
-            where[active] = np.where(entering_up, start + rest, start + g.length[new] - rest)
+            entering_up = (g.seg_a[new] == node) == g.seg_fwd[new]  # entered at its chain's lo end
+            c = g.seg_chain[new]
+            chain[active] = c
             up[active] = entering_up
-            chain[active] = g.seg_chain[new]
             pos[active] = g.seg_pos[new]
+            where[active] = np.where(entering_up, g.chain_lo[c] + rest, g.chain_hi[c] - rest)
+            span = g.chain_len[c]
+            again = (rest > span).nonzero()[0]  # past the far end of the chain entered too
+            active, c, entering_up = active[again], c[again], entering_up[again]
+            rest = rest[again] - span[again]
+            end = 2 * c + entering_up
         else:  # a step crossing more than MAX_PASSES branching nodes: stop at the last one
             c = chain[active]
             where[active] = np.minimum(np.maximum(where[active], g.chain_lo[c]), g.chain_hi[c])
