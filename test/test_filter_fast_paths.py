@@ -25,14 +25,20 @@ def star(kinds=None, levels=None, azimuths=AZIMUTHS, sigmas=SIGMAS, lengths=None
     return GraphArrays.from_navgraph(g)
 
 
-def choices(ga, aim_deg, sigma_pdr_deg, arrival, n=200_000, seed=4, use_levels=False, target=0.0):
-    """Branches (edge index) taken at the centre by n particles arriving on branch ``arrival``."""
+def aimed(ga, n, seed, aim_deg=5.0, sigma_pdr_deg=3.0):
+    """A filter of ``n`` particles without misalignment or heading offset, aiming at ``aim_deg`` (σ_PDR)."""
     flt = GraphParticleFilter(ga, FilterParams(), n, np.random.default_rng(seed))
     flt.beta = np.zeros(n, dtype=np.float32)
     flt.gamma = np.zeros(n, dtype=np.float32)
+    flt._aim = (np.radians(aim_deg), np.radians(sigma_pdr_deg) ** 2)
+    return flt
+
+
+def choices(ga, aim_deg, sigma_pdr_deg, arrival, n=200_000, seed=4, use_levels=False, target=0.0):
+    """Branches (edge index) taken at the centre by n particles arriving on branch ``arrival``."""
+    flt = aimed(ga, n, seed, aim_deg, sigma_pdr_deg)
     flt.target = np.full(n, target, dtype=np.float32)
     flt.use_levels = use_levels
-    flt._aim = (np.radians(aim_deg), np.radians(sigma_pdr_deg) ** 2)
     centre = int(ga.seg_a[0])
     end = 2 * arrival  # end A of the arrival branch is the centre
     seg = flt._choose(np.full(n, centre), np.full(n, end), np.arange(n), guided=True)
@@ -102,10 +108,7 @@ def test_a_dead_end_among_branching_particles_bounces_only_its_own():
     # on) are drawn together: the dead end gives −1, the others keep the heading model's probabilities
     ga = star()
     n = 100_000
-    flt = GraphParticleFilter(ga, FilterParams(), n, np.random.default_rng(6))
-    flt.beta = np.zeros(n, dtype=np.float32)
-    flt.gamma = np.zeros(n, dtype=np.float32)
-    flt._aim = (np.radians(5.0), np.radians(3.0) ** 2)
+    flt = aimed(ga, n, seed=6)
     dead = np.arange(n) % 4 == 0
     node = np.where(dead, int(ga.seg_b[0]), int(ga.seg_a[0]))
     end = np.where(dead, 1, 2 * 3)  # end B of branch 0 / end A of branch 3
@@ -127,15 +130,12 @@ class ExtremeUniforms:
 
 @pytest.mark.parametrize("u", [0.0, 1.0 - 2.0 ** -24])
 def test_extreme_uniforms_still_draw_a_way_on(u):
-    # arriving on branch 0 at the end of a dead-end spur (a one-member bundle less its arrival segment: log
-    # weight −∞) next to the centre: the Gumbel keys of the other ways on must stay finite (no −∞ for U = 0,
-    # no NaN beside the −∞ for U near 1), so every particle takes a way on
+    # arriving at the centre on branch 0, whose bundle holds only the arrival segment (log weight −∞): the
+    # Gumbel keys of the other ways on must stay finite (no −∞ for U = 0, no NaN beside the −∞ for U near 1),
+    # so every particle takes a way on
     ga = star()
     n = 8
-    flt = GraphParticleFilter(ga, FilterParams(), n, np.random.default_rng(7))
-    flt.beta = np.zeros(n, dtype=np.float32)
-    flt.gamma = np.zeros(n, dtype=np.float32)
-    flt._aim = (np.radians(5.0), np.radians(3.0) ** 2)
+    flt = aimed(ga, n, seed=7)
     flt.rng = ExtremeUniforms(u)
     seg = flt._choose_weighted(np.full(n, int(ga.seg_a[0])), np.full(n, 0), np.arange(n), guided=True,
                                vertical=False)
