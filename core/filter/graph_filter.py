@@ -33,6 +33,7 @@ from .common import (
 LOG = get_logger("filter")
 MAX_PASSES = 64  # node transitions per particle and step (a step never crosses more in a real graph)
 F32 = np.float32
+TINY32 = np.finfo(F32).tiny  # float32's smallest normal number
 STATE = ("seg", "dp", "delta", "k", "alpha", "beta", "gamma", "target")
 CARRIED = ("seg", "dp", "delta", "k", "gamma", "target")  # α and β are redrawn before their next use
 TWO_PI = 2.0 * np.pi
@@ -67,8 +68,7 @@ class GraphParticleFilter:
         with np.errstate(divide="ignore"):  # a weight of 0 forbids the way: log 0 = −∞
             self._log_wrong_weight = F32(np.log(params.vertical_wrong_weight))
         # shifted log weight below which a weight divided by the sum (≤ Np) would be denormal (see _normalise)
-        self._log_flush = F32(np.log(np.finfo(np.float32).tiny) + np.log(self.n) + 1.0)
-        self._tiny = np.finfo(np.float32).tiny
+        self._log_flush = F32(np.log(TINY32) + np.log(self.n) + 1.0)
         self.conn = arrays.connectors  # cached on the graph arrays: built once per graph, not per run
 
     # ----------------------------------------------------------- init / reset
@@ -234,7 +234,8 @@ class GraphParticleFilter:
         ends = np.cumsum(deg)
         offs = ends - deg
         total = int(ends[-1])
-        # per flat (particle, bundle) entry: its particle's rank (cheaper than np.repeat, 4× over short runs)
+        # per flat (particle, bundle) entry: its particle's rank (a cumulated sum of start flags: 4× cheaper than
+        # np.repeat over runs of ~7 entries)
         owner = np.zeros(total, dtype=np.int64)
         owner[offs[1:]] = 1
         np.cumsum(owner, out=owner)
@@ -266,7 +267,7 @@ class GraphParticleFilter:
         # Gumbel noise −log(−log U), U in [0, 1 − 2⁻²⁴] (never 1: no NaN key beside a −∞ log weight), raised to
         # float32's tiniest normal (U = 0 would give the key −∞: a particle's only way on would look a dead end)
         gumbel = self.rng.random(total, dtype=F32)
-        np.maximum(gumbel, self._tiny, out=gumbel)
+        np.maximum(gumbel, TINY32, out=gumbel)
         np.log(gumbel, out=gumbel)
         np.negative(gumbel, out=gumbel)
         np.log(gumbel, out=gumbel)
