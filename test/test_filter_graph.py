@@ -55,6 +55,25 @@ def test_graph_arrays_split_polylines_and_csr():
     x, y, lv, _ = ga.positions(np.array([0, 2]), np.array([5.0, 2.5]))
     np.testing.assert_allclose(np.column_stack([x, y]), [[5, 0], [12.5, 5]])
 
+def test_segments_within_a_radius_match_the_projection_on_every_segment():
+    # from (3, 3): segment 0 at 3 m, the diagonal 1 at 2√2 m, segment 2 at 3√2 m although its bounding box comes
+    # within 3 m, segment 3 at 17 m
+    g = graph_from_lines([[(0, 0), (10, 0)], [(0, 4), (4, 8)], [(6, 6), (9, 9)], [(20, 0), (20, 10)]], crs=UTM)
+    ga = GraphArrays.from_navgraph(g)
+    dist, dp = ga.project(3.0, 3.0)
+    for radius in (1.0, 2.9, 3.0, 4.3, 30.0):
+        idx, d, a = ga.within(3.0, 3.0, radius)
+        expected = np.flatnonzero(dist <= radius)
+        assert idx.tolist() == expected.tolist(), radius
+        np.testing.assert_array_equal(d, dist[expected])
+        np.testing.assert_array_equal(a, dp[expected])
+    idx, d, a = ga.within(3.0, 3.0, 3.0)
+    assert idx.tolist() == [0, 1]
+    np.testing.assert_allclose(d, [3.0, 2.0 * np.sqrt(2.0)])
+    np.testing.assert_allclose(a, [3.0, np.sqrt(2.0)])  # feet (3, 0) and (1, 5)
+    assert ga.within(3.0, 3.0, 4.3)[0].tolist() == [0, 1, 2]
+
+
 
 def test_stairs_levels_interpolated():
     g = graph_from_lines([[(0, 0), (4, 0), (8, 0)]], kinds=["stairs"], levels=[(0.0, 1.0)], crs=UTM)

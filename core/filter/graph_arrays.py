@@ -346,26 +346,42 @@ class GraphArrays:
             return np.zeros(np.shape(level), dtype=np.int64)
         return np.searchsorted((self.levels[1:] + self.levels[:-1]) / 2.0, level)
 
-    def project(self, x, y, radius=None):
-        """Project one point on every segment: (distance, abscissa) arrays over segments.  With ``radius``,
-        only the segments whose bounding box comes within it are projected (the others: distance ∞)."""
-        if radius is None:
-            sel = slice(None)
-        else:
-            sel = ((np.minimum(self.ax, self.bx) <= x + radius) & (np.maximum(self.ax, self.bx) >= x - radius)
-                   & (np.minimum(self.ay, self.by) <= y + radius) & (np.maximum(self.ay, self.by) >= y - radius))
+    @cached_property
+    def seg_bbox(self):
+        """(4, n_seg) bounding boxes of the segments: min x, max x, min y, max y (computed once)."""
+        return np.stack([np.minimum(self.ax, self.bx), np.maximum(self.ax, self.bx),
+                         np.minimum(self.ay, self.by), np.maximum(self.ay, self.by)])
+
+    def _project_on(self, sel, x, y):
+        """(distance, abscissa) of (x, y) projected on the segments ``sel`` (an index array or a slice)."""
         ax, ay = self.ax[sel], self.ay[sel]
         dx, dy = self.bx[sel] - ax, self.by[sel] - ay
         l2 = dx * dx + dy * dy
         t = np.divide((x - ax) * dx + (y - ay) * dy, l2, out=np.zeros_like(l2), where=l2 > 0)
         t = np.clip(t, 0.0, 1.0)
-        dist, dp = np.full(len(self.ax), np.inf), np.zeros(len(self.ax))
-        dist[sel] = np.hypot(ax + t * dx - x, ay + t * dy - y)
-        dp[sel] = t * self.length[sel]
-        return dist, dp
+        return np.hypot(ax + t * dx - x, ay + t * dy - y), t * self.length[sel]
 
-    def segments_on_level(self, level, tolerance=0.5):
-        """Mask of segments whose level span comes within ``tolerance`` of ``level``."""
-        lo = np.minimum(self.level_a, self.level_b) - tolerance
-        hi = np.maximum(self.level_a, self.level_b) + tolerance
+    def project(self, x, y):
+        """Project one point on every segment: (distance, abscissa) arrays over segments."""
+        return self._project_on(slice(None), x, y)
+
+    def within(self, x, y, radius):
+        """Segments within ``radius`` of (x, y): (indices, distances, abscissae), only the segments whose
+        bounding box comes within ``radius`` projected (POI resets and recoveries call this at run time)."""
+        lo_x, hi_x, lo_y, hi_y = self.seg_bbox
+        near = (lo_x <= x + radius) & (hi_x >= x - radius) & (lo_y <= y + radius) & (hi_y >= y - radius)
+        idx = near.nonzero()[0]
+        dist, dp = self._project_on(idx, x, y)
+        keep = dist <= radius
+        return idx[keep], dist[keep], dp[keep]
+
+    def level_at(self, seg, dp):
+        """Level of the particles at abscissa ``dp`` on segments ``seg``."""
+        return self.table[seg, 4] + dp * self.table[seg, 5]
+
+    def segments_on_level(self, level, seg=slice(None), tolerance=0.5):
+        """Mask of the segments ``seg`` (default: all) whose level span comes within ``tolerance`` of ``level``."""
+        level_a, level_b = self.level_a[seg], self.level_b[seg]
+        lo = np.minimum(level_a, level_b) - tolerance
+        hi = np.maximum(level_a, level_b) + tolerance
         return (level >= lo) & (level <= hi)

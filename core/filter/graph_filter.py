@@ -74,12 +74,11 @@ class GraphParticleFilter:
     # ----------------------------------------------------------- init / reset
     def candidates(self, x, y, radius, level=np.nan):
         """Segments within ``radius`` of (x, y) (on ``level`` if finite): (segments, abscissae, distances)."""
-        dist, dp = self.g.project(x, y, radius)
-        mask = dist <= radius
+        idx, dist, dp = self.g.within(x, y, radius)
         if np.isfinite(level):
-            mask &= self.g.segments_on_level(level)
-        idx = np.flatnonzero(mask)
-        return idx, dp[idx], dist[idx]
+            on = self.g.segments_on_level(level, idx)
+            idx, dist, dp = idx[on], dist[on], dp[on]
+        return idx, dp, dist
 
     def nearest_distance(self, x, y, level=np.nan):
         dist, _ = self.g.project(x, y)
@@ -101,8 +100,7 @@ class GraphParticleFilter:
         self.seg[idx] = seg
         self.dp[idx] = dp
         self.delta[idx] = np.where(self.rng.random(m) < 0.5, -1.0, 1.0)  # E. 117
-        _, _, lv, _ = self.g.positions(seg, dp)
-        self.target[idx] = level if np.isfinite(level) else self._snap_level(lv)
+        self.target[idx] = level if np.isfinite(level) else self._snap_level(self.g.level_at(seg, dp))
         return True
 
     def initialise(self, x, y, level=np.nan):
