@@ -1,8 +1,8 @@
 """Throughput of the graph particle filter: vectorised (numpy) vs a per-particle Python loop.
 
-    .venv/bin/python bench/particle_filter.py [--steps 60] [--repeat 5] [--graph hcu|synthetic]
+    .venv/bin/python bench/particle_filter.py [--steps 60] [--repeat 5] [--graph hcu|synthetic] [--counts 100 10000]
 
-Prints particle-steps per second for 1 000, 10 000 and 100 000 particles,
+Prints particle-steps per second (and ms per step) for 1 000, 10 000 and 100 000 particles (``--counts``),
 for ``GraphParticleFilter`` (propagation with node transitions, heading
 likelihood, estimates, resampling) and for a straightforward loop over
 particles of the same model with the same per-step outputs (weighted mean
@@ -272,6 +272,8 @@ def main():
     ap.add_argument("--repeat", type=int, default=5, help="runs per figure (the best is printed)")
     ap.add_argument("--graph", choices=("hcu", "synthetic"), default="hcu")
     ap.add_argument("--loop-seconds", type=float, default=3.0, help="time budget of each loop run")
+    ap.add_argument("--counts", type=int, nargs="+", default=[1_000, 10_000, 100_000],
+                    help="particle counts (e.g. 100 shows the fixed cost of a step)")
     ap.add_argument("--branch", choices=("heading", "uniform"), default="heading",
                     help="branch choice at nodes: PedNav's heading model (default) or the thesis's uniform one")
     args = ap.parse_args()
@@ -296,19 +298,17 @@ def main():
           f"max degree {ga.max_degree}; {len(steps)} steps; best of {args.repeat} runs; {args.branch} branch choice")
     print(f"shared machine: {os.cpu_count()} cores, load average (1/5/15 min) {load()} before the runs")
     print(f"{'particles':>10} {'vectorised p-steps/s':>22} {'loop p-steps/s':>16} {'ratio':>7} "
-          f"{'vec CPU p-steps/s':>18} {'loop CPU':>9} {'CPU ratio':>9} {'peak MiB':>9}")
-    counts = (1_000, 10_000, 100_000)
-    vectorised = bench_vectorised(ga, steps, path[0], counts, args.repeat, params)
-    for n in counts:
+          f"{'vec CPU p-steps/s':>18} {'loop CPU':>9} {'CPU ratio':>9} {'peak MiB':>9} {'ms/step':>8}")
+    vectorised = bench_vectorised(ga, steps, path[0], args.counts, args.repeat, params)
+    for n in args.counts:
         vec, vec_cpu, peak = vectorised[n]
         loop, loop_cpu = isolated(bench_loop, ga, steps, path[0], n, args.loop_seconds, 3, params)
         print(f"{n:>10} {vec:>22.3g} {loop:>16.3g} {vec / loop:>7.0f} {vec_cpu:>18.3g} {loop_cpu:>9.3g} "
-              f"{vec_cpu / loop_cpu:>9.0f} {peak / 2**20:>9.1f}")
+              f"{vec_cpu / loop_cpu:>9.0f} {peak / 2**20:>9.1f} {n / vec * 1e3:>8.3f}")
         if n == 10_000:
-            at_10k = (vec, vec / loop)
-    rate, ratio = at_10k
-    print(f"targets at 10 000 particles: >= 1e7 particle-steps/s: {'met' if rate >= 1e7 else 'NOT met'} ({rate:.3g}); "
-          f">= 100x the loop: {'met' if ratio >= 100 else 'NOT met'} ({ratio:.0f}x)")
+            print(f"targets at 10 000 particles: >= 1e7 particle-steps/s: {'met' if vec >= 1e7 else 'NOT met'} "
+                  f"({vec:.3g}); >= 100x the loop: {'met' if vec / loop >= 100 else 'NOT met'} ({vec / loop:.0f}x; "
+                  f"100x needs {n / (100 * loop) * 1e3:.3f} ms/step)")
     if args.graph == "hcu":
         real, start = hcu_walk()
         if real is not None:
