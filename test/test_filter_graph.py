@@ -55,6 +55,7 @@ def test_graph_arrays_split_polylines_and_csr():
     x, y, lv, _ = ga.positions(np.array([0, 2]), np.array([5.0, 2.5]))
     np.testing.assert_allclose(np.column_stack([x, y]), [[5, 0], [12.5, 5]])
 
+
 def test_segments_within_a_radius_match_the_projection_on_every_segment():
     # from (3, 3): segment 0 at 3 m, the diagonal 1 at 2√2 m, segment 2 at 3√2 m although its bounding box comes
     # within 3 m, segment 3 at 17 m
@@ -72,7 +73,6 @@ def test_segments_within_a_radius_match_the_projection_on_every_segment():
     np.testing.assert_allclose(d, [3.0, 2.0 * np.sqrt(2.0)])
     np.testing.assert_allclose(a, [3.0, np.sqrt(2.0)])  # feet (3, 0) and (1, 5)
     assert ga.within(3.0, 3.0, 4.3)[0].tolist() == [0, 1, 2]
-
 
 
 def test_stairs_levels_interpolated():
