@@ -192,3 +192,39 @@ def test_map_problems_list_what_is_left_to_fix():
     # level 1: the corridor, the landing (reached by flight D) and the gallery (by flight C) are apart
     assert sorted(p.level for p in problems if p.kind == "part") == [1.0, 1.0]
     assert "<table>" in render_problems_html(problems)
+
+
+def test_lift_shaft_polygons_take_the_elevator_node_and_open_onto_the_floors_they_touch():
+    ss, graph, _, _ = load("lifts.osm")
+    index = ss.scene_index()
+    # Lift A: the building:part=elevator polygon is the shaft (no assumed 1.5 m box around the node), with the
+    # node's stops; Lift B: indoor=room + elevator=yes
+    assert index["w200"].kind == "elevator" and index["w200"].levels == {0.0, 1.0, 2.0}
+    assert index["w200"].geometry.area == pytest.approx(4.0, abs=0.1) and "n40" not in index
+    assert index["w201"].kind == "elevator" and index["w201"].levels == {0.0, 1.0}
+    assert not [i for i in ss.issues if i.kind == "elevator_node"]
+    doors = {p.level: p for p in ss.portals if "w200" in p.scenes}
+    assert sorted(doors) == [0.0, 1.0]  # none on level 2: no floor there
+    for level, door in doors.items():
+        assert door.kind == "elevator_door" and door.scenes == ["w200", f"w100@{level:g}"]
+        assert door.point.distance(at(ss, 10, 1.5)) < 0.05  # the middle of the side it shares with the corridor
+    issues = {(i.kind, i.ref) for i in ss.issues}
+    assert ("lift_level_without_floor", "osm:way/200") in issues
+    assert ("lift_door_onto_nothing", "osm:node/42") in issues  # Lift B's level-1 door faces nothing
+    vertical = graph.edge_level_from != graph.edge_level_to
+    assert sorted(zip(graph.edge_scene[vertical], graph.edge_level_from[vertical], graph.edge_level_to[vertical])) \
+        == [("w200", 0.0, 1.0), ("w201", 0.0, 1.0)]
+    # the wheelchair route from the entrance to the level-1 corridor rides Lift A
+    walk = plan_route(graph, (at(ss, 0.5, 1.5).x, at(ss, 0.5, 1.5).y), (at(ss, 9, 1.5).x, at(ss, 9, 1.5).y),
+                      "wheelchair", 1.0, 0.0, 1.0)
+    assert walk.levels == [0.0, 1.0] and "w200" in set(graph.edge_scene[np.isin(graph.edge_id, walk.edges)])
+
+
+def test_map_problems_report_a_lift_stopping_where_no_floor_is_mapped():
+    from pednav.core.graphs.qa import map_problems
+
+    ss, graph, _, _ = load("lifts.osm")
+    problems = {(p.kind, p.ref, p.level): p.reason for p in map_problems(ss, graph)}
+    assert "no floor is mapped on level 2" in problems[("lift_level", "w200", 2.0)]
+    assert ("portal_onto_nothing", "n42", 1.0) in problems
+    assert not [k for k in problems if k[0] == "lift_level" and k[2] != 2.0]

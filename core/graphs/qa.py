@@ -7,7 +7,7 @@
 - ``portal_onto_nothing``: a portal whose scenes are only stairs / elevators (or none);
 - ``flight_end``: a two-level flight without exactly one end portal on each of its levels;
 - ``lift_level``: a level of an elevator shaft's range with no door (the lift passes a floor it cannot
-  serve, or stops where nothing is mapped);
+  serve, or stops where no floor is mapped: the reason says which);
 - ``crosses_obstacle``: an edge crossing a wall / pillar of its level (when walls are given);
 - ``inferred_opening``: an opening the importer inferred (no door mapped: check it on site).
 """
@@ -17,6 +17,7 @@ from dataclasses import dataclass
 
 import networkx as nx
 import numpy as np
+import shapely
 from shapely.geometry import Point
 
 from .validate import check_graph
@@ -52,6 +53,11 @@ def map_problems(scene_set, graph, walls=None):
         if p.source == "inferred":
             out.append(MapProblem(p.level, "inferred_opening", f"opening between {' and '.join(p.scenes)} inferred "
                                   "(no door mapped)", p.point, p.portal_id))
+    tree = shapely.STRtree([s.geometry for s in scene_set.scenes])
+
+    def floors(geometry):
+        return [scene_set.scenes[i] for i in tree.query(geometry, predicate="dwithin", distance=0.1).tolist()]
+
     with_edges = set(graph.edge_scene.tolist())
     for s in scene_set.scenes:
         where = s.geometry.representative_point()
@@ -68,8 +74,10 @@ def map_problems(scene_set, graph, walls=None):
         if s.kind == "elevator" and len(s.levels) > 1:
             served = {p.level for p in portals}
             for lv in sorted(s.levels - served):
-                out.append(MapProblem(lv, "lift_level", f"shaft reaches level {lv:g} with no door there", where,
-                                      s.scene_id))
+                floor = any(t.on_level(lv) and not t.is_vertical for t in floors(s.geometry))
+                out.append(MapProblem(lv, "lift_level", f"shaft reaches level {lv:g} with no door there" +
+                                      ("" if floor else f": no floor is mapped on level {lv:g} at the shaft"),
+                                      where, s.scene_id))
     out.extend(_parts(graph))
     if walls:
         for j in check_graph(graph, scene_set, walls=walls).edges_crossing_walls:

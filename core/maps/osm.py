@@ -22,15 +22,17 @@ from typing import Optional
 
 import numpy as np
 import shapely
-from shapely.geometry import LineString, Point, box
+from shapely.geometry import LineString, Point, Polygon, box
 
 from ..angles import azimuth_deg
 from ..crs import LocalFrame
 from ..errors import InputError
-from ..features import read_ogr
+from ..features import Feature, read_ogr
 from ..log import get_logger
 from ..progress import no_progress
 from .scenes import (
+    INFER_GAP,
+    MIN_OPENING,
     PORTAL_TOLERANCE,
     MapIssue,
     Portal,
@@ -44,6 +46,8 @@ from .scenes import (
     levels_of,
     parse_width,
     repair_polygon,
+    shared_border,
+    straight_sides,
 )
 
 LOG = get_logger("maps.osm")
@@ -172,7 +176,7 @@ def scenes_from_osm(layers, levels=None, way_widths=None, progress=None, infer_o
     walls = {}
 
     progress(0.05, "indoor and area polygons")
-    for f in polys or []:
+    for f in [*(polys or []), *_closed_shafts(lines)]:
         a = f.attributes
         ref = _osm_ref(f, "multipolygons")
         indoor = _tag(a, "indoor")
@@ -195,8 +199,13 @@ def scenes_from_osm(layers, levels=None, way_widths=None, progress=None, infer_o
         geom = repair_polygon(frame.geometry_to_metric(f.geometry), ref, out.issues)
         if geom is None:
             continue
-        is_indoor = indoor is not None and indoor != "no"
-        if is_indoor and _tag(a, "level") is None and _tag(a, "repeat_on") is None:
+        is_indoor = (indoor is not None and indoor != "no") or kind == "elevator"
+        untagged = _tag(a, "level") is None and _tag(a, "repeat_on") is None
+        if kind == "elevator" and untagged:  # a shaft takes the levels of the elevator node inside it (_nodes)
+            out.scenes.append(Scene(_short(ref), kind, frozenset(), True, geom, _tag(a, "name") or _tag(a, "ref"),
+                                    ref, parse_width(_tag(a, "width"))))
+            continue
+        if is_indoor and untagged:
             out.issues.append(MapIssue("no_level", f"indoor={indoor} has no level tag; level 0 used", ref))
         lv = _filter_levels(levels_of(_tag(a, "level"), _tag(a, "repeat_on"), ref, out.issues), wanted)
         if not lv:
@@ -237,15 +246,32 @@ def scenes_from_osm(layers, levels=None, way_widths=None, progress=None, infer_o
     return out
 
 
+def _is_shaft(a, indoor, highway):
+    """A lift shaft polygon: ``highway=elevator``, ``building:part=elevator``, ``room=elevator``, or an indoor
+    room / area with ``elevator=yes``."""
+    return highway == "elevator" or _tag(a, "building:part") == "elevator" or _tag(a, "room") == "elevator" \
+        or (indoor in ("room", "area") and _tag(a, "elevator") in ("yes", "true", "1"))
+
+
+def _closed_shafts(lines):
+    """Closed ``building:part=elevator`` (or other lift shaft) ways, which GDAL's OSM driver leaves on the lines
+    layer, as polygon features of the multipolygons layer."""
+    out = []
+    for f in lines or []:
+        a, g = f.attributes, f.geometry
+        if g is not None and g.geom_type == "LineString" and g.is_closed and len(g.coords) >= 4 and \
+                _is_shaft(a, _tag(a, "indoor"), _tag(a, "highway")):
+            out.append(Feature(f.fid, Polygon(g.coords), dict(a, osm_way_id=a.get("osm_id")), "multipolygons"))
+    return out
+
+
 def _polygon_kind(a, indoor, highway):
+    if _is_shaft(a, indoor, highway):
+        return "elevator"
     if indoor in ("room", "corridor", "area") or (indoor is None and _tag(a, "room")):
-        if highway == "elevator":
-            return "elevator"
         if _tag(a, "stairs") in ("yes", "true", "1") or highway == "steps":
             return "stairs"
         return {"room": "room", "corridor": "corridor", "area": "hall"}.get(indoor, "room")
-    if highway == "elevator":
-        return "elevator"
     if highway in ("pedestrian", "footway") or _tag(a, "area:highway") in ("pedestrian", "footway") \
             or _tag(a, "place") == "square":
         return "square"
@@ -334,6 +360,8 @@ def _ways(out, lines, frame, widths, wanted, buildings, skipped, flights, walls)
             _add_obstacle(out, walls, a, _osm_ref(f, "lines"), wanted, frame.geometry_to_metric(
                 shapely.force_2d(f.geometry)).buffer(WALL_THICKNESS / 2, cap_style="flat"))
             continue
+        if kind is None and _is_shaft(a, _tag(a, "indoor"), _tag(a, "highway")):
+            continue  # a closed shaft way: read as a polygon (_closed_shafts)
         if kind is None:
             key = next((f"{k}={_tag(a, k)}" for k in ("indoor", "highway") if _tag(a, k)), None)
             if key:
@@ -454,7 +482,14 @@ def _nodes(out, points, frame, wanted):
                             parse_width(_tag(a, "width")), ref, obstacles)
             out.portals.append(portal)
             by_pos[key] = portal
+    shafts = [s for s in out.scenes if s.kind == "elevator"]
+    tree = shapely.STRtree([s.geometry for s in shafts]) if shafts else None
     for ref, pt, levels, a in elevators:
+        inside = [] if tree is None else np.sort(tree.query(pt, predicate="dwithin", distance=PORTAL_TOLERANCE))
+        if len(inside):  # the node of a mapped shaft: its stops are levels of the shaft, its doors on the outline
+            shaft = shafts[int(inside[0])]
+            shaft.levels = shaft.levels | levels
+            continue
         if not levels:
             continue
         half = ELEVATOR_SIZE / 2.0
@@ -466,7 +501,13 @@ def _nodes(out, points, frame, wanted):
             out.portals.append(Portal(shaft.scene_id + _level_name(levels, lv), "elevator_door", float(lv), pt,
                                       [shaft.scene_id], None, ref))
         out.scenes.append(shaft)
+    for shaft in [s for s in shafts if not s.levels]:
+        out.issues.append(MapIssue("no_level", "lift shaft with no level tag and no highway=elevator node inside; "
+                                   "level 0 used", shaft.source))
+        shaft.levels = _filter_levels(frozenset({0.0}), wanted)
+    out.scenes = [s for s in out.scenes if s.levels]
     _open_portals_onto_scenes(out)
+    open_lift_doors(out)
     _place_kerbs(out, kerbs)
 
 
@@ -496,6 +537,57 @@ def _open_portals_onto_scenes(out):
             out.issues.append(MapIssue("portal_without_scene", f"{p.kind} at level {p.level:g} touches no scene",
                                        p.source or p.portal_id))
     out.portals = [p for p in out.portals if p.scenes]
+
+
+def open_lift_doors(out, tolerance=INFER_GAP, min_opening=MIN_OPENING):
+    """Check the doors of every lift shaft, level by level: a mapped door opening onto nothing but the shaft is
+    reported (``lift_door_onto_nothing``); a level with no door gets one (``elevator_door``, ``source`` =
+    ``inferred``) at the middle of the longest straight side (≥ ``min_opening``) the shaft shares with a floor
+    scene of that level (within ``tolerance``; at the shaft's centre when the floor covers it), and a level with
+    no such floor gets none and is reported (``lift_level_without_floor``): the lift stops where no floor is
+    mapped, and an isolated door there would be a piece of graph of its own."""
+    shafts = [s for s in out.scenes if s.kind == "elevator"]
+    flat = [s for s in out.scenes if not s.is_vertical]
+    if not shafts:
+        return
+    tree = shapely.STRtree([s.geometry for s in flat]) if flat else None
+    index = out.scene_index()
+    doors = {}
+    for p in out.portals:
+        for sid in p.scenes:
+            doors.setdefault(sid, []).append(p)
+    for shaft in shafts:
+        near = [] if tree is None else [flat[i] for i in np.sort(tree.query(
+            shaft.geometry, predicate="dwithin", distance=tolerance)).tolist()]
+        for level in sorted(shaft.levels):
+            here = [p for p in doors.get(shaft.scene_id, []) if abs(p.level - level) < 1e-6]
+            for p in here:
+                if all(index[sid].is_vertical for sid in p.scenes):
+                    out.issues.append(MapIssue("lift_door_onto_nothing", f"{p.kind} of the lift at level {level:g} "
+                                               "opens onto no floor scene", p.source or p.portal_id))
+            if here:
+                continue
+            door = _lift_door(shaft, [s for s in near if s.on_level(level)], tolerance, min_opening)
+            if door is None:
+                out.issues.append(MapIssue("lift_level_without_floor", f"the lift stops at level {level:g} where "
+                                           "no floor scene touches its shaft: no door there", shaft.source))
+                continue
+            point, floor = door
+            out.portals.append(Portal(f"{shaft.scene_id}@{level:g}", "elevator_door", float(level), point,
+                                      [shaft.scene_id, floor.scene_id], None, "inferred"))
+
+
+def _lift_door(shaft, floors, tolerance, min_opening):
+    """(point, floor scene) of a lift door inferred on one level, or None."""
+    best = None
+    for floor in floors:
+        if floor.geometry.intersection(shaft.geometry).area > 0.5 * shaft.geometry.area:
+            return shaft.geometry.representative_point(), floor  # a shaft drawn over the hall: it opens where it stands
+        shared = shared_border(shaft.geometry, floor.geometry, tolerance, min_opening)
+        for side in straight_sides(shared):
+            if side.length >= min_opening and (best is None or side.length > best[0]):
+                best = side.length, side.interpolate(0.5, normalized=True), floor
+    return None if best is None else best[1:]
 
 
 def _place_kerbs(out, kerbs):

@@ -260,10 +260,10 @@ def connect_open_scenes(scene_set, tolerance=0.05, min_opening=MIN_OPENING, min_
         if overlap.area > min_overlap:
             points = [(overlap.representative_point(), None, "junction")]
         else:
-            shared = _shared_border(a.geometry, b.geometry, tolerance, min_opening)
+            shared = shared_border(a.geometry, b.geometry, tolerance, min_opening)
             kind = "stairs_end" if "stairs" in (a.kind, b.kind) else "corridor_end"
             points = [(piece.interpolate(0.5, normalized=True), piece.length, kind)
-                      for piece in _sides(shared) if piece.length >= min_opening]
+                      for piece in straight_sides(shared) if piece.length >= min_opening]
         for level in common:
             for point, width, kind in points:
                 count += 1
@@ -278,7 +278,7 @@ def _lines(geometry):
     return shapely.line_merge(shapely.union_all(parts)) if parts else LineString()
 
 
-def _sides(lines, corner_deg=CORNER_DEG, noise=0.05):
+def straight_sides(lines, corner_deg=CORNER_DEG, noise=0.05):
     """The straight sides of shared-border lines, split where the border turns by more than ``corner_deg``
     (vertices closer than ``noise`` to the simplified line ignored): a border wrapping around a corner of a
     scene (a flight of stairs open on three sides) is one opening per side, not one at the middle of the
@@ -297,7 +297,7 @@ def _sides(lines, corner_deg=CORNER_DEG, noise=0.05):
     return out
 
 
-def _shared_border(a, b, tolerance, min_opening):
+def shared_border(a, b, tolerance, min_opening):
     """The border two polygons share: exact when they share vertices, else within ``tolerance``."""
     exact = _lines(a.boundary.intersection(b.boundary))
     if exact.length >= min_opening:
@@ -520,8 +520,8 @@ def infer_room_openings(scene_set, min_length=MIN_INFERRED_OPENING, tolerance=IN
             other = targets[j]
             if level not in other.levels:
                 continue
-            shared = _shared_border(room.geometry, other.geometry, tolerance, min_length)
-            sides = [piece for piece in _sides(shared) if piece.length >= min_length]
+            shared = shared_border(room.geometry, other.geometry, tolerance, min_length)
+            sides = [piece for piece in straight_sides(shared) if piece.length >= min_length]
             if not sides:
                 continue
             side = max(sides, key=lambda piece: piece.length)
