@@ -228,3 +228,30 @@ def test_map_problems_report_a_lift_stopping_where_no_floor_is_mapped():
     assert "no floor is mapped on level 2" in problems[("lift_level", "w200", 2.0)]
     assert ("portal_onto_nothing", "n42", 1.0) in problems
     assert not [k for k in problems if k[0] == "lift_level" and k[2] != 2.0]
+
+
+def test_platforms_mapped_as_ways_join_the_footways_and_hall_of_their_level():
+    ss, graph, _, issues = load("platforms.osm")
+    index = ss.scene_index()
+    # the two platforms are walkable buffers (default 4 m, or their width) and the level-tagged footways inside
+    # the station footprint are kept (not cut out as outdoor ways inside a building)
+    assert index["w200"].kind == "footway" and index["w200"].geometry.area == pytest.approx(30 * 4.0, rel=0.01)
+    assert index["w202"].geometry.area == pytest.approx(20 * 3.0, rel=0.01)
+    assert {"w201", "w203"} <= set(index)
+    joined = {frozenset(p.scenes) for p in ss.portals}
+    assert {frozenset({"w100", "w200"}), frozenset({"w200", "w201"}), frozenset({"w200", "w203"}),
+            frozenset({"w202", "w203"})} <= joined
+    check = check_graph(graph, ss)
+    assert check.components_per_level == {-1.0: [graph.n_nodes]} and check.edges_outside == []
+    walk = plan_route(graph, (at(ss, 1, 3).x, at(ss, 1, 3).y), (at(ss, 38, 8.5).x, at(ss, 38, 8.5).y), "pedestrian",
+                      1.0)
+    assert {"w100", "w200", "w203", "w202"} <= set(graph.edge_scene[np.isin(graph.edge_id, walk.edges)])
+    # the entrance touching nothing is reported, kept in the portal layer for the QA and left out of the graph
+    lost = [p for p in ss.portals if not p.scenes]
+    assert [(p.portal_id, p.kind) for p in lost] == [("n41", "building_entrance")]
+    assert any(i.kind == "portal_without_scene" and i.ref == "osm:node/41" for i in ss.issues)
+    assert "n41" not in set(graph.node_ref)
+    from pednav.core.graphs.qa import map_problems
+
+    problems = [(p.kind, p.ref) for p in map_problems(ss, graph)]
+    assert problems == [("unattached_entrance", "n41")]

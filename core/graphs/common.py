@@ -442,12 +442,14 @@ def add_vertical_edges(asm, scene_set, link, k, paths, node_of, issues):
 
 
 def portal_nodes(asm, scene_set, issues):
-    """One node per portal; returns {portal index: node id} and {scene id: [portal indices]}."""
+    """One node per portal joining a scene; returns {portal index: node id} and {scene id: [portal indices]}."""
     node_of, in_scene = {}, {s.scene_id: [] for s in scene_set.scenes}
     for i, p in enumerate(scene_set.portals):
-        node_of[i] = asm.add_node((p.point.x, p.point.y), p.level, p.kind, p.portal_id)
         if not p.scenes:
-            issues.append(MapIssue("portal_without_scene", "portal joins no scene: isolated node", p.portal_id))
+            issues.append(MapIssue("portal_without_scene", "portal joins no scene: left out of the graph",
+                                   p.portal_id))
+            continue
+        node_of[i] = asm.add_node((p.point.x, p.point.y), p.level, p.kind, p.portal_id)
         for sid in p.scenes:
             if sid in in_scene:
                 in_scene[sid].append(i)

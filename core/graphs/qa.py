@@ -5,6 +5,7 @@
 - ``part``: a connected part of a level's horizontal graph other than its largest (its size, the largest's);
 - ``unreachable_scene``: a scene no edge runs in and no portal opens onto;
 - ``portal_onto_nothing``: a portal whose scenes are only stairs / elevators (or none);
+- ``unattached_entrance``: a building entrance touching no scene (the importer keeps it for this report);
 - ``flight_end``: a two-level flight without exactly one end portal on each of its levels;
 - ``lift_level``: a level of an elevator shaft's range with no door (the lift passes a floor it cannot
   serve, or stops where no floor is mapped: the reason says which);
@@ -22,8 +23,8 @@ from shapely.geometry import Point
 
 from .validate import check_graph
 
-PROBLEM_KINDS = ("part", "unreachable_scene", "portal_onto_nothing", "flight_end", "lift_level",
-                 "crosses_obstacle", "inferred_opening")
+PROBLEM_KINDS = ("part", "unreachable_scene", "portal_onto_nothing", "unattached_entrance", "flight_end",
+                 "lift_level", "crosses_obstacle", "inferred_opening")
 
 
 @dataclass
@@ -46,7 +47,10 @@ def map_problems(scene_set, graph, walls=None):
     for p in scene_set.portals:
         for sid in p.scenes:
             on_scene.setdefault(sid, []).append(p)
-        if not p.scenes or all(sid in index and index[sid].is_vertical for sid in p.scenes):
+        if not p.scenes and p.kind == "building_entrance":
+            out.append(MapProblem(p.level, "unattached_entrance", f"building entrance touches no scene of level "
+                                  f"{p.level:g} (map the footway or room it opens onto)", p.point, p.portal_id))
+        elif not p.scenes or all(sid in index and index[sid].is_vertical for sid in p.scenes):
             out.append(MapProblem(p.level, "portal_onto_nothing", f"{p.kind} opens onto "
                                   f"{', '.join(p.scenes) or 'no scene'} only: no floor on level {p.level:g}",
                                   p.point, p.portal_id))

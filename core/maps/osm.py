@@ -54,7 +54,9 @@ LOG = get_logger("maps.osm")
 
 #: default width (m) of a pedestrian way per type, used when the way has no ``width`` tag
 WAY_WIDTHS = {"footway": 2.0, "sidewalk": 2.0, "crossing": 3.0, "path": 1.5, "pedestrian": 4.0, "steps": 2.0,
-              "living_street": 5.0, "cycleway": 2.0, "corridor": 2.0, "track": 3.0, "bridleway": 2.0}
+              "living_street": 5.0, "cycleway": 2.0, "corridor": 2.0, "track": 3.0, "bridleway": 2.0,
+              "platform": 4.0}
+PLATFORM_TAGS = (("railway", "platform"), ("public_transport", "platform"), ("highway", "platform"))
 PEDESTRIAN_HIGHWAYS = ("footway", "path", "pedestrian", "steps", "crossing", "living_street", "cycleway",
                        "corridor", "track", "bridleway")
 MIN_PART = 0.5  # m²: smaller pieces of a way left outside buildings are slivers, dropped
@@ -273,7 +275,7 @@ def _polygon_kind(a, indoor, highway):
             return "stairs"
         return {"room": "room", "corridor": "corridor", "area": "hall"}.get(indoor, "room")
     if highway in ("pedestrian", "footway") or _tag(a, "area:highway") in ("pedestrian", "footway") \
-            or _tag(a, "place") == "square":
+            or _tag(a, "place") == "square" or _is_platform(a):
         return "square"
     return None
 
@@ -287,9 +289,15 @@ def _add_scene(out, kind, levels, indoor, geom, name, ref, width, obstacles):
         out.scenes.append(Scene(base + suffix, kind, group, indoor, geom, name, ref, width, tuple(obstacles)))
 
 
+def _is_platform(a):
+    return any(_tag(a, k) == v for k, v in PLATFORM_TAGS)
+
+
 def _way_kind(a):
     highway = _tag(a, "highway")
     footway = _tag(a, "footway")
+    if _is_platform(a):  # a platform mapped as a way: walkable along its length
+        return "footway", "platform"
     if highway == "steps":
         return "stairs", "steps"
     if footway == "crossing" or highway == "crossing":
@@ -381,7 +389,9 @@ def _ways(out, lines, frame, widths, wanted, buildings, skipped, flights, walls)
         if width is None:
             width = widths.get(wtype, widths["footway"])
         geom = line.buffer(width / 2.0, cap_style="flat", join_style="round")
-        if buildings is not None and not indoor and _tag(a, "covered") is None and _tag(a, "tunnel") is None:
+        on_a_floor = _tag(a, "level") is not None or _tag(a, "repeat_on") is not None  # mapped inside, on a level
+        if buildings is not None and not (indoor or on_a_floor) and _tag(a, "covered") is None \
+                and _tag(a, "tunnel") is None:
             cut = as_polygon(geom.difference(buildings), min_area=MIN_PART)
             if cut is None:
                 out.issues.append(MapIssue("inside_building", "pedestrian way lies inside a building footprint "
@@ -534,9 +544,14 @@ def _open_portals_onto_scenes(out):
             found.append(s.scene_id)
         p.scenes = found
         if not p.scenes:
-            out.issues.append(MapIssue("portal_without_scene", f"{p.kind} at level {p.level:g} touches no scene",
-                                       p.source or p.portal_id))
-    out.portals = [p for p in out.portals if p.scenes]
+            kept = "; kept for the map QA (unattached_entrance)" if p.kind == "building_entrance" else ""
+            out.issues.append(MapIssue("portal_without_scene", f"{p.kind} at level {p.level:g} touches no scene"
+                                       + kept, p.source or p.portal_id))
+    unattached = sum(not p.scenes and p.kind == "building_entrance" for p in out.portals)
+    if unattached:
+        LOG.info("%d building entrance(s) touch no scene (kept in the portal layer, left out of the graph)",
+                 unattached)
+    out.portals = [p for p in out.portals if p.scenes or p.kind == "building_entrance"]
 
 
 def open_lift_doors(out, tolerance=INFER_GAP, min_opening=MIN_OPENING):
