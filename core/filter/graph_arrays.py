@@ -85,9 +85,13 @@ class GraphArrays:
     indices: np.ndarray
     levels: np.ndarray  # sorted distinct levels of the graph
     table: np.ndarray = None  # (n_seg, 8) packed per-segment values for one gather per step (see _pack)
+    seg_oneway: np.ndarray = None  # int8: +1 only A→B, −1 only B→A, 0 both (escalators, moving walkways)
 
     def __post_init__(self):
         self.table = self._pack()
+        if self.seg_oneway is None:
+            self.seg_oneway = np.zeros(len(self.seg_a), dtype=np.int8)
+        self.has_oneway = bool(self.seg_oneway.any())
         # position of each segment in the adjacency slice of its end A / end B (−1 for a self-loop's B)
         slot = np.arange(len(self.indices)) - np.repeat(self.indptr[:-1], np.diff(self.indptr))
         owner = np.repeat(np.arange(len(self.indptr) - 1), np.diff(self.indptr))
@@ -107,6 +111,11 @@ class GraphArrays:
         self.csr_var = self.table[self.indices, 7]
         self.csr_far_level = np.where(at, self.level_b[self.indices], self.level_a[self.indices])
         self.csr_vertical = self.vertical[self.indices]
+        # per CSR entry: leaving the node along the segment runs against its one-way direction; such nodes end
+        # chains, so that the filter chooses (and refuses) the way on there
+        self.csr_against = self.seg_oneway[self.indices] == np.where(at, -1, 1)
+        self.node_oneway = np.zeros(len(self.indptr) - 1, dtype=bool)
+        self.node_oneway[owner[self.csr_against]] = True
         self._pack_fast()
         self._bundle()
 
@@ -142,7 +151,7 @@ class GraphArrays:
         loop = self.seg_a == self.seg_b
         loop_node = np.zeros(len(self.indptr) - 1, dtype=bool)
         loop_node[self.seg_a[loop]] = True
-        through = (self.degree == 2) & ~self.node_vertical & ~loop_node
+        through = (self.degree == 2) & ~self.node_vertical & ~loop_node & ~self.node_oneway
         first = self.indices[self.indptr[:-1].clip(max=len(self.indices) - 1)]
         second = self.indices[(self.indptr[:-1] + 1).clip(max=len(self.indices) - 1)]
         # segment beyond end A / end B of each segment (−1 when that end is not a through node)
@@ -203,13 +212,14 @@ class GraphArrays:
         owner = np.repeat(np.arange(n_nodes), self.degree)
         leave = np.mod(self.csr_leave, 2 * np.pi)
         keys = np.column_stack([owner, np.round(np.degrees(leave) * 100.0), np.nan_to_num(self.csr_var, posinf=-1.0),
-                                self.csr_vertical, np.nan_to_num(self.csr_far_level)])
+                                self.csr_vertical, np.nan_to_num(self.csr_far_level), self.csr_against])
         first, bundle, count = np.unique(keys, axis=0, return_index=True, return_inverse=True,
                                          return_counts=True)[1:]
         bundle = bundle.ravel()  # numpy < 2 and ≥ 2 shape the inverse differently
         self.bundle_ptr = np.searchsorted(owner[first], np.arange(n_nodes + 1))  # bundles of node n: [ptr[n], ptr[n+1])
         self.bundle_degree = np.diff(self.bundle_ptr)
         self.bundle_count = count.astype(np.float32)
+        self.bundle_against = self.csr_against[first]  # leads against a one-way segment: never a way on
         with np.errstate(divide="ignore"):  # log 0 = −∞: a bundle holding only the arrival segment is no way on
             # log of the members, and of the members less the arrival segment (the filter draws in the log domain)
             self.bundle_log_count = np.log(count).astype(np.float32)
@@ -388,13 +398,15 @@ class GraphArrays:
         np.add.at(indptr, ends + 1, 1)
         indptr = np.cumsum(indptr)
         levels = np.unique(np.concatenate([graph.edge_level_from, graph.edge_level_to]))
+        seg_oneway = np.asarray(graph.edge_oneway, dtype=np.int8)[rows]  # segments run A→B like their edge
         return cls(node_xy=node_xy, node_level=node_level, seg_a=seg_a, seg_b=seg_b,
                    ax=pa[:, 0].copy(), ay=pa[:, 1].copy(), bx=pb[:, 0].copy(), by=pb[:, 1].copy(),
                    length=length, azimuth=az,
                    level_a=np.concatenate(lev_a), level_b=np.concatenate(lev_b),
                    sigma_heading=sigma_h, sigma_pos=sigma_p, vertical=vertical, edge_row=rows,
                    edge_id=np.asarray(graph.edge_id, dtype=np.int64)[rows],
-                   indptr=indptr, indices=indices.astype(np.int64), levels=levels[np.isfinite(levels)])
+                   indptr=indptr, indices=indices.astype(np.int64), levels=levels[np.isfinite(levels)],
+                   seg_oneway=seg_oneway)
 
     def positions(self, seg, dp):
         """(x, y, level, rows) of particles at abscissa ``dp`` on segments ``seg``; ``rows`` is the

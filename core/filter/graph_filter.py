@@ -234,6 +234,8 @@ class GraphParticleFilter:
             weighted = g.degree[node] > 1
         else:
             weighted = g.end_branching[end]  # more than one way on past the arrival segment
+        if g.has_oneway:  # a one-way segment's wrong end: the weighted draw refuses that way on
+            weighted = weighted | g.node_oneway[node]
         vertical = False  # whether the barometric weighting applies to any of the nodes
         if self.use_levels and self._has_vertical:
             at_vertical = g.node_vertical[node]
@@ -284,6 +286,8 @@ class GraphParticleFilter:
             arrival_entry = offs + arrival  # (for −1, an entry of the previous particle: never picked for this one)
             slot = arrival_entry[arrival >= 0]
             logw[slot] = g.bundle_log_count_less1.take(pos.take(slot))
+        if g.has_oneway:  # nobody enters an escalator / moving walkway against its motion (a dead end: turn back)
+            logw[g.bundle_against.take(pos)] = -np.inf
         if guided:  # heading model: leaving azimuth of each bundle vs the particle's aim θ_PDR − β − γ
             heading, sigma2 = self._aim
             aim = F32(heading) - self.beta[idx]
@@ -397,6 +401,9 @@ class GraphParticleFilter:
         self._aim = (heading, sigma_pdr ** 2) if heading is not None and p.branch_proposal == "heading" else None
         f = random_fields(self.rng, n)
         np.negative(self.delta, out=self.delta, where=f[0] < self._uturn16)
+        if self.g.has_oneway:  # on an escalator / moving walkway one moves its way (placed, turned back or reset)
+            way = self.g.seg_oneway.take(self.seg)
+            np.copyto(self.delta, way, where=way != 0)
         beta = np.multiply(f[1], self._beta_span, dtype=F32)  # E. 118: U(−βmax, βmax)
         beta += self._beta_low
         self.beta = beta
