@@ -53,6 +53,63 @@ def test_facade_with_window_and_entrance_keeps_the_outside_out(tmp_path):
     assert check.edges_outside == [] and check.edges_crossing_walls == []
 
 
+def lab_floor(tmp_path):
+    """Two 6 × 5 m labs (mm, single-line walls) under a 3 m corridor. The partition between them stops at a 0.6 m
+    column (x 5.7–6.3, y 4.7–5.3) drawn on an unmapped layer, like SIST's AUDIT_* columns; lab A opens onto the
+    corridor by a 1.8 m door gap beside the column (x 3.9–5.7), lab B by a 1 m one (x 7.5–8.5). Without the
+    column the corridor wall's gap is 2.4 m, wider than a door: lab A and the corridor were one scene. The facade
+    has a 1 m gap at the corridor's west end (x 0, y 6–7)."""
+    doc = ezdxf.new("R2010")
+    doc.header["$INSUNITS"] = 4
+    msp = doc.modelspace()
+    wall = {"layer": "A-WALL"}
+    msp.add_lwpolyline([(0, 7000), (0, 8000), (12000, 8000), (12000, 0), (0, 0), (0, 6000)], dxfattribs=wall)
+    for line in ([(6000, 0), (6000, 4700)], [(0, 5000), (3900, 5000)], [(6300, 5000), (7500, 5000)],
+                 [(8500, 5000), (12000, 5000)]):
+        msp.add_lwpolyline(line, dxfattribs=wall)
+    corners = [(5700, 4700), (6300, 4700), (6300, 5300), (5700, 5300)]
+    for a, b in zip(corners, corners[1:] + corners[:1]):
+        msp.add_line(a, b, dxfattribs={"layer": "AUDIT_D_1"})
+    doc.saveas(tmp_path / "labs.dxf")
+    return read_cad(tmp_path / "labs.dxf")
+
+
+def test_a_column_on_an_unmapped_layer_closes_the_wall_and_labs_stay_apart_from_the_corridor(tmp_path):
+    entities, scale = lab_floor(tmp_path)
+    ss = scenes_from_cad(entities, scale=scale, crs="EPSG:32632")
+
+    def scene_at(x, y):
+        return [s.scene_id for s in ss.scenes if s.geometry.covers(Point(x, y))]
+
+    lab_a, lab_b, corridor = scene_at(3, 2.5), scene_at(9, 2.5), scene_at(6, 6.5)
+    assert len(lab_a) == len(lab_b) == len(corridor) == 1 and len({*lab_a, *lab_b, *corridor}) == 3
+    assert len(ss.scenes) == 3
+    assert any(i.kind == "wall_fragments" and i.message.startswith("4 ") for i in ss.issues)  # the column's sides
+    doors = {}
+    for p in ss.portals:
+        if p.kind == "door":
+            doors.setdefault(tuple(sorted(p.scenes)), []).append(p.point.x)
+    assert set(doors) == {tuple(sorted(lab_a + corridor)), tuple(sorted(lab_b + corridor))}
+    assert all(3.9 < x < 5.7 for x in doors[tuple(sorted(lab_a + corridor))])  # in the door gaps
+    assert all(7.5 < x < 8.5 for x in doors[tuple(sorted(lab_b + corridor))])
+    graph, _, _ = build_portal_graph(ss, load_profiles())
+    check = check_graph(graph, ss, walls=ss.walls)
+    assert check.edges_outside == [] and check.edges_crossing_walls == []
+
+
+def test_facade_gaps_are_building_entrances_on_the_ground_level_only(tmp_path):
+    entities, scale = lab_floor(tmp_path)
+    ground = scenes_from_cad(entities, scale=scale, crs="EPSG:32632")
+    upper = scenes_from_cad(entities, scale=scale, crs="EPSG:32632", level=2.0)
+    forced = scenes_from_cad(entities, scale=scale, crs="EPSG:32632", level=2.0, entrances=True)
+    entrance = [p for p in ground.portals if p.kind == "building_entrance"]
+    assert len(entrance) == 1 and entrance[0].point.distance(Point(0.0, 6.5)) < 0.1
+    assert not [p for p in upper.portals if p.kind == "building_entrance"]
+    gaps = [i.message for i in upper.issues if i.kind == "facade_gaps"]
+    assert len(gaps) == 1 and gaps[0].startswith("1 gap(s) in the facade on level 2")
+    assert sum(p.kind == "building_entrance" for p in forced.portals) == 1
+
+
 @pytest.fixture(scope="module")
 def sist(data_dir):
     entities, scale = read_cad(data_dir / "dxf-shanghaitech-sist-osmag" / "SIST-F1-filtered_new.dxf")
@@ -112,3 +169,20 @@ def test_sist_portal_graph_passes_the_checks(sist):
     # the wings joined by the entrance hall form one component; the separate north building another
     sizes = check.components_per_level[0.0]
     assert sizes[0] >= 0.5 * sum(sizes)
+
+
+@pytest.mark.realdata
+@pytest.mark.parametrize("floor", [2, 3, 4, 5])
+def test_sist_upper_floors_have_no_lab_and_corridor_hall_nor_entrances(data_dir, floor):
+    """SIST F2–F5 (same repository and commit as F1, cad2osm/data/SIST/dxf/manual_filter/; not in the shared data
+    yet: skipped without them). Before the wall fragments, F2 had a 1 177 m² "hall" of three labs and their
+    corridor, and 11 building entrances."""
+    path = data_dir / "dxf-shanghaitech-sist-osmag" / f"SIST-F{floor}-filtered_new.dxf"
+    if not path.exists():
+        pytest.skip(f"{path.name} is not in the shared data")
+    entities, scale = read_cad(path)
+    ss = scenes_from_cad(entities, scale=scale, crs="EPSG:32651", level=floor - 1.0)
+    areas = sorted(s.geometry.area for s in ss.scenes)
+    assert areas[-1] < 0.25 * sum(areas)
+    assert not [p for p in ss.portals if p.kind == "building_entrance"]
+    assert any(i.kind == "facade_gaps" for i in ss.issues)

@@ -148,12 +148,15 @@ def parse_gcps(text):
 
 
 def scenes_from_cad(entities, layer_roles=None, scale=None, level=0.0, gcps=None, gcp_crs=None, crs=None,
-                    wall_margin=0.05, min_width=0.6, door_width=2.0, progress=None):
+                    wall_margin=0.05, min_width=0.6, door_width=2.0, entrances=None, progress=None):
     """Scenes and portals of a DXF floor plan (see module doc).
 
     ``entities``: the OGR ``entities`` FeatureSet; ``scale``: metres per
     drawing unit; ``gcps``: [((x, y), (X, Y))] drawing → ``gcp_crs``; ``crs``:
-    the CRS of the scaled drawing when there are no control points."""
+    the CRS of the scaled drawing when there are no control points;
+    ``entrances``: whether gaps in the facade are building entrances (None:
+    on the ground level 0 only; on other levels they are windows, balconies
+    or the cut of the drawing, counted in a ``facade_gaps`` issue)."""
     progress = progress or no_progress
     roles = layer_roles or list(DEFAULT_LAYER_ROLES)
     if not len(entities):
@@ -163,8 +166,12 @@ def scenes_from_cad(entities, layer_roles=None, scale=None, level=0.0, gcps=None
         layer = str(f.attributes.get("Layer") or "")
         names[layer] = names.get(layer, 0) + 1
         role = layer_role(layer, roles)
-        if role and role != "ignore" and f.geometry is not None and not f.geometry.is_empty:
+        if f.geometry is None or f.geometry.is_empty:
+            continue
+        if role and role != "ignore":
             by_role.setdefault(role, []).append(f)
+        elif role is None and f.geometry.geom_type in ("LineString", "MultiLineString"):
+            by_role.setdefault("unmapped", []).append(f)  # may hold columns and wall pieces (_wall_fragments)
     if not any(r in by_role for r in ("walls", "rooms")):
         found = ", ".join(f"{n} ({c})" for n, c in sorted(names.items()))
         raise InputError(f"no CAD layer matches the walls or rooms role; layers found: {found}. "
@@ -222,7 +229,7 @@ def scenes_from_cad(entities, layer_roles=None, scale=None, level=0.0, gcps=None
     progress(0.7, "doors")
     _door_portals(out, doors, level)
     if floor is not None:
-        _entrance_portals(out, floor, walls, level)
+        _entrance_portals(out, floor, walls, level, level == 0 if entrances is None else entrances)
     connect_open_scenes(out, prefix=f"c{level:g}_")
     glue_portals(out)
     if walls is not None:
@@ -312,12 +319,37 @@ def _grown_seeds(free, radius):
     return grown
 
 
+FRAGMENT_SIZE = 5.0  # m: connected linework on unmapped layers this small (bounding-box diagonal) touching walls
+
+
+def _wall_fragments(lines, walls, touch=0.05):
+    """The connected pieces of linework on unmapped layers touching the wall lines (within ``touch``), no larger
+    than :data:`FRAGMENT_SIZE`: columns and wall pieces drawn on other layers (SIST's ``AUDIT_*``).  Left out, the
+    walls stop at a gap there, and a door beside a column opens wider than a door: rooms and corridors merge."""
+    if not lines or not walls:
+        return []
+    pieces = np.asarray([p for g in lines for p in shapely.get_parts(g)])
+    blobs = shapely.get_parts(shapely.union_all(shapely.buffer(pieces, touch / 2, quad_segs=1)))
+    bounds = shapely.bounds(blobs)
+    small = np.hypot(bounds[:, 2] - bounds[:, 0], bounds[:, 3] - bounds[:, 1]) <= FRAGMENT_SIZE
+    touching = np.zeros(len(blobs), dtype=bool)
+    touching[shapely.STRtree(walls).query(blobs, predicate="dwithin", distance=touch)[0]] = True
+    keep = blobs[small & touching]
+    if not len(keep):
+        return []
+    return list(pieces[shapely.STRtree(keep).query(pieces, predicate="intersects")[0]])
+
+
 def _wall_regions(metric, leaves, wall_margin, min_width, door_width, out):
     """Walkable pieces between the walls, split at the openings narrower than ``door_width`` (then, in what is
     left, at those narrower than ``2 × min_width``: narrow corridors); returns (regions, openings, walls, floor)
     with each opening a polygon joining regions, ``walls`` the obstacle polygons and ``floor`` the floor polygon."""
     # windows and frames on the door layer are obstacles too: a door is the gap they leave in the wall
-    lines = _union([*metric["walls"], *metric.get("doors", [])]).simplify(0.002)
+    fragments = _wall_fragments(metric.get("unmapped", []), metric["walls"])
+    if fragments:
+        out.issues.append(MapIssue("wall_fragments", f"{len(fragments)} small piece(s) of linework on unmapped layers "
+                                   f"(≤ {FRAGMENT_SIZE:g} m, touching the walls: columns, wall ends) taken as walls"))
+    lines = _union([*metric["walls"], *metric.get("doors", []), *fragments]).simplify(0.002)
     faces = shapely.get_parts(shapely.polygonize(shapely.get_parts(lines)))
     # the closed faces thinner than WALL_CORE are the solid cores between the two faces of a wall
     cores = faces[shapely.is_empty(shapely.buffer(faces, -WALL_CORE / 2, quad_segs=2))]
@@ -417,9 +449,11 @@ def _door_portals(out, openings, level):
 MIN_ENTRANCE = 0.6  # m: narrower gaps in the facade are not passable
 
 
-def _entrance_portals(out, floor, walls, level):
+def _entrance_portals(out, floor, walls, level, wanted=True):
     """A ``building_entrance`` portal on each stretch of the floor's edge that is no wall (a gap in the facade
-    between MIN_ENTRANCE and FACADE_GAP wide), at its middle, in the one scene that reaches it."""
+    between MIN_ENTRANCE and FACADE_GAP wide), at its middle, in the one scene that reaches it; unless
+    ``wanted`` is false: then the gaps are only counted (``facade_gaps`` issue)."""
+    found = 0
     clearance = 0.03  # m: off the walls, so that the floor's edge along a wall is no gap
     gaps = shapely.line_merge(floor.boundary.difference(walls.buffer(clearance, quad_segs=2)))
     scenes = out.scenes
@@ -429,8 +463,14 @@ def _entrance_portals(out, floor, walls, level):
         near = tree.query(middle, predicate="dwithin", distance=0.05).tolist()
         if len(near) != 1:  # reached by no scene (a recess outside) or by several (no single room behind it)
             continue
+        found += 1
+        if not wanted:
+            continue
         region = scenes[near[0]].geometry
         point = shapely.ops.nearest_points(region, middle)[0]
         out.portals.append(Portal(f"e{k}@{level:g}", "building_entrance", float(level), Point(point.coords[0]),
                                   [scenes[near[0]].scene_id], float(gap.length + 2 * clearance),
                                   "dxf facade gap"))
+    if found and not wanted:
+        out.issues.append(MapIssue("facade_gaps", f"{found} gap(s) in the facade on level {level:g} are not building "
+                                   "entrances (not the ground level 0; ENTRANCES=yes makes them entrances)"))

@@ -15,6 +15,8 @@ from ..base import PedNavAlgorithm, crs_to_wkt, progress_callback
 from ._maps_io import add_scene_outputs, write_scene_outputs
 
 UNITS = ("auto", *UNIT_NAMES)
+#: ENTRANCES choices → the ``entrances`` argument of scenes_from_cad
+ENTRANCE_CHOICES = {"on the ground level (0) only": None, "yes": True, "no": False}
 
 
 class ImportCad(PedNavAlgorithm):
@@ -26,6 +28,7 @@ class ImportCad(PedNavAlgorithm):
     GCP_CRS = "GCP_CRS"
     CRS = "CRS"
     DOOR_WIDTH = "DOOR_WIDTH"
+    ENTRANCES = "ENTRANCES"
 
     ALG_ID = "importcad"
     DISPLAY_NAME = "Import CAD plan (scenes and portals)"
@@ -47,7 +50,9 @@ class ImportCad(PedNavAlgorithm):
         "door/window layers (windows, frames) is an obstacle too, and so is the quarter disc swept by door "
         "leaves drawn as swing arcs. It is split into scenes at the openings narrower than the door width "
         "(then, in what is left, at those narrower than 1.2 m); each opening becomes a door portal inside the "
-        "scenes on both sides; without an outline, gaps of 0.6–5 m in the facade become building entrances. "
+        "scenes on both sides; without an outline, gaps of 0.6–5 m in the facade become building entrances "
+        "(ENTRANCES: by default on level 0 only; on other levels they are counted and reported). Short "
+        "linework on unmapped layers touching the walls (columns, wall pieces; ≤ 5 m) is taken as walls. "
         "Long scenes up to 4 m wide are corridors, stairs/elevator geometry sets those kinds; labels name the "
         "scenes.\n"
         "Door width (advanced, default 2 m): the widest wall gap that still separates two scenes.\n"
@@ -76,6 +81,8 @@ class ImportCad(PedNavAlgorithm):
                                             QgsProcessingParameterNumber.Double, 2.0, minValue=0.5, maxValue=10.0)
         door.setFlags(door.flags() | QgsProcessingParameterDefinition.FlagAdvanced)
         self.addParameter(door)
+        self.addParameter(QgsProcessingParameterEnum(self.ENTRANCES, self.tr("Facade gaps are building entrances"),
+                                                     list(ENTRANCE_CHOICES), defaultValue=0))
         add_scene_outputs(self)
 
     def process(self, parameters, context, feedback):
@@ -96,6 +103,8 @@ class ImportCad(PedNavAlgorithm):
                                     scale, self.parameterAsDouble(parameters, self.LEVEL, context), gcps, gcp_crs,
                                     None if gcps else crs,
                                     door_width=self.parameterAsDouble(parameters, self.DOOR_WIDTH, context),
+                                    entrances=list(ENTRANCE_CHOICES.values())[
+                                        self.parameterAsEnum(parameters, self.ENTRANCES, context)],
                                     progress=progress_callback(feedback, 0, 90))
         feedback.pushInfo(f"{len(scene_set.scenes)} scenes, {len(scene_set.portals)} portals")
         return write_scene_outputs(self, parameters, context, scene_set, feedback)
