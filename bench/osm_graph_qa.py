@@ -5,7 +5,9 @@ Prints, per code tree: import and graph build CPU time (process time: the machin
 node / edge counts, portals opening onto nothing but their flight or shaft, horizontal edges running along a
 two-level flight for more than half its length, edges crossing an ``indoor=wall`` / ``barrier=*`` obstacle
 (the obstacles as read by this tree's importer, for both), inferred room openings, rooms with no portal,
-flights without exactly one end portal on each of their levels, and connected parts per level.
+flights without exactly one end portal on each of their levels, lift shafts (assumed boxes around elevator nodes),
+lift doors opening onto nothing, lift levels without a door, entrances touching no scene, and connected parts per
+level.
 Usage: .venv/bin/python bench/osm_graph_qa.py FILE.osm [--other /tmp/old] [--repeat 1]
 """
 
@@ -63,6 +65,11 @@ def figures(mods, path, walls, repeat):
         bad_ends += sorted(p.level for p in ends) != sorted(f.levels)
     check = check_graph(graph, ss, walls=walls)
     counts = ss.portal_counts()
+    shafts = [s for s in ss.scenes if s.kind == "elevator"]
+    lift_doors = [p for p in ss.portals if any(index[s].kind == "elevator" for s in p.scenes if s in index)]
+    served = {(s, p.level) for p in lift_doors for s in p.scenes}
+    boxes = [s for s in shafts if s.source.startswith("osm:node")]
+    opening = [p for p in lift_doors if not all(index[s].is_vertical for s in p.scenes)]
     return {
         "import CPU s": f"{np.median(t_import):.2f}", "graph CPU s": f"{np.median(t_graph):.2f}",
         "scenes / portals": f"{len(ss.scenes)} / {len(ss.portals)}",
@@ -74,6 +81,11 @@ def figures(mods, path, walls, repeat):
         "inferred openings": sum(p.source == "inferred" for p in ss.portals),
         "rooms with no portal": sum(1 for s in ss.scenes if s.kind == "room" and counts[s.scene_id] == 0),
         "edges outside scenes": len(check.edges_outside),
+        "lift shafts (of them assumed 1.5 m boxes)": f"{len(shafts)} ({len(boxes)})",
+        "lift doors / onto nothing but the shaft": f"{len(lift_doors)} / {len(lift_doors) - len(opening)}",
+        "lift levels with no door": sum((s.scene_id, lv) not in served for s in shafts for lv in s.levels),
+        "entrances touching no scene (reported)": sum(i.kind == "portal_without_scene" and
+                                                      i.message.startswith("building_entrance") for i in ss.issues),
         "parts per level (sizes)": "; ".join(f"{lv:g}: {len(c)} ({', '.join(map(str, c[:4]))}"
                                              f"{'…' if len(c) > 4 else ''})"
                                              for lv, c in sorted(check.components_per_level.items())),
