@@ -110,6 +110,17 @@ def test_facade_gaps_are_building_entrances_on_the_ground_level_only(tmp_path):
     assert sum(p.kind == "building_entrance" for p in forced.portals) == 1
 
 
+def test_importcad_entrances_parameter(run_alg, tmp_path):
+    lab_floor(tmp_path)
+    counts = []
+    for choice in (0, 1, 2):  # ground level only (default), yes, no
+        out = run_alg("importcad", {"INPUT": str(tmp_path / "labs.dxf"), "CRS": "EPSG:32632", "LEVEL": 2,
+                                    "ENTRANCES": choice, "OUTPUT_SCENES": "TEMPORARY_OUTPUT",
+                                    "OUTPUT_PORTALS": "TEMPORARY_OUTPUT"})
+        counts.append(sum(f["kind"] == "building_entrance" for f in out["OUTPUT_PORTALS"].getFeatures()))
+    assert counts == [0, 1, 0]
+
+
 @pytest.fixture(scope="module")
 def sist(data_dir):
     entities, scale = read_cad(data_dir / "dxf-shanghaitech-sist-osmag" / "SIST-F1-filtered_new.dxf")
