@@ -258,13 +258,14 @@ def _is_shaft(a, indoor, highway):
 def _closed_shafts(lines):
     """Closed ``building:part=elevator`` (or other lift shaft) ways, which GDAL's OSM driver leaves on the lines
     layer, as polygon features of the multipolygons layer."""
-    out = []
-    for f in lines or []:
-        a, g = f.attributes, f.geometry
-        if g is not None and g.geom_type == "LineString" and g.is_closed and len(g.coords) >= 4 and \
-                _is_shaft(a, _tag(a, "indoor"), _tag(a, "highway")):
-            out.append(Feature(f.fid, Polygon(g.coords), dict(a, osm_way_id=a.get("osm_id")), "multipolygons"))
-    return out
+    return [Feature(f.fid, Polygon(f.geometry.coords), dict(f.attributes, osm_way_id=f.attributes.get("osm_id")),
+                    "multipolygons") for f in lines or [] if _closed_shaft(f)]
+
+
+def _closed_shaft(f):
+    a, g = f.attributes, f.geometry
+    return g is not None and g.geom_type == "LineString" and g.is_closed and len(g.coords) >= 4 and \
+        _is_shaft(a, _tag(a, "indoor"), _tag(a, "highway"))
 
 
 def _polygon_kind(a, indoor, highway):
@@ -368,8 +369,8 @@ def _ways(out, lines, frame, widths, wanted, buildings, skipped, flights, walls)
             _add_obstacle(out, walls, a, _osm_ref(f, "lines"), wanted, frame.geometry_to_metric(
                 shapely.force_2d(f.geometry)).buffer(WALL_THICKNESS / 2, cap_style="flat"))
             continue
-        if kind is None and _is_shaft(a, _tag(a, "indoor"), _tag(a, "highway")):
-            continue  # a closed shaft way: read as a polygon (_closed_shafts)
+        if kind is None and _closed_shaft(f):
+            continue  # read as a polygon (_closed_shafts)
         if kind is None:
             key = next((f"{k}={_tag(a, k)}" for k in ("indoor", "highway") if _tag(a, k)), None)
             if key:
