@@ -26,7 +26,7 @@ def test_campus_osm_opens_with_ogr_and_carries_the_indoor_tags():
     assert {"0", "1", "0;1"} <= levels
     assert sum(1 for f in polys if f.attributes["building"]) == 2
     assert any(f.attributes["stairs"] == "yes" for f in polys)
-    assert any('"elevator"=>"yes"' in (f.attributes["other_tags"] or "") for f in polys)
+    assert any(f.attributes["elevator"] == "yes" for f in polys)  # osmconf reports elevator as a field
     assert any(f.attributes["highway"] == "pedestrian" and f.attributes["area"] == "yes" for f in polys)
     steps = [f for f in lines if f.attributes["highway"] == "steps"]
     assert len(steps) == 1 and steps[0].attributes["incline"] == "up" and steps[0].attributes["level"] == "0;1"
