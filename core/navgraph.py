@@ -28,10 +28,10 @@ from .crs import reproject_features
 from .errors import InputError
 from .features import Feature, FeatureSet
 from .log import get_logger
+from .vocabulary import VERTICAL_KINDS  # noqa: F401 (imported from here by filter/graph_arrays)
 
 EDGE_KINDS = ("corridor", "room", "hall", "footway", "sidewalk", "crossing", "square",
               "stairs", "elevator", "open_area")
-VERTICAL_KINDS = ("stairs", "elevator")
 EDGE_FIELDS = ("id", "node_a", "node_b", "length", "azimuth", "scene_id", "kind", "indoor",
                "level_from", "level_to", "sigma_heading", "sigma_pos", "graph_type", "oneway")
 NODE_FIELDS = ("node_id", "kind", "level", "ref")

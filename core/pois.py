@@ -25,7 +25,6 @@ from .errors import InputError
 from .features import Feature, FeatureSet
 from .graphs.common import scene_centre, vertical_links
 
-POI_TYPES = ("Co", "US", "DS", "E", "Do")
 POI_FIELDS = [("poi_id", str), ("type", str), ("level", float), ("source", str), ("x", float), ("y", float)]
 CORNER_KINDS = ("corridor", "hall", "footway", "sidewalk", "square", "open_area")
 PASS_THROUGH = ("corridor_end", "junction", "crossing")

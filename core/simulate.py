@@ -32,7 +32,6 @@ from .sizes import check_simulation_size
 from .trace import GnssFixes, Reference, SensorSeries, Trace
 
 G = 9.80665
-LABEL_CLASSES = ("Co", "US", "DS", "NW", "Static", "EU", "ED", "Do_Entry", "Do_Exit")
 KINDS = ("walk", "stairs", "elevator")
 
 

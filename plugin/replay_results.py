@@ -12,7 +12,6 @@ from pathlib import Path
 import numpy as np
 import shapely
 from qgis.core import (
-    QgsCoordinateReferenceSystem,
     QgsCoordinateTransformContext,
     QgsFeature,
     QgsField,
@@ -25,7 +24,7 @@ from qgis.core import (
 from qgis.PyQt.QtCore import QDateTime, Qt
 
 from ..core import replay_tables
-from ..processing.base import VARIANT_TYPES, WKB_TYPES
+from ..processing.base import VARIANT_TYPES, WKB_TYPES, qgis_crs
 from . import styling
 
 #: Layer name → style applied when loading (None: a table).
@@ -110,11 +109,7 @@ def build_tables(result, trace_name="", t0_unix=None, detections=()):
 
 def crs_of(result):
     """The QGIS CRS of a replay result."""
-    from pyproj import CRS
-
-    pj = CRS.from_user_input(result.crs)
-    code = pj.to_epsg()
-    return QgsCoordinateReferenceSystem(f"EPSG:{code}") if code else QgsCoordinateReferenceSystem.fromWkt(pj.to_wkt())
+    return qgis_crs(result.crs)
 
 
 def write_geopackage(result, path, trace_name="", t0_unix=None, detections=(), is_cancelled=None):

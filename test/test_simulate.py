@@ -8,8 +8,9 @@ from pednav.core.errors import InputError
 from pednav.core.features import Feature
 from pednav.core.pdr import run_pdr
 from pednav.core.pdr.evaluate import reference_errors
-from pednav.core.simulate import LABEL_CLASSES, RoutePart, SimParams, route_parts_from_features, simulate_walk
+from pednav.core.simulate import RoutePart, SimParams, route_parts_from_features, simulate_walk
 from pednav.core.traces import load_trace, write_pednav_csv
+from pednav.core.vocabulary import CLASSES
 
 X0, Y0 = 566000.0, 5932000.0
 CRS = "EPSG:32632"
@@ -63,7 +64,7 @@ def test_gnss_only_outdoors_and_degraded_near_the_building(walk):
 def test_labels(walk):
     labels = walk.meta["labels"]
     classes = {c for _, _, c in labels}
-    assert classes <= set(LABEL_CLASSES)
+    assert classes <= set(CLASSES)
     assert {"Static", "NW", "Co", "US", "EU", "Do_Entry"} <= classes
     assert all(a < b for a, b, _ in labels)
     (us0, us1, _), = [x for x in labels if x[2] == "US"]

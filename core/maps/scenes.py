@@ -22,12 +22,12 @@ from ..crs import LocalFrame, parse_crs, reproject_features
 from ..errors import InputError
 from ..features import Feature, FeatureSet
 from ..levels import format_levels, parse_levels
+from ..vocabulary import VERTICAL_KINDS
 
 SCENE_KINDS = ("room", "corridor", "hall", "footway", "sidewalk", "crossing", "square", "stairs", "elevator",
                "open_area")
 PORTAL_KINDS = ("door", "building_entrance", "corridor_end", "footway_end", "junction", "crossing", "stairs_end",
                 "elevator_door")
-VERTICAL_KINDS = ("stairs", "elevator")
 OPEN_KINDS = ("corridor", "hall", "footway", "sidewalk", "crossing", "square", "stairs", "open_area")
 
 SCENE_FIELDS = [("scene_id", str), ("kind", str), ("level", str), ("indoor", bool), ("name", str),

@@ -1,17 +1,10 @@
 """Motion recognition (thesis §IV.3–IV.4, §VI.1) and online POI detection (§IV.4.6, §V.3.5).
 
-Classes are those of Table 4; POI types those of Table 5."""
+Classes are those of Table 4; POI types those of Table 5 (both declared in :mod:`pednav.core.vocabulary`)."""
 
-CLASSES = ("Co", "US", "DS", "NW", "Static", "EU", "ED", "Do_Entry", "Do_Exit")
+from ..vocabulary import CLASS_TO_POI, CLASSES, MERGED, POI_TYPES
 
-#: Classes merged for the second line of each thesis table (they name the same POI type).
-MERGED = {"Do_Entry": "Do", "Do_Exit": "Do", "EU": "E", "ED": "E"}
-
-#: POI types of Table 5.
-POI_TYPES = ("Co", "US", "DS", "E", "Do")
-
-#: A class that names a POI directly (Figure 56, thin arrows).  Static gives no update.
-CLASS_TO_POI = {"Co": "Co", "EU": "E", "ED": "E", "Do_Entry": "Do", "Do_Exit": "Do"}
+__all__ = ["CLASSES", "CLASS_TO_POI", "MERGED", "POI_TYPES", "SEQUENCE_TO_POI"]
 
 #: Two-class sequences (previous regime, new regime) that name a POI (Figure 56, "+" signs):
 #: NW then US = bottom of stairs, US then NW = top, NW then DS = top, DS then NW = bottom.

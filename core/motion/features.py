@@ -12,6 +12,7 @@ from scipy import fft as sp_fft
 from scipy import signal
 
 from ..errors import InputError
+from ..vocabulary import TABLE7_WINDOWS
 
 #: Table 6, in the thesis's order, with the prefix it gives each channel.
 CHANNELS = ("Acc", "Mag", "Grad_Mag", "Gyro", "Pres", "Grad_Pres", "AccUpEnv", "Grad_AccUpEnv")
@@ -21,9 +22,6 @@ CHANNEL_SENSOR = {"Acc": "acc", "Mag": "mag", "Grad_Mag": "mag", "Gyro": "gyro",
 #: Table 8 suffixes.
 DESCRIPTORS = ("RMS", "Var", "Max", "MaxABS", "Moy", "NRJ", "Height", "Fr", "A", "Time")
 
-#: Table 7 window lengths (s); None = variable (the labelled segment's own length).
-TABLE7_WINDOWS = {"Co": None, "US": 1.5, "DS": 1.5, "NW": 1.5, "Static": 1.5, "EU": 1.0, "ED": 1.0,
-                  "Do_Entry": None, "Do_Exit": None}
 #: Default: §IV.4.6 segments elevators with the 1.5 s window too; with the Time descriptor a class
 #: trained only on 1 s windows would be recognised by its length and never found by that window.
 DEFAULT_WINDOWS = dict(TABLE7_WINDOWS, EU=1.5, ED=1.5)
