@@ -179,14 +179,9 @@ def main():
     args = ap.parse_args()
     from pednav.core.motion.detection import DetectionParams
 
-    params = DetectionParams(radius_m=args.radius)
-    if args.min_probability is not None:
-        params.min_probability = args.min_probability
-    params.keep_consistent = not args.no_keep
-    if args.settle is not None:
-        params.settle_s = args.settle
-    if args.confirm is not None:
-        params.confirm = args.confirm
+    given = {"min_probability": args.min_probability, "settle_s": args.settle, "confirm": args.confirm}
+    params = DetectionParams(radius_m=args.radius, keep_consistent=not args.no_keep,
+                             **{k: v for k, v in given.items() if v is not None})
     t0 = time.perf_counter()
     model = train(args.train_walks, args.trees, not args.no_ipin)
     graph, records = campus_site()

@@ -281,7 +281,7 @@ def replay_from(walk, i, seed, args, overrides=None, only_default=False):
     if walk.site is None:
         return {"pdr": pdr_only(walk, steps, start)}
     site, out = walk.site, {}
-    config = ReplayConfig(particles=args.particles, seed=seed, **(overrides or {}))
+    config = ReplayConfig.of(particles=args.particles, seed=seed, **(overrides or {}))
     kinds = [] if only_default else [k for k in KINDS if site.graphs.get(k) is not None]
     for kind in kinds:
         try:
@@ -294,7 +294,7 @@ def replay_from(walk, i, seed, args, overrides=None, only_default=False):
         out.update({run: r.stats[run] for run in ("pdr", "surface") if run not in out and run in r.stats})
         out[f"graph-{kind}"] = r.stats["graph"]
     if site.default_kind is not None:
-        default = ReplayConfig(seed=seed, **(overrides or {}))
+        default = ReplayConfig.of(seed=seed, **(overrides or {}))
         if default == config and not only_default:
             out["default"] = out[f"graph-{site.default_kind}"]
         else:

@@ -29,6 +29,8 @@ from .filter.graph_filter import GraphParticleFilter
 from .filter.params import FilterParams
 from .filter.surface_filter import SurfaceParticleFilter, walkable_by_level
 from .log import get_logger
+from .parameters import NON_NEGATIVE, POSITIVE, Range, param, settings
+from .pdr import PdrParams
 from .progress import no_progress, sub_progress
 from .start import Start, check_start_level, choose_start, fix_accuracy, start_level_on_map, start_time_of, steps_from
 from .trace import dead_reckon
@@ -40,19 +42,52 @@ PER_STEP_FIELDS = ("x", "y", "spread", "best_x", "best_y", "edge", "level", "k",
                    "hypotheses", "injected")
 
 
-@dataclass
-class ReplayConfig(FilterParams):
-    """Replay settings: run size and PDR, plus every :class:`~pednav.core.filter.params.FilterParams` field."""
+@settings("replay setting")
+class ReplayConfig:
+    """Replay settings: run size, seed and walker, with the PDR and the filter parameters as parts."""
 
-    particles: int = 2000  # Np
-    seed: int = 0  # seed of the numpy Generator: same inputs + seed → same output
-    height: float = 1.75  # m: the walker's height h of the step-length model s = h·(a·f + b) + c (E. 15)
-    pdr_params: Optional[dict] = None  # PdrParams fields passed to ``run_pdr`` (None: its defaults)
-    cloud_size: int = 200  # particles kept per step for drawing the cloud (a fixed subsample)
+    particles: int = param(2000, "Particles", "Np: particles of the filters.", check=Range(1))
+    seed: int = param(0, "Random seed", "Seed of the numpy Generator: same inputs + seed → same output.",
+                      check=NON_NEGATIVE)
+    height: float = param(1.75, "Walker height", "The walker's height h of the step-length model "
+                          "s = h·(a·f + b) + c (E. 15).", unit="m", check=POSITIVE)
+    cloud_size: int = param(200, "Cloud size", "Particles kept per step for drawing the cloud (a fixed subsample).",
+                            check=NON_NEGATIVE)
+    pdr: PdrParams = field(default_factory=PdrParams)
+    filter: FilterParams = field(default_factory=FilterParams)
 
-    def filter_params(self):
-        """The :class:`FilterParams` part."""
-        return FilterParams(**{f.name: getattr(self, f.name) for f in fields(FilterParams)})
+    #: The name under which a flat settings mapping gives the PDR parameters (a dict of PdrParams fields).
+    PDR_SETTING = "pdr_params"
+
+    @classmethod
+    def of(cls, **settings):
+        """A config from flat settings (a runs file, a form): the own fields, ``pdr_params`` (a dict of
+        :class:`~pednav.core.pdr.PdrParams` fields) and any :class:`FilterParams` field."""
+        own = {f.name for f in fields(cls)} - {"pdr", "filter"}
+        unknown = set(settings) - own - {cls.PDR_SETTING} - {f.name for f in fields(FilterParams)}
+        if unknown:
+            raise InputError(f"unknown replay setting(s): {', '.join(sorted(unknown))}")
+        pdr = settings.get(cls.PDR_SETTING) or {}
+        try:
+            pdr = pdr if isinstance(pdr, PdrParams) else PdrParams(**pdr)
+        except TypeError as exc:
+            raise InputError(f"unknown PDR parameter in {sorted(pdr)}: {exc}", field=cls.PDR_SETTING) from exc
+        flt = FilterParams(**{k: v for k, v in settings.items() if k not in own and k != cls.PDR_SETTING})
+        return cls(**{k: v for k, v in settings.items() if k in own}, pdr=pdr, filter=flt)
+
+    @classmethod
+    def setting_names(cls):
+        """The flat names :meth:`of` takes, in order: own fields, ``pdr_params``, then the filter's."""
+        own = [f.name for f in fields(cls) if f.name not in ("pdr", "filter")]
+        return own + [cls.PDR_SETTING] + [f.name for f in fields(FilterParams)]
+
+    def setting(self, name):
+        """The value of flat setting ``name`` (``pdr_params``: the PdrParams fields that differ from theirs)."""
+        if name == self.PDR_SETTING:
+            default = PdrParams()
+            return {f.name: getattr(self.pdr, f.name) for f in fields(PdrParams)
+                    if getattr(self.pdr, f.name) != getattr(default, f.name)}
+        return getattr(self.filter if name in {f.name for f in fields(FilterParams)} else self, name)
 
 
 @dataclass
@@ -136,15 +171,9 @@ def metric_graph(graph):
 
 def replay_steps(trace, config, progress=None):
     """The PDR steps a replay with ``config`` runs on (``run_pdr`` with its height and parameters)."""
-    from .pdr import PdrParams, run_pdr
+    from .pdr import run_pdr
 
-    params = config.pdr_params
-    if isinstance(params, dict):
-        try:
-            params = PdrParams(**params)
-        except TypeError as exc:
-            raise InputError(f"unknown PDR parameter in {sorted(params)}: {exc}", field="pdr_params") from exc
-    return run_pdr(trace, config.height, params, progress=progress)
+    return run_pdr(trace, config.height, config.pdr, progress=progress)
 
 
 def replay_crs(trace, reference=None):
@@ -190,9 +219,7 @@ def run_replay(trace, graph, config=None, reference=None, start=None, observer=N
     ``run_pdr(trace, height)``). ``progress(fraction)`` may raise CancelledError."""
     config = config or ReplayConfig()
     progress = progress or no_progress
-    params = config.filter_params().validate()
-    if int(config.particles) < 1:
-        raise InputError(f"PARTICLES must be ≥ 1 (got {config.particles})", field="PARTICLES")
+    params = config.filter
     reference = reference if reference is not None else getattr(trace, "reference", None)
     graph = metric_graph(graph) if graph is not None else None
     crs = graph.crs if graph is not None else (crs or replay_crs(trace, reference))

@@ -12,7 +12,7 @@ controller.
 
 import contextlib
 import math
-from dataclasses import MISSING, fields
+from dataclasses import fields
 from pathlib import Path
 
 import numpy as np
@@ -43,7 +43,7 @@ from qgis.PyQt.QtWidgets import (
     QWidget,
 )
 
-from ..core.filter.params import PARAMETER_HELP
+from ..core.filter.params import PARAMETER_HELP, FilterParams
 from ..processing.widgets import decimals_for
 from . import replay_results, styling
 from .replay_canvas import LevelFilter, ReplayOverlay
@@ -51,9 +51,6 @@ from .replay_plots import ReplayPlots
 from .replay_task import ReplayJob, ReplayTask
 from .temporal_link import TemporalLink
 
-#: Settings shown in the main form, not in the advanced group.
-MAIN_SETTINGS = ("particles", "seed", "height", "pdr_params", "cloud_size")
-#: Advanced filter parameters: (label, tooltip naming the thesis quantity). Unknown ones get their field name.
 SPEEDS = (1, 2, 5, 10, 20, 50)
 TICK_MS = 100
 
@@ -243,11 +240,7 @@ class ReplayDock(QgsDockWidget):
         self.reset_parameters()
 
     def _build_params(self, form):
-        from ..core.replay import ReplayConfig
-
-        for f in fields(ReplayConfig):
-            if f.name in MAIN_SETTINGS or f.default is MISSING:
-                continue
+        for f in fields(FilterParams):
             label, tip = PARAMETER_HELP.get(f.name, (f.name.replace("_", " "), f.name))
             if isinstance(f.default, bool):
                 widget = QCheckBox()
@@ -379,7 +372,7 @@ class ReplayDock(QgsDockWidget):
                 values[name] = parts
             else:
                 values[name] = type(default)(widget.value())
-        return ReplayConfig(**values)
+        return ReplayConfig.of(**values)
 
     def _job(self):
         from ..processing.base import feature_set

@@ -63,7 +63,7 @@ def _poi_observer(job, trace, graph, steps):
     from ..core.motion.model import load_model
 
     pois = POIDatabase.from_feature_set(job.pois, graph.crs)
-    params = DetectionParams(radius_m=job.poi_radius).validate()
+    params = DetectionParams(radius_m=job.poi_radius)
     observer, _dropped = replay_observer(trace, graph, pois, load_model(job.model_path), params, steps)
     return observer
 

@@ -103,7 +103,7 @@ def test_batch_equals_single_replays(dataset, two_workers):
         walkable = read_ogr(dataset / "walkable.geojson") if name == "walk1" else None
         for run in RUNS:
             for seed in SEEDS:
-                single = run_replay(trace, graph, ReplayConfig(seed=seed, **run.params), walkable=walkable)
+                single = run_replay(trace, graph, ReplayConfig.of(seed=seed, **run.params), walkable=walkable)
                 for method, stats in single.stats.items():
                     row = rows[(name, run.name, seed, method)]
                     assert {k: row[k] for k in stats} == stats  # bit-identical statistics

@@ -114,7 +114,7 @@ def test_confidently_wrong_cloud_recovers():
 def test_params_of_the_start_and_recovery_are_validated():
     for bad in ({"init_sigma": 0.0}, {"recovery_fast": 1.5}, {"recovery_slow": 0.5, "recovery_fast": 0.1}):
         with pytest.raises(InputError, match=next(iter(bad))):
-            FilterParams(**bad).validate()
+            FilterParams(**bad)
 
 
 def test_a_recovery_at_a_level_change_keeps_the_change():

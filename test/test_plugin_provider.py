@@ -155,10 +155,10 @@ def test_the_dock_shows_every_default(plugin):
     dock = plugin.show_replay_dock()
     config = dock.config()
     defaults = ReplayConfig()
-    assert config.vanish_likelihood == defaults.vanish_likelihood == pytest.approx(1e-8)
+    assert config.filter.vanish_likelihood == defaults.filter.vanish_likelihood == pytest.approx(1e-8)
     for name, (_, default) in dock.param_widgets.items():
         if isinstance(default, float):
-            assert getattr(config, name) == pytest.approx(default, rel=1e-9), name
+            assert config.setting(name) == pytest.approx(default, rel=1e-9), name
 
 
 def test_missing_dependencies_grey_the_actions(qgis_app, qgis_iface, monkeypatch):

@@ -103,4 +103,4 @@ def test_bad_inputs(case):
     with pytest.raises(InputError, match="no start position"):
         run_replay(None, g, ReplayConfig(), steps=steps)
     with pytest.raises(InputError, match="p_uturn"):
-        run_replay(None, g, ReplayConfig(p_uturn=2.0), start=PATH[0], steps=steps)
+        run_replay(None, g, ReplayConfig.of(p_uturn=2.0), start=PATH[0], steps=steps)

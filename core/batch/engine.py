@@ -162,7 +162,7 @@ def replay_job(entry, run, seed, trajectories=True):
     graph = load_graph(run.edges or entry.edges)
     walkable = read_layer(entry.walkable) if entry.walkable else None
     config = run_config(run, seed, entry.height)
-    key = (config.height, repr(config.pdr_params))
+    key = (config.height, repr(config.pdr))
     if key not in steps_cache:
         steps_cache[key] = replay_steps(trace, config)
     start = None

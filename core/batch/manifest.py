@@ -21,7 +21,7 @@ import csv
 import itertools
 import json
 import math
-from dataclasses import dataclass, field, fields
+from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Optional
 
@@ -60,7 +60,7 @@ def config_fields():
     """Names a run may set: the ReplayConfig fields except ``seed`` (given separately)."""
     from ..replay import ReplayConfig
 
-    return [f.name for f in fields(ReplayConfig) if f.name != "seed"]
+    return [name for name in ReplayConfig.setting_names() if name != "seed"]
 
 
 def _number(text, source, line, column):
@@ -172,13 +172,13 @@ def _run_value(name, value, where):
     """A run parameter from text or JSON, typed like the ReplayConfig default."""
     from ..replay import ReplayConfig
 
-    default = getattr(ReplayConfig(), name)
-    if default is None and isinstance(value, str):  # pdr_params: a JSON object in a CSV cell
+    default = ReplayConfig().setting(name)
+    if isinstance(default, dict) and isinstance(value, str):  # pdr_params: a JSON object in a CSV cell
         try:
             value = json.loads(value)
         except json.JSONDecodeError as exc:
             raise InputError(f"expected a JSON object like {{\"a\": 0.3}}, got {value!r}", **where) from exc
-    if isinstance(default, (bool, str)) or default is None:
+    if isinstance(default, (bool, str, dict)):
         return value
     if isinstance(default, tuple):
         try:
@@ -207,7 +207,7 @@ def make_run(name, params, edges=None, source=None, line=None):
             raise InputError(f"unknown run parameter {key!r}; known: {', '.join(known)}", **where)
         typed[key] = _run_value(key, value, where)
     run = Run(str(name), typed, edges)
-    run_config(run, 0).filter_params().validate()
+    run_config(run, 0)  # every parameter is checked when the config is made
     return run
 
 
@@ -215,7 +215,7 @@ def run_config(run, seed, height=DEFAULT_HEIGHT):
     """The ReplayConfig of ``run`` with ``seed`` (the run's own height, if any, wins over ``height``)."""
     from ..replay import ReplayConfig
 
-    return ReplayConfig(**{"height": height, **run.params, "seed": int(seed)})
+    return ReplayConfig.of(**{"height": height, **run.params, "seed": int(seed)})
 
 
 def read_runs(path):

@@ -20,6 +20,7 @@ import numpy as np
 
 from ..errors import InputError
 from ..levels import parse_levels
+from ..parameters import POSITIVE, Range, settings
 from . import CLASS_TO_POI, MERGED, POI_TYPES, SEQUENCE_TO_POI
 from .features import compute_channels, sliding_windows, window_features
 
@@ -32,7 +33,7 @@ DETECTION_FIELDS = [("step", int), ("time", float), ("class", str), ("type", str
                     ("jump", float), ("reason", str)]
 
 
-@dataclass
+@settings("detection parameter")
 class DetectionParams:
     """Detection settings (docs/motion.md lists them with the thesis references)."""
 
@@ -51,15 +52,11 @@ class DetectionParams:
     level_tolerance: float = 1.0  # |level − POI level| allowed for stairs POIs (E: its POI on the current level first)
     keep_consistent: bool = True  # a reset keeps the particles already within its radius, in proportion to their weight
 
-    def validate(self):
-        for name in ("hop_s", "radius_m", "reset_radius_m", "max_match_m"):
-            if not getattr(self, name) > 0:
-                raise InputError(f"detection parameter {name} must be > 0 (got {getattr(self, name)})")
-        if not 0 <= self.rho_band < 1:
-            raise InputError(f"detection parameter rho_band must be in [0, 1) (got {self.rho_band})")
-        if int(self.confirm) < 1:
-            raise InputError(f"detection parameter confirm must be ≥ 1 (got {self.confirm})")
-        return self
+    def extra_checks(self):
+        """The ranges checked when the settings are made (see :func:`~pednav.core.parameters.settings`)."""
+        ranges = {"hop_s": POSITIVE, "radius_m": POSITIVE, "reset_radius_m": POSITIVE, "max_match_m": POSITIVE,
+                  "rho_band": Range(0, 1, hi_open=True), "confirm": Range(1)}
+        return {name: (check(getattr(self, name)), check) for name, check in ranges.items()}
 
 
 def segmentation_lengths(model):
@@ -84,7 +81,7 @@ class WindowDecisions:
 
 def classify_windows(trace, model, params=None):
     """Classify every segmentation window of ``trace`` (needs the model's channels)."""
-    params = (params or DetectionParams()).validate()
+    params = params or DetectionParams()
     ch = compute_channels(trace, model.definition)
     parts = []
     for length in segmentation_lengths(model):
@@ -141,7 +138,7 @@ def _runs(labels):
 
 def find_candidates(dec, params=None):
     """Candidates from classified windows, sorted by time (events have ``reason == ""``)."""
-    params = (params or DetectionParams()).validate()
+    params = params or DetectionParams()
     in_band = np.abs(dec.rho - 1.0) <= params.rho_band
     out = []
     for length in np.unique(dec.length):
@@ -406,7 +403,7 @@ class POIObserver:
 def candidates_for(trace, model, params=None):
     """Classified windows → candidates for ``trace`` (what :class:`POIObserver` consumes), with the
     barometric check of elevator events (:func:`check_vertical_speed`)."""
-    params = (params or DetectionParams()).validate()
+    params = params or DetectionParams()
     cands = check_vertical_speed(find_candidates(classify_windows(trace, model, params), params), trace, params)
     return sorted(cands, key=lambda c: c.t)  # a settled top/bottom of stairs is decided later
 
@@ -462,7 +459,7 @@ def replay_observer(trace, graph, pois, model, params=None, steps=None):
     ``graph`` is the metric graph the replay runs on, ``pois`` a :class:`POIDatabase` in its
     CRS; the POIs are map-matched onto the graph (``dropped``: ids of those too far from it)
     and, with the PDR ``steps`` the replay uses, the decision lag is corrected."""
-    params = (params or DetectionParams()).validate()
+    params = params or DetectionParams()
     db, dropped = pois.map_matched(graph, params.max_match_m)
     return POIObserver(candidates_for(trace, model, params), db, params, steps=steps), dropped
 
@@ -471,7 +468,7 @@ def detect_pois(trace, model, pois, positions, params=None, progress=None):
     """Offline detection over a whole trace: ``positions(t) -> (x, y, level)`` arrays give the
     searched position at each candidate time (e.g. the reference or a PDR track).
     Returns the detection rows (dicts, see :class:`POIObserver`)."""
-    params = (params or DetectionParams()).validate()
+    params = params or DetectionParams()
     if progress:
         progress(0.0, "classifying windows")
     cands = candidates_for(trace, model, params)

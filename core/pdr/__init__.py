@@ -5,7 +5,7 @@ sample (:mod:`.attitude`) → steps on the acceleration norm (:mod:`.steps`) →
 step frequency (spectral, independent of the detection) → step length E. 15
 → barometric height and level changes (:mod:`.vertical`)."""
 
-from dataclasses import asdict, dataclass, replace
+from dataclasses import asdict
 
 import numpy as np
 from pyproj import Transformer
@@ -13,6 +13,7 @@ from pyproj import Transformer
 from ..angles import wrap_angle
 from ..crs import WGS84, LocalFrame
 from ..errors import InputError
+from ..parameters import settings
 from ..progress import no_progress
 from ..trace import Steps
 from ..traces.common import common_clock, resample
@@ -23,7 +24,7 @@ from .vertical import level_changes_at_steps, smooth_height, vertical_segments
 __all__ = ["PdrParams", "run_pdr", "trace_frame", "start_position", "grid_convergence"]
 
 
-@dataclass(frozen=True)
+@settings("PDR parameter")
 class PdrParams:
     """Every PDR setting (defaults documented and calibrated in docs/traces.md)."""
 
@@ -67,13 +68,6 @@ class PdrParams:
     elevator_speed: float = 0.7  # m/s: faster is an elevator, slower stairs
     stairs_step_length: float = 0.30  # m, planimetric length of a step on stairs (0: keep E. 15)
     rate: float = 0.0  # Hz of the common clock; 0 = the accelerometer's own rate
-
-    def with_(self, **changes):
-        """A copy with some settings changed (unknown names raise InputError)."""
-        unknown = set(changes) - set(asdict(self))
-        if unknown:
-            raise InputError(f"unknown PDR parameter(s): {', '.join(sorted(unknown))}")
-        return replace(self, **changes)
 
 
 def trace_frame(trace):

@@ -104,7 +104,7 @@ class DetectPois(PedNavAlgorithm):
         params = DetectionParams(hop_s=self.parameterAsDouble(parameters, self.HOP, context),
                                  rho_band=self.parameterAsDouble(parameters, self.RHO_BAND, context),
                                  confirm=self.parameterAsInt(parameters, self.CONFIRM, context),
-                                 radius_m=self.parameterAsDouble(parameters, self.RADIUS, context)).validate()
+                                 radius_m=self.parameterAsDouble(parameters, self.RADIUS, context))
         source = POSITION_SOURCES[self.parameterAsEnum(parameters, self.POSITIONS, context)]
         positions, metric, used = trace_positions(trace, source)
         feedback.pushInfo(f"searching POIs around the {used} positions" +

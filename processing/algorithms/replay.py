@@ -23,12 +23,12 @@ from ...core.navgraph import NavGraph
 from ...core.replay import ReplayConfig, metric_graph, replay_crs, replay_steps, run_replay, transform_point
 from ...core.replay_tables import replay_tables
 from ...core.report import from_replay, write_report
+from ...core.vocabulary import BRANCH_PROPOSALS
 from ..base import PedNavAlgorithm, check_cancelled, crs_to_wkt, feature_set, progress_callback, write_table
 from ..trace_inputs import TraceInputs
 
 # filter parameters exposed as advanced numbers (name → Processing parameter name)
 EXPOSED = [f.name for f in fields(FilterParams) if f.type in (float, int, "float", "int")]
-BRANCH_MODELS = ("heading", "uniform")  # FilterParams.branch_proposal
 
 
 def optional_number(alg, parameters, name, context):
@@ -123,7 +123,7 @@ class Replay(TraceInputs, PedNavAlgorithm):
             p.setFlags(p.flags() | QgsProcessingParameterDefinition.FlagAdvanced)
             self.addParameter(p)
         branch = QgsProcessingParameterEnum("BRANCH_PROPOSAL", self.tr("Branch taken at graph nodes"),
-                                            options=list(BRANCH_MODELS), defaultValue=0)
+                                            options=list(BRANCH_PROPOSALS), defaultValue=0)
         branch.setFlags(branch.flags() | QgsProcessingParameterDefinition.FlagAdvanced)
         self.addParameter(branch)
         self.add_extra_inputs()
@@ -171,7 +171,7 @@ class Replay(TraceInputs, PedNavAlgorithm):
                              else "POIS")
         if graph is None:
             raise InputError("POI resets (MODEL, POIS) need a graph: give EDGES", field="EDGES")
-        params = DetectionParams(radius_m=self.parameterAsDouble(parameters, self.POI_RADIUS, context)).validate()
+        params = DetectionParams(radius_m=self.parameterAsDouble(parameters, self.POI_RADIUS, context))
         metric = metric_graph(graph)
         pois = POIDatabase.from_feature_set(feature_set(pois_src, feedback=feedback), metric.crs)
         observer, dropped = replay_observer(trace, metric, pois, load_model(model_path), params, steps)
@@ -196,11 +196,11 @@ class Replay(TraceInputs, PedNavAlgorithm):
         for name in EXPOSED:
             if isinstance(getattr(FilterParams(), name), int):
                 values[name] = int(values[name])
+        branch = BRANCH_PROPOSALS[self.parameterAsEnum(parameters, "BRANCH_PROPOSAL", context)]
         return ReplayConfig(particles=self.parameterAsInt(parameters, self.PARTICLES, context),
                             seed=self.parameterAsInt(parameters, self.SEED, context),
                             height=self.parameterAsDouble(parameters, self.HEIGHT, context),
-                            branch_proposal=BRANCH_MODELS[self.parameterAsEnum(parameters, "BRANCH_PROPOSAL", context)],
-                            **values)
+                            filter=FilterParams(branch_proposal=branch, **values))
 
     def process(self, parameters, context, feedback):
         trace = self.read_trace(parameters, context, feedback, need_reference_crs=True)
