@@ -128,7 +128,7 @@ def read_manifest(path, default_edges=None):
 def find_traces(folder):
     """Traces under ``folder`` (searched recursively, formats detected from the content), and the files
     that are not traces: (list of paths, list of (path, reason))."""
-    from ..traces import detect_format, hcu, pednav_csv
+    from ..traces import detect_format, is_trace_folder
 
     folder = Path(folder)
     if not folder.is_dir():
@@ -136,7 +136,7 @@ def find_traces(folder):
     found, skipped = [], []
 
     def visit(d):
-        if d != folder and (pednav_csv.sniff_folder(d) or hcu.sniff_folder(d)):
+        if d != folder and is_trace_folder(d):
             found.append(d)
             return
         for p in sorted(d.iterdir()):
@@ -149,7 +149,7 @@ def find_traces(folder):
                 except InputError as exc:
                     skipped.append((p, str(exc)))
 
-    if pednav_csv.sniff_folder(folder) or hcu.sniff_folder(folder):
+    if is_trace_folder(folder):
         return [folder], []
     visit(folder)
     return found, skipped

@@ -17,24 +17,27 @@ from . import gpx, hcu, ipin, msilc, oxford, pednav_csv, reference
 from .common import common_clock, read_text, resample
 from .pednav_csv import write_pednav_csv
 from .reference import attach_reference, load_reference
+from .registry import one_of
 
-READERS = {
-    "ipin": ipin.read_ipin,
-    "msilc": msilc.read_msilc,
-    "hcu": hcu.read_hcu,
-    "oxford": oxford.read_oxford,
-    "pednav": None,  # folder or single file, chosen below
-    "gpx": gpx.read_gpx,
-    "table": reference.read_reference_table,
-}
-FORMATS = tuple(READERS)
+#: The trace formats, in the order they are sniffed (a new format: one module ending with a FORMAT, one entry).
+READERS = tuple(m.FORMAT for m in (pednav_csv, gpx, ipin, msilc, oxford, hcu, reference))
+FORMATS = tuple(r.name for r in READERS)
 
-__all__ = ["FORMATS", "attach_reference", "common_clock", "detect_format", "load_reference", "load_trace",
-           "open_trace", "resample", "write_pednav_csv"]
+__all__ = ["FORMATS", "READERS", "attach_reference", "common_clock", "detect_format", "is_trace_folder",
+           "load_reference", "load_trace", "open_trace", "resample", "write_pednav_csv"]
 
 
 def _head(path, size=8192):
     return read_text(path, limit=size)
+
+
+def _reader(name):
+    return next((r for r in READERS if r.name == name), None)
+
+
+def is_trace_folder(path):
+    """Whether ``path`` is a folder one of the formats reads as a whole (e.g. a per-sensor CSV folder)."""
+    return Path(path).is_dir() and any(r.sniff_folder is not None and r.sniff_folder(Path(path)) for r in READERS)
 
 
 def detect_format(path):
@@ -43,51 +46,41 @@ def detect_format(path):
     if not path.exists():
         raise InputError("trace file or folder not found", source=path)
     if path.is_dir():
-        if pednav_csv.sniff_folder(path):
-            return "pednav"
-        if hcu.sniff_folder(path):
-            return "hcu"
-        raise InputError("folder is neither a PedNav trace folder (trace.json / acc.csv with a 't,x,y,z' header) "
-                         "nor a per-sensor CSV folder (acc.csv with lines of 4 numbers 'time x y z', any "
-                         "separator)", source=path)
+        for r in READERS:
+            if r.sniff_folder is not None and r.sniff_folder(path):
+                return r.name
+        raise InputError(f"folder is not a trace folder; expected "
+                         f"{one_of(r.expected_folder for r in READERS if r.sniff_folder is not None)}", source=path)
     head = _head(path)
-    for name, module in (("pednav", pednav_csv), ("gpx", gpx), ("ipin", ipin), ("msilc", msilc),
-                         ("oxford", oxford)):
-        if module.sniff(head):
-            return name
-    in_folder = path.name == "trace.json" or path in pednav_csv.folder_files(path.parent) \
-        or path in hcu.sensor_files(path.parent).values()
-    if in_folder and (pednav_csv.sniff_folder(path.parent) or hcu.sniff_folder(path.parent)):
+    for r in READERS:
+        if r.sniff is not None and not r.last and r.sniff(head):
+            return r.name
+    if any(r.member is not None and r.member(path) for r in READERS) and is_trace_folder(path.parent):
         return detect_format(path.parent)  # one file of a per-sensor folder: the folder is the trace
-    if reference.sniff(head):
-        return "table"
+    for r in READERS:
+        if r.sniff is not None and r.last and r.sniff(head):
+            return r.name
     first = head.splitlines()[0][:80] if head else ""
-    raise InputError(f"unknown trace format (first line {first!r}); expected an IPIN logfile, a Microsoft "
-                     "indoor-competition trace, an Oxford step-counter CSV, a PedNav CSV, a GPX file, a "
-                     "per-sensor CSV folder or a ground-truth table (time E N [height])", source=path)
+    raise InputError(f"unknown trace format (first line {first!r}); expected {one_of(r.expected for r in READERS)}",
+                     source=path)
 
 
 def load_trace(path, format=None, **options):
     """Read a trace file or folder in any supported format.
 
-    Options: ``skip_bad_lines`` (all), ``reference``, ``crs``, ``storey_height``,
-    ``height_levels`` (per-sensor folders), ``floor_geojson``, ``floor_info``
+    Options: ``skip_bad_lines`` (all), and each format's own (``TraceFormat.options``): ``reference``,
+    ``crs``, ``storey_height``, ``height_levels`` (per-sensor folders), ``floor_geojson``, ``floor_info``
     (Microsoft competition), ``kind`` ("gnss" / "reference", GPX), ``crs`` (tables)."""
     path = Path(path)
     fmt = format or detect_format(path)
-    if path.is_file() and fmt in ("pednav", "hcu") and not (fmt == "pednav" and pednav_csv.sniff(_head(path))):
-        path = path.parent
-    if fmt not in READERS:
+    reader = _reader(fmt)
+    if reader is None:
         raise InputError(f"unknown trace format {fmt!r}; known: {', '.join(FORMATS)}", source=path)
-    if fmt == "pednav":
-        if path.is_dir():
-            reader = pednav_csv.read_pednav_folder
-        else:
-            reader = pednav_csv.read_pednav_file
-    else:
-        reader = READERS[fmt]
+    if path.is_file() and reader.sniff_folder is not None and not (reader.sniff is not None
+                                                                    and reader.sniff(_head(path))):
+        path = path.parent  # a file of a trace folder: the folder is the trace
     try:
-        return reader(path, **options)
+        return reader.read(path, **options)
     except TypeError as exc:
         if "unexpected keyword" in str(exc):
             raise InputError(f"option not understood by the {fmt} reader: {exc}", source=path) from exc
@@ -102,13 +95,14 @@ def open_trace(path, reference=None, reference_crs=None, floor_geojson=None, flo
     ``floor_geojson`` / ``floor_info`` (default: found beside the trace or one folder up).  An option the
     format has no use for is reported in ``trace.issues``, never silently dropped."""
     fmt = detect_format(path)
+    takes = _reader(fmt).options
     options = {"skip_bad_lines": skip_bad_lines}
     unused = []
-    if fmt == "msilc":
+    if "floor_geojson" in takes:
         options.update(floor_geojson=floor_geojson, floor_info=floor_info)
     else:
         unused += [name for name, value in (("floor map", floor_geojson), ("floor info", floor_info)) if value]
-    if fmt in ("hcu", "table") and reference_crs:
+    if "crs" in takes and reference_crs:
         options["crs"] = reference_crs
     trace = load_trace(path, format=fmt, **options)
     if reference:
@@ -117,7 +111,7 @@ def open_trace(path, reference=None, reference_crs=None, floor_geojson=None, flo
     if ref is not None and ref.crs is None and reference_crs:
         trace.reference = Reference(t=ref.t, x=ref.x, y=ref.y, level=ref.level, crs=reference_crs, kind=ref.kind,
                                     height=ref.height)
-    elif reference_crs and not (fmt in ("hcu", "table") or reference):
+    elif reference_crs and not ("crs" in takes or reference):
         unused.append("reference CRS (the reference names its own)")
     trace.issues += [TraceIssue("unused_option", "trace", f"{what} not used: the trace is a {fmt} trace"
                                 if "CRS" not in what else f"{what} not used") for what in unused]

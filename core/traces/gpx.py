@@ -11,6 +11,7 @@ import numpy as np
 from ..errors import InputError
 from ..trace import Reference, Trace, TraceIssue
 from .common import make_gnss, read_text
+from .registry import TraceFormat
 
 KINDS = ("gnss", "reference")
 
@@ -93,3 +94,6 @@ def read_gpx(path, kind="gnss", skip_bad_lines=False):
                                     kind="track", height=a[order, 3] if np.isfinite(a[:, 3]).any() else None)
     trace.issues = issues
     return trace
+
+
+FORMAT = TraceFormat("gpx", read_gpx, "a GPX file", sniff=sniff, options=("kind",))

@@ -33,6 +33,7 @@ from .common import (
     time_unit,
 )
 from .reference import attach_reference
+from .registry import TraceFormat
 
 FILES = {"acc": ("acc", "accelerometer"), "gyro": ("gyr", "gyro", "gyroscope"),
          "mag": ("mag", "magnetometer"), "pressure": ("bar", "baro", "pressure", "barometer")}
@@ -119,3 +120,10 @@ def read_hcu(folder, skip_bad_lines=False, reference=None, crs="EPSG:32632", sto
         attach_reference(trace, reference, skip_bad_lines=skip_bad_lines)
     report_missing(trace)
     return trace
+
+
+FORMAT = TraceFormat("hcu", read_hcu, "a per-sensor CSV folder", sniff_folder=sniff_folder,
+                     member=lambda path: path in sensor_files(path.parent).values(),
+                     expected_folder="a per-sensor CSV folder (acc.csv with lines of 4 numbers 'time x y z', any "
+                                     "separator)",
+                     options=("reference", "crs", "storey_height", "height_levels"))

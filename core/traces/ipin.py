@@ -11,6 +11,7 @@ import numpy as np
 
 from ..trace import Reference, Trace, TraceIssue
 from .common import BadLines, check_clocks, make_gnss, make_series, report_missing, text_lines
+from .registry import TraceFormat
 
 # record type → (trace sensor, number of numeric fields after the type)
 _SENSORS = {"ACCE": ("acc", 5), "GYRO": ("gyro", 5), "MAGN": ("mag", 5), "PRES": ("pressure", 3)}
@@ -109,3 +110,6 @@ def read_ipin(path, skip_bad_lines=False):
     trace.issues = issues + errors.issues()
     report_missing(trace)
     return trace
+
+
+FORMAT = TraceFormat("ipin", read_ipin, "an IPIN logfile", sniff=sniff)

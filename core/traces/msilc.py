@@ -15,6 +15,7 @@ import numpy as np
 from ..errors import InputError
 from ..trace import Reference, Trace, TraceIssue
 from .common import BadLines, check_clocks, make_series, report_missing, text_lines
+from .registry import TraceFormat
 
 _SENSORS = {"TYPE_ACCELEROMETER": "acc", "TYPE_GYROSCOPE": "gyro", "TYPE_MAGNETIC_FIELD": "mag",
             "TYPE_PRESSURE": "pressure"}
@@ -166,3 +167,7 @@ def read_msilc(path, skip_bad_lines=False, floor_geojson=None, floor_info=None):
     trace.issues = issues + errors.issues()
     report_missing(trace)
     return trace
+
+
+FORMAT = TraceFormat("msilc", read_msilc, "a Microsoft indoor-competition trace", sniff=sniff,
+                     options=("floor_geojson", "floor_info"))

@@ -13,6 +13,7 @@ import numpy as np
 from ..errors import InputError
 from ..trace import Trace, TraceIssue
 from .common import BadLines, make_series, read_table, report_missing
+from .registry import TraceFormat
 
 
 def sniff(head):
@@ -55,3 +56,6 @@ def read_oxford(path, skip_bad_lines=False):
     trace.issues = issues + errors.issues()
     report_missing(trace, expected=("acc",))
     return trace
+
+
+FORMAT = TraceFormat("oxford", read_oxford, "an Oxford step-counter CSV", sniff=sniff)

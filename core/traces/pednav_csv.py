@@ -40,6 +40,7 @@ from .common import (
     time_unit,
     to_float,
 )
+from .registry import TraceFormat
 
 MAGIC = "# pednav-trace"
 XYZ = ("x", "y", "z")
@@ -355,3 +356,14 @@ def _write_single(trace, path):
         with open(tmp, encoding="utf-8") as src:
             fh.writelines(src)
     tmp.unlink()
+
+
+def read_pednav(path, skip_bad_lines=False):
+    """A PedNav trace folder or single file."""
+    read = read_pednav_folder if Path(path).is_dir() else read_pednav_file
+    return read(path, skip_bad_lines=skip_bad_lines)
+
+
+FORMAT = TraceFormat("pednav", read_pednav, "a PedNav CSV", sniff=sniff, sniff_folder=sniff_folder,
+                     member=lambda path: path.name == "trace.json" or path in folder_files(path.parent),
+                     expected_folder="a PedNav trace folder (trace.json / acc.csv with a 't,x,y,z' header)")

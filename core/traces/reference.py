@@ -15,6 +15,7 @@ import numpy as np
 from ..errors import InputError
 from ..trace import Reference, Trace
 from .common import BadLines, make_reference, read_table, text_lines, time_unit
+from .registry import TraceFormat
 
 _TIME = ("t", "time", "timestamp", "unix_ms", "unix_time", "ts")
 _X = ("x", "e", "east", "easting", "lon", "longitude")
@@ -112,3 +113,7 @@ def attach_reference(trace, path, crs=None, skip_bad_lines=False):
     trace.meta["reference_file"] = str(path)
     trace.reference = reference
     return trace
+
+
+FORMAT = TraceFormat("table", read_reference_table, "a ground-truth table (time E N [height])", sniff=sniff,
+                     options=("crs",), last=True)
