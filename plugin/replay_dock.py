@@ -470,9 +470,6 @@ class ReplayDock(QgsDockWidget):
             self.status.setText("Cancelling…")
             self.task.cancel()
 
-    def is_running(self):
-        return self.task is not None
-
     def _finished(self, task):
         if task is not self.task:
             return

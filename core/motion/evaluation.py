@@ -41,11 +41,6 @@ class Scores:
     mavg_precision: object
     n: int
 
-    def as_dict(self):
-        return {"classes": self.classes, "confusion": self.confusion.tolist(), "oa": self.oa,
-                "sensitivity": self.sensitivity, "precision": self.precision,
-                "mavg_sensitivity": self.mavg_sensitivity, "mavg_precision": self.mavg_precision, "n": self.n}
-
 
 def _geo_mean(values):
     if any(v is None for v in values) or not values:

@@ -75,11 +75,6 @@ def available_channels(trace):
     return tuple(c for c in CHANNELS if CHANNEL_SENSOR[c] in present)
 
 
-def channels_for_sensors(sensors):
-    """Channels computable from a set of sensor names."""
-    return tuple(c for c in CHANNELS if CHANNEL_SENSOR[c] in set(sensors))
-
-
 @dataclass
 class ChannelSignals:
     """The channels of one trace on a uniform grid ``t0 + i/rate``; ``valid`` is False

@@ -51,17 +51,3 @@ def reference_errors(trace, steps, heading_offset=0.0, scale=1.0, reference=None
     start_level = ref.level[0] if np.isfinite(ref.level[0]) else 0.0
     return ReferenceErrors(t=ref.t, error=np.hypot(pdr[:, 0] - x, pdr[:, 1] - y), pdr_xy=pdr,
                            ref_xy=np.column_stack([x, y]), ref_level=ref.level, pdr_level=start_level + cum[k])
-
-
-def initial_alignment(trace, steps, distance=5.0):
-    """Heading offset (rad) that aligns the first ``distance`` m of PDR with the reference track
-    (what a known start direction gives; the particle filter estimates it otherwise)."""
-    ref = trace.reference
-    x, y, _ = ref.to_metric()
-    d = np.hypot(x - x[0], y - y[0])
-    j = int(np.argmax(d >= distance)) if (d >= distance).any() else len(d) - 1
-    ref_az = np.arctan2(x[j] - x[0], y[j] - y[0])
-    m = (steps.t > ref.t[0]) & (steps.t <= ref.t[j])
-    if not m.any():
-        return 0.0
-    return float(np.angle(np.mean(np.exp(1j * (ref_az - steps.heading[m])))))
