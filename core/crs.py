@@ -34,8 +34,8 @@ def utm_crs_for_lonlat(lon, lat):
 
 @functools.lru_cache(maxsize=64)
 def _transformer(source, target, thread):
-    """One Transformer per CRS pair and thread (building one costs ~15 ms: once per feature, it was 80 % of
-    an OSM import; transformers are not shared between threads)."""
+    """One Transformer per CRS pair and thread (building one is slow: built once per feature, it dominated an
+    OSM import; transformers are not shared between threads)."""
     return Transformer.from_crs(source, target, always_xy=True)
 
 

@@ -138,7 +138,7 @@ def systematic_resample(weights, rng):
     """Indices of a systematic resampling of normalised ``weights`` (one uniform draw r).
 
     Index j is the number of cumulated weights ≤ (r + j)/n; counted through the first j each cumulated
-    weight reaches (a bincount and a cumsum: 3× faster than searchsorted on 10⁴ particles)."""
+    weight reaches (a bincount and a cumsum, cheaper than a searchsorted)."""
     n = len(weights)
     cum = np.cumsum(weights, dtype=np.float64)
     cum[-1] = 1.0

@@ -31,8 +31,8 @@ OPEN_SPACES = ("hall", "square", "open_area")
 
 
 def grow(geometry, tolerance=INSIDE_TOLERANCE):
-    """``geometry`` grown by ``tolerance`` (after a 1/5-tolerance simplification: GEOS buffers drawings with
-    thousands of near-duplicate vertices a hundred times faster that way)."""
+    """``geometry`` grown by ``tolerance`` (after a 1/5-tolerance simplification: GEOS buffers a drawing with
+    thousands of near-duplicate vertices much faster once they are gone)."""
     return geometry.simplify(tolerance / 5).buffer(tolerance)
 
 

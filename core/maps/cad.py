@@ -321,7 +321,7 @@ def _wall_regions(metric, leaves, wall_margin, min_width, door_width, out):
     faces = shapely.get_parts(shapely.polygonize(shapely.get_parts(lines)))
     # the closed faces thinner than WALL_CORE are the solid cores between the two faces of a wall
     cores = faces[shapely.is_empty(shapely.buffer(faces, -WALL_CORE / 2, quad_segs=2))]
-    # the union of the buffered segments: GEOS buffers one noded network of thousands of lines 5 × slower
+    # the union of the buffered segments (GEOS buffers them one by one faster than one noded network of them)
     walls = shapely.union_all([*shapely.buffer(shapely.get_parts(lines), wall_margin, quad_segs=2), *cores])
     barrier = shapely.union_all([walls, *leaves]) if leaves else walls
     outline = None

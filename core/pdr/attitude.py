@@ -1,7 +1,7 @@
 """Device attitude and heading θ_PDR per sample (§II.2.3).
 
 A complementary filter written as array operations (the ``ahrs`` package is
-not installed, and a per-sample Python loop would be ~100× slower):
+not installed, and a per-sample Python loop would be far slower):
 
 * tilt: gravity direction in the body frame = zero-phase low-passed
   accelerometer (roll/pitch, E. 29–30);
