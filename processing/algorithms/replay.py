@@ -172,9 +172,8 @@ class Replay(TraceInputs, PedNavAlgorithm):
         if graph is None:
             raise InputError("POI resets (MODEL, POIS) need a graph: give EDGES", field="EDGES")
         params = DetectionParams(radius_m=self.parameterAsDouble(parameters, self.POI_RADIUS, context))
-        metric = metric_graph(graph)
-        pois = POIDatabase.from_feature_set(feature_set(pois_src, feedback=feedback), metric.crs)
-        observer, dropped = replay_observer(trace, metric, pois, load_model(model_path), params, steps)
+        pois = POIDatabase.from_feature_set(feature_set(pois_src, feedback=feedback), graph.crs)
+        observer, dropped = replay_observer(trace, graph, pois, load_model(model_path), params, steps)
         if dropped:
             feedback.pushWarning(f"{len(dropped)} POI(s) farther than {params.max_match_m:g} m from the graph are "
                                  f"not used: {', '.join(str(i) for i in dropped[:20])}")
@@ -206,9 +205,9 @@ class Replay(TraceInputs, PedNavAlgorithm):
         trace = self.read_trace(parameters, context, feedback, need_reference_crs=True)
         edges_src = self.parameterAsSource(parameters, self.EDGES, context)
         edges = feature_set(edges_src, feedback=feedback) if edges_src is not None else None
-        graph = NavGraph.from_edge_features(edges) if edges is not None else None
+        graph = metric_graph(NavGraph.from_edge_features(edges)) if edges is not None else None  # once per replay
         config = self.config(parameters, context)
-        crs = metric_graph(graph).crs if graph is not None else replay_crs(trace, trace.reference)
+        crs = graph.crs if graph is not None else replay_crs(trace, trace.reference)
         if graph is None:
             feedback.pushInfo("no EDGES: PDR baseline" + (" and surface filter" if parameters.get(self.WALKABLE)
                                                           else "") + " only")
