@@ -94,10 +94,23 @@ class ReplayDock(QgsDockWidget):
 
     # ---------------------------------------------------------------- UI
     def _build(self):
+        """The dock's panels, top to bottom: inputs, filter parameters, output and run, playback."""
         body = QWidget()
         layout = QVBoxLayout(body)
         layout.setContentsMargins(4, 4, 4, 4)
+        layout.addWidget(self._inputs_panel())
+        layout.addWidget(self._parameters_panel())
+        self._add_run_panel(layout)
+        layout.addWidget(self._playback_panel(), 1)
+        scroll = QScrollArea()
+        scroll.setWidgetResizable(True)
+        scroll.setWidget(body)
+        scroll.setMinimumWidth(440)
+        self.setWidget(scroll)
+        self.reset_parameters()
 
+    def _inputs_panel(self):
+        """Trace, graph, POIs, model, reference, scenes, then walker and run size."""
         self.inputs_box = QgsCollapsibleGroupBox("Inputs")
         form = QFormLayout(self.inputs_box)
         self.trace_widget = QgsFileWidget()
@@ -140,6 +153,11 @@ class ReplayDock(QgsDockWidget):
         self.scenes_combo.setToolTip("Walkable scenes (with a level field) for the surface particle filter baseline "
                                      "(§V.2.4); empty: no surface filter.")
         form.addRow("Scenes (surface PF)", self.scenes_combo)
+        self._add_run_size_rows(form)
+        return self.inputs_box
+
+    def _add_run_size_rows(self, form):
+        """Walker height, particles and seed."""
         self.height_spin = QgsDoubleSpinBox()
         self.height_spin.setRange(0.5, 2.5)
         self.height_spin.setDecimals(2)
@@ -156,14 +174,17 @@ class ReplayDock(QgsDockWidget):
         self.seed_spin.setRange(0, 2**31 - 1)
         self.seed_spin.setToolTip("Seed of the random generator: the same inputs and seed give the same result.")
         form.addRow("Seed", self.seed_spin)
-        layout.addWidget(self.inputs_box)
 
+    def _parameters_panel(self):
+        """The filter parameters (advanced, collapsed)."""
         self.advanced_box = QgsCollapsibleGroupBox("Filter parameters (advanced)")
         self.advanced_box.setCollapsed(True)
         self.param_widgets = {}
         self._build_params(QFormLayout(self.advanced_box))
-        layout.addWidget(self.advanced_box)
+        return self.advanced_box
 
+    def _add_run_panel(self, layout):
+        """The output file, the run / cancel buttons with the progress bar, and the status line."""
         out_row = QFormLayout()
         self.output_widget = QgsFileWidget()
         self.output_widget.setStorageMode(QgsFileWidget.SaveFile)
@@ -191,6 +212,8 @@ class ReplayDock(QgsDockWidget):
         self.status.setWordWrap(True)
         layout.addWidget(self.status)
 
+    def _playback_panel(self):
+        """The step slider, play / speed, follow / level options, the step text and the plots."""
         self.playback_box = QgsCollapsibleGroupBox("Playback")
         play = QVBoxLayout(self.playback_box)
         self.slider = QSlider(Qt.Horizontal)
@@ -230,14 +253,7 @@ class ReplayDock(QgsDockWidget):
         self.plots.step_clicked.connect(self.slider.setValue)
         play.addWidget(self.plots, 1)
         self.playback_box.setEnabled(False)
-        layout.addWidget(self.playback_box, 1)
-
-        scroll = QScrollArea()
-        scroll.setWidgetResizable(True)
-        scroll.setWidget(body)
-        scroll.setMinimumWidth(440)
-        self.setWidget(scroll)
-        self.reset_parameters()
+        return self.playback_box
 
     def _build_params(self, form):
         for f in fields(FilterParams):
