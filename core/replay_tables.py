@@ -95,10 +95,48 @@ def replay_tables(result, trace_name="", t0_unix=None, detections=(), to_output=
     when = step_datetimes(result.t, t0_unix)
     nan = np.full(n, np.nan)
     errors = {run: result.error.get(run, nan) for run in ("graph", "pdr", "surface")}
-    indicators = result.gnss_indicators()
     px, py = to_output(result.pdr_xy[:, 0], result.pdr_xy[:, 1])
     ref_xy = result.reference_xy if result.reference_xy is not None else np.column_stack([nan, nan])
     rx, ry = to_output(ref_xy[:, 0], ref_xy[:, 1])
+    level = result.filtered["level"] if result.has_graph else result.pdr_level
+    traj = _trajectory(result, trace_name, when, errors, (px, py), (rx, ry), to_output)
+    pdr = Table("pdr", STEP_POINT_FIELDS + [("error", float)], "point")
+    for i in range(n):
+        pdr.add(_point(px[i], py[i]), step=i, time=float(result.t[i]), datetime=when[i], error=errors["pdr"][i])
+    tables = [traj, pdr]
+    if result.reference_xy is not None:
+        ref = Table("reference", STEP_POINT_FIELDS + [("level", float)], "point")
+        for i in range(n):
+            ref.add(_point(rx[i], ry[i]), step=i, time=float(result.t[i]), datetime=when[i],
+                    level=result.reference_level[i])
+        tables.append(ref)
+    tables.append(_tracks(result, trace_name, when, to_output))
+    if detections:
+        det = Table("detections", REPLAY_DETECTION_FIELDS, "point")
+        for attrs, xy in detection_records(detections, to_output):
+            dt = step_datetimes([attrs["time"]], t0_unix)[0] if attrs["time"] is not None else None
+            det.add(Point(xy) if xy is not None else None, datetime=dt, **attrs)
+        tables.append(det)
+    err = Table("errors", ERROR_FIELDS)
+    ref_level = result.reference_level if result.reference_level is not None else nan
+    for i in range(n):
+        err.add(None, step=i, time=float(result.t[i]), datetime=when[i], error_graph=errors["graph"][i],
+                error_pdr=errors["pdr"][i], error_surface=errors["surface"][i], level=level[i],
+                reference_level=ref_level[i])
+    tables.append(err)
+    stat = Table("statistics", STATISTICS_FIELDS)
+    for run, stats in result.stats.items():
+        stat.add(None, run=RUN_KINDS.get(run, run), trace=trace_name, **stats)
+    tables.append(stat)
+    return tables
+
+
+def _trajectory(result, trace_name, when, errors, pdr_xy, ref_xy, to_output):
+    """The ``trajectory`` table: one point per step at the filtered estimate (without a graph: the PDR's)."""
+    n = len(result.t)
+    nan = np.full(n, np.nan)
+    (px, py), (rx, ry) = pdr_xy, ref_xy
+    indicators = result.gnss_indicators()
     steps = result.steps
     traj = Table("trajectory", TRAJECTORY_FIELDS, "point")
     if result.has_graph:
@@ -129,35 +167,7 @@ def replay_tables(result, trace_name="", t0_unix=None, detections=(), to_output=
                  gnss_indicators=indicators[i] or None, step_length=float(steps.length[i]),
                  heading_pdr_deg=float(np.degrees(steps.heading[i])), pdr_x=px[i], pdr_y=py[i], ref_x=rx[i],
                  ref_y=ry[i], error=shown_error[i], error_pdr=errors["pdr"][i], error_surface=errors["surface"][i])
-    pdr = Table("pdr", STEP_POINT_FIELDS + [("error", float)], "point")
-    for i in range(n):
-        pdr.add(_point(px[i], py[i]), step=i, time=float(result.t[i]), datetime=when[i], error=errors["pdr"][i])
-    tables = [traj, pdr]
-    if result.reference_xy is not None:
-        ref = Table("reference", STEP_POINT_FIELDS + [("level", float)], "point")
-        for i in range(n):
-            ref.add(_point(rx[i], ry[i]), step=i, time=float(result.t[i]), datetime=when[i],
-                    level=result.reference_level[i])
-        tables.append(ref)
-    tables.append(_tracks(result, trace_name, when, to_output))
-    if detections:
-        det = Table("detections", REPLAY_DETECTION_FIELDS, "point")
-        for attrs, xy in detection_records(detections, to_output):
-            dt = step_datetimes([attrs["time"]], t0_unix)[0] if attrs["time"] is not None else None
-            det.add(Point(xy) if xy is not None else None, datetime=dt, **attrs)
-        tables.append(det)
-    err = Table("errors", ERROR_FIELDS)
-    ref_level = result.reference_level if result.reference_level is not None else nan
-    for i in range(n):
-        err.add(None, step=i, time=float(result.t[i]), datetime=when[i], error_graph=errors["graph"][i],
-                error_pdr=errors["pdr"][i], error_surface=errors["surface"][i], level=f["level"][i],
-                reference_level=ref_level[i])
-    tables.append(err)
-    stat = Table("statistics", STATISTICS_FIELDS)
-    for run, stats in result.stats.items():
-        stat.add(None, run=RUN_KINDS.get(run, run), trace=trace_name, **stats)
-    tables.append(stat)
-    return tables
+    return traj
 
 
 def _tracks(result, trace_name, when, to_output):
