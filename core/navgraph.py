@@ -37,6 +37,36 @@ EDGE_FIELDS = ("id", "node_a", "node_b", "length", "azimuth", "scene_id", "kind"
 NODE_FIELDS = ("node_id", "kind", "level", "ref")
 
 
+def _edge_lines(edges):
+    """The features of an edge layer and their 2-D LineStrings (InputError naming a feature that is none)."""
+    feats = list(edges.features)
+    if not feats:
+        raise InputError(f"edge layer '{edges.name}' has no feature")
+    missing = [k for k in ("node_a", "node_b") if k not in feats[0].attributes]
+    if missing:
+        raise InputError(f"edge layer '{edges.name}' lacks field(s) {', '.join(missing)}; "
+                         "expected a PedNav graph (node_a, node_b, ...)")
+    geoms = []
+    for f in feats:
+        g = f.geometry
+        if g is not None and g.geom_type == "MultiLineString" and len(g.geoms) == 1:
+            g = g.geoms[0]
+        if g is None or g.is_empty or g.geom_type != "LineString":
+            raise InputError("edge geometry must be a LineString", source=edges.name, feature=f.fid)
+        line = LineString(np.asarray(g.coords)[:, :2])
+        if not np.isfinite(line.length):
+            raise InputError("edge geometry has non-finite coordinates", source=edges.name, feature=f.fid)
+        geoms.append(line)
+    return feats, geoms
+
+
+def _check_oneway(oneway, source, feats):
+    if not np.all(np.isin(oneway, (-1, 0, 1))):
+        bad = int(np.flatnonzero(~np.isin(oneway, (-1, 0, 1)))[0])
+        raise InputError(f"oneway is {oneway[bad]:g}, expected -1, 0 or 1", source=source,
+                         feature=feats[bad].fid, field="oneway")
+
+
 def level_elevations(level_from, level_to, elevation, source=None, fids=None):
     """level → floor elevation (m) from the ``floor_elevation`` of the horizontal edges that have one
     ({} when none has); InputError naming the edges when two of one level differ by more than 0.5 m."""
@@ -160,27 +190,10 @@ class NavGraph:
         levels and σ that are not finite numbers.  Repaired: a node layer in
         another CRS than the edges is reprojected to the edges' CRS (logged
         with its count); NULL costs mean impassable, NULL levels 0 and NULL σ
-        the indoor/outdoor defaults."""
-        required = ("node_a", "node_b")
-        feats = list(edges.features)
-        if not feats:
-            raise InputError(f"edge layer '{edges.name}' has no feature")
-        missing = [k for k in required if k not in feats[0].attributes]
-        if missing:
-            raise InputError(f"edge layer '{edges.name}' lacks field(s) {', '.join(missing)}; "
-                             "expected a PedNav graph (node_a, node_b, ...)")
-        geoms, rows = [], []
-        for f in feats:
-            g = f.geometry
-            if g is not None and g.geom_type == "MultiLineString" and len(g.geoms) == 1:
-                g = g.geoms[0]
-            if g is None or g.is_empty or g.geom_type != "LineString":
-                raise InputError("edge geometry must be a LineString", source=edges.name, feature=f.fid)
-            line = LineString(np.asarray(g.coords)[:, :2])
-            if not np.isfinite(line.length):
-                raise InputError("edge geometry has non-finite coordinates", source=edges.name, feature=f.fid)
-            geoms.append(line)
-            rows.append(f.attributes)
+        the indoor/outdoor defaults.  (One pass over the fields of the records, each checked where it is
+        read: long for that reason.)"""
+        feats, geoms = _edge_lines(edges)
+        rows = [f.attributes for f in feats]
 
         def column(name, default, check=None, what="a finite number"):
             return np.array([_number(f, name, default, edges.name, check, what) for f in feats], dtype=float)
@@ -214,10 +227,7 @@ class NavGraph:
         elevation = level_elevations(level_from, level_to, column("floor_elevation", np.nan), edges.name,
                                      [f.fid for f in feats])
         oneway = column("oneway", 0)
-        if not np.all(np.isin(oneway, (-1, 0, 1))):
-            bad = int(np.flatnonzero(~np.isin(oneway, (-1, 0, 1)))[0])
-            raise InputError(f"oneway is {oneway[bad]:g}, expected -1, 0 or 1", source=edges.name,
-                             feature=feats[bad].fid, field="oneway")
+        _check_oneway(oneway, edges.name, feats)
         sigma_h = column("sigma_heading", np.nan, _positive_or_nan, "a σ > 0 (degrees)")
         sigma_h = np.where(np.isfinite(sigma_h), sigma_h, np.where(indoor, 10.0, 20.0))
         sigma_p = column("sigma_pos", np.nan, _positive_or_nan, "a σ > 0 (m)")
