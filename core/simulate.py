@@ -276,7 +276,8 @@ def simulate_walk(route_parts, params=None, seed=0, crs=None, buildings=None):
 
     ``crs`` is the route's metric CRS (needed for GNSS latitude/longitude when
     some part is outdoors); ``buildings`` optional shapely polygons (default:
-    the indoor parts buffered by 5 m) degrade GNSS near them."""
+    the indoor parts buffered by 5 m) degrade GNSS near them.  (One function on purpose: every sensor is
+    drawn from one timeline by one generator, and the order of the draws is what a seed reproduces.)"""
     sp = params or SimParams()
     _check_parts(route_parts)
     check_simulation_size(sum(part.geometry.length for part in route_parts), sp.rate, sp.cadence)

@@ -81,6 +81,28 @@ def accepted_detections(gpkg):
     return sum(flags), len(flags)
 
 
+def print_summary(site, results, resets, model, out, log):
+    """The headline figures of the replays and the list of what was written."""
+    print("\nHeadline figures (planimetric error against the simulated ground truth, metres):")
+    print(f"  {'walk':<18} {'run':<34} {'mean':>6} {'p75':>6}")
+    for walk, (stats, _, _) in results.items():
+        for run_name in ("pdr", "surface", "filtered"):
+            if run_name in stats:
+                mean, p75 = stats[run_name]
+                print(f"  {walk:<18} {RUN_NAMES[run_name]:<34} {mean:6.2f} {p75:6.2f}")
+        (mean, p75), (accepted, candidates), _, _ = resets[walk]
+        print(f"  {walk:<18} {'graph particle filter + POI resets':<34} {mean:6.2f} {p75:6.2f}"
+              f"   ({accepted} of {candidates} detections accepted)")
+    print("\nWritten:")
+    print(f"  {site}  (scenes, portals, nodes, edges, pois)")
+    for _, gpkg, report in results.values():
+        print(f"  {gpkg}  (trajectory, lines)\n  {report}")
+    print(f"  {model}  (motion model) and {out / 'motion_model.html'}  (its evaluation)")
+    for _, _, gpkg, report in resets.values():
+        print(f"  {gpkg}  (trajectory, lines, detections)\n  {report}")
+    print(f"  {log}")
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--output", type=Path, help="output folder (default: demo-output/<date-time>)")
@@ -138,24 +160,7 @@ def main():
             OUTPUT_DETECTIONS=table(gpkg, "detections"), OUTPUT_REPORT=report)
         resets[walk] = (line_stats(gpkg)["filtered"], accepted_detections(gpkg), gpkg, report)
 
-    print("\nHeadline figures (planimetric error against the simulated ground truth, metres):")
-    print(f"  {'walk':<18} {'run':<34} {'mean':>6} {'p75':>6}")
-    for walk, (stats, _, _) in results.items():
-        for run_name in ("pdr", "surface", "filtered"):
-            if run_name in stats:
-                mean, p75 = stats[run_name]
-                print(f"  {walk:<18} {RUN_NAMES[run_name]:<34} {mean:6.2f} {p75:6.2f}")
-        (mean, p75), (accepted, candidates), _, _ = resets[walk]
-        print(f"  {walk:<18} {'graph particle filter + POI resets':<34} {mean:6.2f} {p75:6.2f}"
-              f"   ({accepted} of {candidates} detections accepted)")
-    print("\nWritten:")
-    print(f"  {site}  (scenes, portals, nodes, edges, pois)")
-    for _, gpkg, report in results.values():
-        print(f"  {gpkg}  (trajectory, lines)\n  {report}")
-    print(f"  {model}  (motion model) and {out / 'motion_model.html'}  (its evaluation)")
-    for _, _, gpkg, report in resets.values():
-        print(f"  {gpkg}  (trajectory, lines, detections)\n  {report}")
-    print(f"  {log}")
+    print_summary(site, results, resets, model, out, log)
 
 
 if __name__ == "__main__":

@@ -196,7 +196,9 @@ def _height_from_pressure(trace, t, cutoff_hz=0.3):
 
 def derive_labels(trace, buildings=None, doors=None, params=None, map_crs=None):
     """Label segments of ``trace`` from its reference (and optional building outlines and doors,
-    shapely geometries in ``map_crs``, default the reference's CRS).  Returns ``(segments, LabelReport)``."""
+    shapely geometries in ``map_crs``, default the reference's CRS).  Returns ``(segments, LabelReport)``.
+    (The rules assign classes one after the other on one code array, later rules over earlier ones: their
+    order is the labelling, kept in one place.)"""
     params = params or LabelParams()
     ref = trace.reference
     if ref is None or len(ref) < 2:
