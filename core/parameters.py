@@ -8,7 +8,7 @@ tool tips and the Processing dialog's labels are read from the metadata (:func:`
 """
 
 import math
-from dataclasses import MISSING, dataclass, field, fields, replace
+from dataclasses import dataclass, field, fields, replace
 
 from .errors import InputError
 
@@ -58,13 +58,10 @@ class OneOf:
 def param(default, label, help="", unit="", check=None):
     """A settings field: its default, label (without the unit), help text, unit and check (a callable
     value → bool whose ``str`` says what is expected, e.g. a :class:`Range`)."""
-    metadata = {"label": label, "help": help, "unit": unit, "check": check}
-    if isinstance(default, (list, dict, set)):
-        return field(default_factory=lambda: type(default)(default), metadata=metadata)
-    return field(default=default, metadata=metadata)
+    return field(default=default, metadata={"label": label, "help": help, "unit": unit, "check": check})
 
 
-def label(f):
+def label_of(f):
     """The label of field ``f`` with its unit, e.g. ``'Start σ (m)'`` (its name when it has no metadata)."""
     text = f.metadata.get("label") or f.name.replace("_", " ")
     unit = f.metadata.get("unit")
@@ -73,7 +70,7 @@ def label(f):
 
 def help_table(cls):
     """Field name → (label with unit, help) of a settings class, in declaration order."""
-    return {f.name: (label(f), f.metadata.get("help") or f.name) for f in fields(cls)}
+    return {f.name: (label_of(f), f.metadata.get("help") or f.name) for f in fields(cls)}
 
 
 def settings(what):
@@ -113,12 +110,6 @@ def settings(what):
 
     return decorate
 
-
-def default_of(f):
-    """The default value of field ``f`` (calling its factory), MISSING when it has none."""
-    if f.default is not MISSING:
-        return f.default
-    return f.default_factory() if f.default_factory is not MISSING else MISSING
 
 
 @dataclass(frozen=True)
