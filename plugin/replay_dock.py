@@ -12,7 +12,7 @@ controller.
 
 import contextlib
 import math
-from dataclasses import MISSING, fields
+from dataclasses import fields
 from pathlib import Path
 
 import numpy as np
@@ -43,7 +43,7 @@ from qgis.PyQt.QtWidgets import (
     QWidget,
 )
 
-from ..core.filter.params import PARAMETER_HELP
+from ..core.filter.params import PARAMETER_HELP, FilterParams
 from ..processing.widgets import decimals_for
 from . import replay_results, styling
 from .replay_canvas import LevelFilter, ReplayOverlay
@@ -51,9 +51,6 @@ from .replay_plots import ReplayPlots
 from .replay_task import ReplayJob, ReplayTask
 from .temporal_link import TemporalLink
 
-#: Settings shown in the main form, not in the advanced group.
-MAIN_SETTINGS = ("particles", "seed", "height", "pdr_params", "cloud_size")
-#: Advanced filter parameters: (label, tooltip naming the thesis quantity). Unknown ones get their field name.
 SPEEDS = (1, 2, 5, 10, 20, 50)
 TICK_MS = 100
 
@@ -97,10 +94,23 @@ class ReplayDock(QgsDockWidget):
 
     # ---------------------------------------------------------------- UI
     def _build(self):
+        """The dock's panels, top to bottom: inputs, filter parameters, output and run, playback."""
         body = QWidget()
         layout = QVBoxLayout(body)
         layout.setContentsMargins(4, 4, 4, 4)
+        layout.addWidget(self._inputs_panel())
+        layout.addWidget(self._parameters_panel())
+        self._add_run_panel(layout)
+        layout.addWidget(self._playback_panel(), 1)
+        scroll = QScrollArea()
+        scroll.setWidgetResizable(True)
+        scroll.setWidget(body)
+        scroll.setMinimumWidth(440)
+        self.setWidget(scroll)
+        self.reset_parameters()
 
+    def _inputs_panel(self):
+        """Trace, graph, POIs, model, reference, scenes, then walker and run size."""
         self.inputs_box = QgsCollapsibleGroupBox("Inputs")
         form = QFormLayout(self.inputs_box)
         self.trace_widget = QgsFileWidget()
@@ -143,6 +153,11 @@ class ReplayDock(QgsDockWidget):
         self.scenes_combo.setToolTip("Walkable scenes (with a level field) for the surface particle filter baseline "
                                      "(§V.2.4); empty: no surface filter.")
         form.addRow("Scenes (surface PF)", self.scenes_combo)
+        self._add_run_size_rows(form)
+        return self.inputs_box
+
+    def _add_run_size_rows(self, form):
+        """Walker height, particles and seed."""
         self.height_spin = QgsDoubleSpinBox()
         self.height_spin.setRange(0.5, 2.5)
         self.height_spin.setDecimals(2)
@@ -159,14 +174,17 @@ class ReplayDock(QgsDockWidget):
         self.seed_spin.setRange(0, 2**31 - 1)
         self.seed_spin.setToolTip("Seed of the random generator: the same inputs and seed give the same result.")
         form.addRow("Seed", self.seed_spin)
-        layout.addWidget(self.inputs_box)
 
+    def _parameters_panel(self):
+        """The filter parameters (advanced, collapsed)."""
         self.advanced_box = QgsCollapsibleGroupBox("Filter parameters (advanced)")
         self.advanced_box.setCollapsed(True)
         self.param_widgets = {}
         self._build_params(QFormLayout(self.advanced_box))
-        layout.addWidget(self.advanced_box)
+        return self.advanced_box
 
+    def _add_run_panel(self, layout):
+        """The output file, the run / cancel buttons with the progress bar, and the status line."""
         out_row = QFormLayout()
         self.output_widget = QgsFileWidget()
         self.output_widget.setStorageMode(QgsFileWidget.SaveFile)
@@ -194,6 +212,8 @@ class ReplayDock(QgsDockWidget):
         self.status.setWordWrap(True)
         layout.addWidget(self.status)
 
+    def _playback_panel(self):
+        """The step slider, play / speed, follow / level options, the step text and the plots."""
         self.playback_box = QgsCollapsibleGroupBox("Playback")
         play = QVBoxLayout(self.playback_box)
         self.slider = QSlider(Qt.Horizontal)
@@ -233,21 +253,10 @@ class ReplayDock(QgsDockWidget):
         self.plots.step_clicked.connect(self.slider.setValue)
         play.addWidget(self.plots, 1)
         self.playback_box.setEnabled(False)
-        layout.addWidget(self.playback_box, 1)
-
-        scroll = QScrollArea()
-        scroll.setWidgetResizable(True)
-        scroll.setWidget(body)
-        scroll.setMinimumWidth(440)
-        self.setWidget(scroll)
-        self.reset_parameters()
+        return self.playback_box
 
     def _build_params(self, form):
-        from ..core.replay import ReplayConfig
-
-        for f in fields(ReplayConfig):
-            if f.name in MAIN_SETTINGS or f.default is MISSING:
-                continue
+        for f in fields(FilterParams):
             label, tip = PARAMETER_HELP.get(f.name, (f.name.replace("_", " "), f.name))
             if isinstance(f.default, bool):
                 widget = QCheckBox()
@@ -379,7 +388,7 @@ class ReplayDock(QgsDockWidget):
                 values[name] = parts
             else:
                 values[name] = type(default)(widget.value())
-        return ReplayConfig(**values)
+        return ReplayConfig.of(**values)
 
     def _job(self):
         from ..processing.base import feature_set
@@ -476,9 +485,6 @@ class ReplayDock(QgsDockWidget):
         if self.task is not None:
             self.status.setText("Cancelling…")
             self.task.cancel()
-
-    def is_running(self):
-        return self.task is not None
 
     def _finished(self, task):
         if task is not self.task:
