@@ -14,7 +14,9 @@ of stairs, ``E`` elevators, ``Do`` building access doors.
   footways and sidewalks: bends of the graph's edge polylines (they bend at the obstacle corners) and
   nodes joining exactly two such edges; on each level the two closest corners are merged until no two
   are closer than ``merge`` (a cluster is one POI: its member nearest the cluster centroid), so that a
-  corner detection is not ambiguous.
+  corner detection is not ambiguous.  A corner carries its turn ``angle`` (0–180°) and the azimuths
+  ``arm_a`` / ``arm_b`` (degrees clockwise from grid north) of the two ways leaving it, so that a turn of
+  the walker can be matched by its size and side (core/motion/detection.py).
 """
 
 import numpy as np
@@ -26,7 +28,8 @@ from .features import Feature, FeatureSet
 from .graphs.common import scene_centre, vertical_links
 
 POI_TYPES = ("Co", "US", "DS", "E", "Do")
-POI_FIELDS = [("poi_id", str), ("type", str), ("level", float), ("source", str), ("x", float), ("y", float)]
+POI_FIELDS = [("poi_id", str), ("type", str), ("level", float), ("source", str), ("x", float), ("y", float),
+              ("angle", float), ("arm_a", float), ("arm_b", float)]
 CORNER_KINDS = ("corridor", "hall", "footway", "sidewalk", "square", "open_area")
 PASS_THROUGH = ("corridor_end", "junction", "crossing")
 MIN_REVERSAL = 20.0  # degrees: a turn closer than this to 180° is a way back, not a corner
@@ -52,8 +55,14 @@ def extract_pois(scene_set, graph, corner_angle=60.0, merge=CORNER_MERGE):
     return pois + _corners(graph, corner_angle, merge)
 
 
-def _poi(kind, xy, level, source):
-    return {"type": kind, "level": float(level), "source": source, "x": float(xy[0]), "y": float(xy[1])}
+def _poi(kind, xy, level, source, arms=None):
+    """A POI record; ``arms`` (corners): the two directions (dx, dy) leaving it."""
+    out = {"type": kind, "level": float(level), "source": source, "x": float(xy[0]), "y": float(xy[1]),
+           "angle": None, "arm_a": None, "arm_b": None}
+    if arms is not None:
+        out.update(angle=float(_turn(-np.asarray(arms[0], float), arms[1])), arm_a=float(azimuth_deg(*arms[0])),
+                   arm_b=float(azimuth_deg(*arms[1])))
+    return out
 
 
 def _elevators(scene_set, graph):
@@ -119,7 +128,8 @@ def _corners(graph, corner_angle, merge):
             d = np.diff(c, axis=0)
             for k in range(1, len(c) - 1):
                 if _turn(d[k - 1], d[k]) > corner_angle:
-                    found.append((c[k], graph.edge_level_from[j], f"bend of edge {int(graph.edge_id[j])}"))
+                    found.append((c[k], graph.edge_level_from[j], f"bend of edge {int(graph.edge_id[j])}",
+                                  (-d[k - 1], d[k])))
         a, b = int(graph.edge_a[j]), int(graph.edge_b[j])
         ends.setdefault(a, []).append(c[1] - c[0])  # leaving a
         ends.setdefault(b, []).append(c[-2] - c[-1])  # leaving b
@@ -130,17 +140,19 @@ def _corners(graph, corner_angle, merge):
             continue
         if corner_angle < _turn(-dirs[0], dirs[1]) < 180.0 - MIN_REVERSAL:
             i = index[node]
-            found.append((graph.node_xy[i], graph.node_level[i], f"node {node}"))
+            found.append((graph.node_xy[i], graph.node_level[i], f"node {node}", (dirs[0], dirs[1])))
     out = []
-    for level in sorted({float(lv) for _, lv, _ in found}):
-        on = [(xy, src) for xy, lv, src in found if float(lv) == level]
+    for level in sorted({float(lv) for _, lv, _, _ in found}):
+        on = [(xy, src, arms) for xy, lv, src, arms in found if float(lv) == level]
         # many edges bend at the same obstacle vertex: one point per position (1 cm) before merging
-        _, first = np.unique(np.round([xy for xy, _ in on], 2), axis=0, return_index=True)
+        _, first = np.unique(np.round([xy for xy, _, _ in on], 2), axis=0, return_index=True)
         on = [on[i] for i in np.sort(first)]
-        for members in _merge_close(np.array([xy for xy, _ in on], dtype=float), merge):
-            src = on[members[0]][1] + (f" (+{len(members) - 1} merged)" if len(members) > 1 else "")
-            out.append(_poi("Co", on[members[0]][0], level, src))
+        for members in _merge_close(np.array([xy for xy, _, _ in on], dtype=float), merge):
+            xy, src, arms = on[members[0]]
+            src += f" (+{len(members) - 1} merged)" if len(members) > 1 else ""
+            out.append(_poi("Co", xy, level, src, arms))
     return out
+
 
 def _merge_close(xy, merge):
     """Clusters (index arrays, representative first) of points such that the representatives are all at
@@ -168,5 +180,6 @@ def poi_features(pois, frame):
     for i, p in enumerate(pois):
         g = frame.geometry_to_source(Point(p["x"], p["y"]))
         feats.append(Feature(i, g, {"poi_id": f"{p['type']}{i + 1}", "type": p["type"], "level": p["level"],
-                                    "source": p["source"], "x": g.x, "y": g.y}))
+                                    "source": p["source"], "x": g.x, "y": g.y, "angle": p.get("angle"),
+                                    "arm_a": p.get("arm_a"), "arm_b": p.get("arm_b")}))
     return FeatureSet("pois", frame.source.to_wkt(), feats)

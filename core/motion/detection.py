@@ -9,6 +9,11 @@ a sequence of two regimes does (NW→US bottom of stairs, US→NW top, NW→DS t
 DS→NW bottom).  Each window ends at its decision time, so the decisions are
 causal (the zero-phase filters look ahead by their own support, < 0.5 s).
 
+Corners come by default from the turns of the PDR heading (:mod:`.turns`, ``DetectionParams.corners``):
+the classifier's Co class found no corner on the real walks (docs/motion.md, "Corners").  A turn is
+matched only to a map corner (``Co`` POI) whose angle is within ``angle_tolerance_deg`` of the turn's,
+turning to the same side when the walker's incoming direction tells which way the corner is passed.
+
 :class:`POIObserver` implements the particle filter's observer protocol: at a
 detection it searches the POI of that type nearest the propagated position
 within R and returns a position observation there; every candidate is recorded
@@ -22,14 +27,16 @@ from ..errors import InputError
 from ..levels import parse_levels
 from . import CLASS_TO_POI, MERGED, POI_TYPES, SEQUENCE_TO_POI
 from .features import compute_channels, sliding_windows, window_features
+from .turns import detect_turns
 
 STEADY = ("NW", "US", "DS")  # regimes whose changes name stairs POIs
+CORNER_SOURCES = ("turns", "classifier", "both")  # where Co events come from (DetectionParams.corners)
 
 #: Fields of a detections layer (one row per candidate, accepted or not).
 DETECTION_FIELDS = [("step", int), ("time", float), ("class", str), ("type", str), ("rho", float),
                     ("window_s", float), ("kind", str), ("search_x", float), ("search_y", float), ("found", bool),
                     ("poi_id", str), ("poi_x", float), ("poi_y", float), ("distance", float), ("accepted", bool),
-                    ("jump", float), ("reason", str)]
+                    ("jump", float), ("reason", str), ("angle", float), ("confidence", float), ("poi_angle", float)]
 
 
 @dataclass
@@ -50,6 +57,16 @@ class DetectionParams:
     refractory_s: float = 6.0  # one event per class (or sequence) within this time
     level_tolerance: float = 1.0  # |level − POI level| allowed for stairs POIs (E: its POI on the current level first)
     keep_consistent: bool = True  # a reset keeps the particles already within its radius, in proportion to their weight
+    corners: str = "turns"  # Co events from: "turns" (PDR heading, core/motion/turns.py), "classifier", "both"
+    turn_min_deg: float = 50.0  # |heading change| of a turn (the map's corners turn by > 60°)
+    turn_rate_deg_s: float = 25.0  # a turn is a run of heading rate above this
+    turn_join_s: float = 1.0  # runs closer than this are one turn
+    turn_side_s: float = 2.5  # heading before / after a turn: steps within this span of it
+    turn_min_steps: int = 2  # steps in each side span: walking before and after
+    turn_smooth_s: float = 1.5  # Savitzky–Golay window of the heading (and its rate)
+    turn_grid_s: float = 0.1  # clock of the resampled heading
+    turn_min_confidence: float = 0.5  # a turn counts only with this confidence (detect_turns)
+    angle_tolerance_deg: float = 35.0  # |turn − corner angle| allowed when matching a map corner
 
     def validate(self):
         for name in ("hop_s", "radius_m", "reset_radius_m", "max_match_m"):
@@ -59,6 +76,16 @@ class DetectionParams:
             raise InputError(f"detection parameter rho_band must be in [0, 1) (got {self.rho_band})")
         if int(self.confirm) < 1:
             raise InputError(f"detection parameter confirm must be ≥ 1 (got {self.confirm})")
+        if self.corners not in CORNER_SOURCES:
+            raise InputError(f"detection parameter corners is {self.corners!r}, expected one of "
+                             f"{', '.join(CORNER_SOURCES)}")
+        for name in ("turn_min_deg", "turn_rate_deg_s", "turn_side_s", "turn_smooth_s", "turn_grid_s",
+                     "angle_tolerance_deg"):
+            if not getattr(self, name) > 0:
+                raise InputError(f"detection parameter {name} must be > 0 (got {getattr(self, name)})")
+        if not 0 <= self.turn_min_confidence < 1:
+            raise InputError(f"detection parameter turn_min_confidence must be in [0, 1) "
+                             f"(got {self.turn_min_confidence})")
         return self
 
 
@@ -132,6 +159,9 @@ class Candidate:
     kind: str  # "class" or "sequence"
     reason: str = ""  # why it is rejected before any POI search ("" = it is an event)
     event_t: float = None  # when the walker was at the POI (≤ t, the decision time); None: t
+    angle: float = None  # turns: signed heading change (degrees, + right / clockwise)
+    confidence: float = None  # turns: see turns.detect_turns
+    turn_start: float = None  # turns: start of the fast part (the incoming direction is taken before it)
 
 
 def _runs(labels):
@@ -207,11 +237,18 @@ class POIDatabase:
     levels: list
     x: np.ndarray
     y: np.ndarray
+    angles: np.ndarray = None  # corners: turn angle (0–180°), NaN unknown
+    arms: np.ndarray = None  # corners: (n, 2) azimuths (° clockwise from grid north) of the two ways leaving it
+
+    def __post_init__(self):
+        n = len(self.ids)
+        self.angles = np.full(n, np.nan) if self.angles is None else np.asarray(self.angles, float)
+        self.arms = np.full((n, 2), np.nan) if self.arms is None else np.asarray(self.arms, float).reshape(n, 2)
 
     @classmethod
     def from_records(cls, records, where="POI layer"):
         """From dicts/Features with poi_id, type, level, x, y (geometry point used when present)."""
-        ids, types, levels, xs, ys = [], [], [], [], []
+        ids, types, levels, xs, ys, corner = [], [], [], [], [], []
         for i, rec in enumerate(records):
             attrs = rec.attributes if hasattr(rec, "attributes") else rec
             geom = getattr(rec, "geometry", None)
@@ -233,7 +270,10 @@ class POIDatabase:
             levels.append(parse_levels(attrs.get("level")))
             xs.append(px)
             ys.append(py)
-        return cls(ids, np.array(types, dtype=object), levels, np.array(xs, float), np.array(ys, float))
+            corner.append([_optional_number(attrs, name, where, ids[-1]) for name in ("angle", "arm_a", "arm_b")])
+        corner = np.array(corner, float).reshape(-1, 3)
+        return cls(ids, np.array(types, dtype=object), levels, np.array(xs, float), np.array(ys, float),
+                   corner[:, 0], corner[:, 1:])
 
     @classmethod
     def from_feature_set(cls, features, crs):
@@ -288,13 +328,34 @@ class POIDatabase:
             xs.append(float(x[0]))
             ys.append(float(y[0]))
         db = POIDatabase([self.ids[i] for i in keep], self.types[keep], [self.levels[i] for i in keep],
-                         np.array(xs, float), np.array(ys, float))
+                         np.array(xs, float), np.array(ys, float), self.angles[keep], self.arms[keep])
         return db, dropped
 
-    def nearest(self, poi_type, x, y, radius, level=np.nan, level_tolerance=1.0):
+    def corner_mismatch(self, index, turn_deg, heading_in_deg=np.nan):
+        """|turn − corner| (degrees) of the corners ``index`` for a walker's turn of ``turn_deg`` (signed, +
+        right): the expected turn is signed when ``heading_in_deg`` (the walker's direction of travel
+        before it, map grid) comes along one of the corner's arms within 45°, else only sizes compare.
+        A corner of unknown angle matches any turn (0)."""
+        index = np.asarray(index, int)
+        size = np.abs(abs(turn_deg) - self.angles[index])
+        if not np.isfinite(heading_in_deg):
+            return np.nan_to_num(size, nan=0.0)
+        arms = self.arms[index]
+        arrive = np.abs(_wrap_deg(heading_in_deg - (arms + 180.0)))  # arriving along arm a or b
+        along = np.argmin(np.nan_to_num(arrive, nan=np.inf), axis=1)
+        rows = np.arange(len(index))
+        expected = _wrap_deg(arms[rows, 1 - along] - arms[rows, along] - 180.0)
+        signed = np.abs(_wrap_deg(turn_deg - expected))
+        out = np.where(arrive[rows, along] <= 45.0, signed, size)
+        return np.nan_to_num(out, nan=0.0)
+
+    def nearest(self, poi_type, x, y, radius, level=np.nan, level_tolerance=1.0, turn=None):
         """(index, distance) of the nearest POI of ``poi_type`` within ``radius`` on a compatible
-        level, or (None, distance to the nearest of that type or None)."""
+        level, or (None, distance to the nearest of that type or None).  ``turn``: (signed angle,
+        incoming direction, tolerance) in degrees: only corners turning like it (:meth:`corner_mismatch`)."""
         cand = np.flatnonzero(self.types == poi_type)
+        if turn is not None and poi_type == "Co" and len(cand):
+            cand = cand[self.corner_mismatch(cand, turn[0], turn[1]) <= turn[2]]
         if not len(cand):
             return None, None
         d = np.hypot(self.x[cand] - x, self.y[cand] - y)
@@ -311,6 +372,22 @@ class POIDatabase:
             cand, d = cand[keep], d[keep]
         k = int(np.argmin(d))
         return (int(cand[k]), float(d[k])) if d[k] <= radius else (None, float(d[k]))
+
+
+def _wrap_deg(a):
+    return (np.asarray(a, float) + 180.0) % 360.0 - 180.0
+
+
+def _optional_number(attrs, name, where, poi_id):
+    """A numeric attribute that may be absent or null (NaN then); anything else is an error."""
+    value = attrs.get(name)
+    if value is None or (isinstance(value, str) and not value.strip()):
+        return np.nan
+    try:
+        return float(value)
+    except (TypeError, ValueError) as exc:
+        raise InputError(f"{where}: feature {poi_id}: field '{name}' is {value!r}, expected a number of degrees "
+                         "or empty", field=name, feature=poi_id) from exc
 
 
 @dataclass
@@ -343,7 +420,11 @@ class POIObserver:
             _, then_xy, then_level = self._at(then_t)
             if cand.poi_type == "E":  # the ride goes on after the event: the lift on the level the filter is now on
                 then_level = level
-            row, idx = self.search(cand, step_index, then_xy, then_level)
+            heading_in = np.nan
+            if cand.turn_start is not None:  # the estimate's direction of travel before the turn (its mean
+                t_in = min(float(cand.turn_start), t) - 0.5 * self.params.turn_side_s  # lags near a corner)
+                heading_in = _heading_between(self._at(t_in - 2 * self.params.turn_side_s)[1], self._at(t_in)[1])
+            row, idx = self.search(cand, step_index, then_xy, then_level, heading_in)
             if idx is None:
                 continue
             dx, dy = self._displacement(then_t, t)
@@ -376,12 +457,14 @@ class POIObserver:
         heading = np.asarray(self.steps.heading, float)[sel]
         return float(np.sum(length * np.sin(heading))), float(np.sum(length * np.cos(heading)))
 
-    def search(self, cand, step_index, estimate_xy, level):
-        """Record ``cand`` searched around ``estimate_xy``; returns (row, POI index or None)."""
+    def search(self, cand, step_index, estimate_xy, level, heading_in=np.nan):
+        """Record ``cand`` searched around ``estimate_xy``; returns (row, POI index or None).  A turn
+        (``cand.angle``) matches only corners turning like it, to its side when ``heading_in`` (degrees, the
+        walker's direction of travel before it) is known."""
         row = {"step": step_index, "t": cand.t, "cls": cand.cls, "poi_type": cand.poi_type, "rho": cand.rho,
                "window_s": cand.length, "kind": cand.kind, "search_x": None, "search_y": None, "found": False,
                "poi_id": None, "poi_x": None, "poi_y": None, "distance": None, "accepted": False, "jump": None,
-               "reason": cand.reason}
+               "reason": cand.reason, "angle": cand.angle, "confidence": cand.confidence, "poi_angle": None}
         self.detections.append(row)
         if estimate_xy is not None and all(v is not None and np.isfinite(v) for v in estimate_xy):
             row["search_x"], row["search_y"] = float(estimate_xy[0]), float(estimate_xy[1])
@@ -391,23 +474,66 @@ class POIObserver:
             row["reason"] = "no propagated position to search around"
             return row, None
         level = np.nan if level is None else float(level)
+        turn = None if cand.angle is None else (cand.angle, heading_in, self.params.angle_tolerance_deg)
         idx, dist = self.pois.nearest(cand.poi_type, row["search_x"], row["search_y"], self.params.radius_m,
-                                      level, self.params.level_tolerance)
+                                      level, self.params.level_tolerance, turn)
         row["distance"] = dist
         if idx is None:
-            row["reason"] = (f"no {cand.poi_type} POI within R={self.params.radius_m:g} m" +
+            like = "" if turn is None else f" turning {cand.angle:+.0f}° ± {turn[2]:g}°"
+            row["reason"] = (f"no {cand.poi_type} POI{like} within R={self.params.radius_m:g} m" +
                              (f" (nearest {dist:.1f} m)" if dist is not None else " (none of that type)"))
             return row, None
+        angle = self.pois.angles[idx]
         row.update(found=True, poi_id=self.pois.ids[idx], poi_x=float(self.pois.x[idx]),
-                   poi_y=float(self.pois.y[idx]), accepted=True, jump=dist, reason="accepted")
+                   poi_y=float(self.pois.y[idx]), accepted=True, jump=dist, reason="accepted",
+                   poi_angle=float(angle) if np.isfinite(angle) else None)
         return row, idx
 
 
-def candidates_for(trace, model, params=None):
-    """Classified windows → candidates for ``trace`` (what :class:`POIObserver` consumes), with the
-    barometric check of elevator events (:func:`check_vertical_speed`)."""
+def _heading_between(xy0, xy1, min_m=1.0):
+    """Azimuth (degrees) from ``xy0`` to ``xy1``, NaN when either is unknown or they are closer than ``min_m``."""
+    if xy0 is None or xy1 is None:
+        return np.nan
+    dx, dy = float(xy1[0]) - float(xy0[0]), float(xy1[1]) - float(xy0[1])
+    return float(np.degrees(np.arctan2(dx, dy))) if np.hypot(dx, dy) >= min_m else np.nan
+
+
+def turn_candidates(steps, params=None):
+    """Co candidates from the turns of the PDR step headings (:func:`.turns.detect_turns`): decided at the
+    end of the after window, the POI passed at the turn's peak; low-confidence turns are kept, rejected."""
     params = (params or DetectionParams()).validate()
-    cands = check_vertical_speed(find_candidates(classify_windows(trace, model, params), params), trace, params)
+    out = []
+    for turn in detect_turns(steps.t, steps.heading, params):
+        reason = "" if turn.confidence >= params.turn_min_confidence else \
+            f"turn confidence {turn.confidence:.2f} < {params.turn_min_confidence:g}"
+        out.append(Candidate(turn.decided, "turn", "Co", None, turn.t_end - turn.t_start, "turn", reason,
+                             event_t=turn.t, angle=turn.angle, confidence=turn.confidence, turn_start=turn.t_start))
+    return out
+
+
+def candidates_for(trace, model, params=None, steps=None):
+    """Candidates for ``trace`` (what :class:`POIObserver` consumes): the classified windows (``model``; None:
+    corners only) with the barometric check of elevator events (:func:`check_vertical_speed`), and the turns
+    of the PDR ``steps`` (default: ``run_pdr(trace)``) as corners when ``params.corners`` says so."""
+    params = (params or DetectionParams()).validate()
+    if model is None and params.corners != "turns":
+        raise InputError(f"corners={params.corners!r} needs a motion model (MODEL)", field="MODEL")
+    cands = []
+    if model is not None:
+        cands = check_vertical_speed(find_candidates(classify_windows(trace, model, params), params), trace, params)
+        if params.corners == "turns":
+            cands = [c for c in cands if c.poi_type != "Co"]
+    if params.corners in ("turns", "both"):
+        if steps is None:
+            from ..pdr import run_pdr
+
+            steps = run_pdr(trace)
+        turns = turn_candidates(steps, params)
+        events = [c.t for c in turns if not c.reason]
+        for c in cands:  # "both": a classifier corner near a turn is that turn
+            if c.poi_type == "Co" and not c.reason and any(abs(c.t - t) < params.refractory_s for t in events):
+                c.reason = "repeat of a turn event"
+        cands += turns
     return sorted(cands, key=lambda c: c.t)  # a settled top/bottom of stairs is decided later
 
 
@@ -464,23 +590,29 @@ def replay_observer(trace, graph, pois, model, params=None, steps=None):
     and, with the PDR ``steps`` the replay uses, the decision lag is corrected."""
     params = (params or DetectionParams()).validate()
     db, dropped = pois.map_matched(graph, params.max_match_m)
-    return POIObserver(candidates_for(trace, model, params), db, params, steps=steps), dropped
+    return POIObserver(candidates_for(trace, model, params, steps), db, params, steps=steps), dropped
 
 
-def detect_pois(trace, model, pois, positions, params=None, progress=None):
+def detect_pois(trace, model, pois, positions, params=None, progress=None, steps=None):
     """Offline detection over a whole trace: ``positions(t) -> (x, y, level)`` arrays give the
-    searched position at each candidate time (e.g. the reference or a PDR track).
-    Returns the detection rows (dicts, see :class:`POIObserver`)."""
+    searched position at each candidate time (e.g. the reference or a PDR track); a turn is searched
+    where the walker was at its peak, with the direction of travel before it.  ``model`` None: corners
+    only (``params.corners == "turns"``).  Returns the detection rows (dicts, see :class:`POIObserver`)."""
     params = (params or DetectionParams()).validate()
     if progress:
         progress(0.0, "classifying windows")
-    cands = candidates_for(trace, model, params)
+    cands = candidates_for(trace, model, params, steps)
     obs = POIObserver(cands, pois, params)
     if cands:
-        x, y, lv = positions(np.array([c.t for c in cands]))
+        at = np.array([c.t if c.kind != "turn" else c.event_t for c in cands])
+        x, y, lv = positions(at)
+        before = np.array([np.nan if c.turn_start is None else c.turn_start for c in cands])
+        x0, y0, _ = positions(before - params.turn_side_s)  # the walker's direction of travel before the turn
+        x1, y1, _ = positions(before)
         for i, c in enumerate(cands):
             xy = (x[i], y[i]) if np.isfinite(x[i]) and np.isfinite(y[i]) else None
-            obs.search(c, None, xy, lv[i])
+            heading_in = _heading_between((x0[i], y0[i]), (x1[i], y1[i]))
+            obs.search(c, None, xy, lv[i], heading_in)
     if progress:
         progress(1.0, f"{len(cands)} candidates, {sum(r['accepted'] for r in obs.detections)} accepted")
     return obs.detections
@@ -494,7 +626,8 @@ def detection_records(rows, to_output=None):
         attrs = {"step": r["step"], "time": r["t"], "class": r["cls"], "type": r["poi_type"], "rho": r["rho"],
                  "window_s": r["window_s"], "kind": r["kind"], "found": r["found"],
                  "poi_id": None if r["poi_id"] is None else str(r["poi_id"]), "distance": r["distance"],
-                 "accepted": r["accepted"], "jump": r["jump"], "reason": r["reason"]}
+                 "accepted": r["accepted"], "jump": r["jump"], "reason": r["reason"], "angle": r.get("angle"),
+                 "confidence": r.get("confidence"), "poi_angle": r.get("poi_angle")}
         for a, b in (("search_x", "search_y"), ("poi_x", "poi_y")):
             x, y = r[a], r[b]
             if x is not None and to_output is not None:
