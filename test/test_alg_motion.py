@@ -134,3 +134,29 @@ def test_replay_with_poi_resets(run_alg, trained):
     assert accepted and all(f["jump"] <= 10.0 for f in accepted)
     traj = list(res["OUTPUT_TRAJECTORY"].getFeatures())
     assert sum(f["observations"] for f in traj) >= 1
+
+
+def test_detectpois_corners_from_turns_without_a_model(run_alg):
+    """No MODEL: the corners come from the turns of the PDR heading (CORNERS=turns, the default), with their
+    angle and confidence; the classifier's corners need a model."""
+    from qgis.core import QgsProcessingException
+
+    back = str(WALKS / "campus_tour_back" / "trace.json")
+    res = run_alg("detectpois", {"INPUT": back, "POIS": poi_layer(), "OUTPUT_DETECTIONS": "memory:"})
+    turns = [f for f in res["OUTPUT_DETECTIONS"].getFeatures() if f["kind"] == "turn"]
+    accepted = [f for f in turns if f["accepted"]]
+    assert len(accepted) >= 3 and all(f["type"] == "Co" and f["distance"] <= 10.0 for f in accepted)
+    assert all(abs(f["angle"]) >= 50.0 and 0.0 < f["confidence"] <= 1.0 for f in turns)
+    with pytest.raises(QgsProcessingException, match="needs a MODEL"):
+        run_alg("detectpois", {"INPUT": back, "POIS": poi_layer(), "CORNERS": 1, "OUTPUT_DETECTIONS": "memory:"})
+
+
+def test_replay_corner_resets_from_turns_without_a_model(run_alg):
+    from qgis.core import QgsVectorLayer
+
+    edges = QgsVectorLayer(f"{CAMPUS}|layername=edges", "edges", "ogr")
+    res = run_alg("replay", {"TRACE": str(WALKS / "campus_tour_back" / "trace.json"), "EDGES": edges, "PARTICLES": 300,
+                             "POIS": poi_layer(), "OUTPUT_TRAJECTORY": "memory:", "OUTPUT_DETECTIONS": "memory:"})
+    det = list(res["OUTPUT_DETECTIONS"].getFeatures())
+    assert det and {f["kind"] for f in det} == {"turn"}
+    assert any(f["accepted"] for f in det) and all(f["jump"] <= 10.0 for f in det if f["accepted"])

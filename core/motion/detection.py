@@ -49,6 +49,7 @@ class DetectionParams:
     min_probability: float = 0.6  # a window's class counts only with this classifier probability (precision first)
     radius_m: float = 10.0  # R: POI search radius around the propagated position
     reset_radius_m: float = 1.5  # spread of the re-initialised particles around the map-matched POI
+    corner_reset_radius_m: float = 4.0  # the same for a corner: walkers cut corners, its POI is the graph's bend
     max_match_m: float = 3.0  # a POI farther than this from every graph edge of its level is not used
     lift_speed_mps: float = 0.35  # an E event needs this barometric vertical speed (stairs climb slower)
     flight_rise_m: float = 1.5  # a top/bottom of stairs needs this height change over flight_span_s (30 % at
@@ -69,7 +70,7 @@ class DetectionParams:
     angle_tolerance_deg: float = 35.0  # |turn − corner angle| allowed when matching a map corner
 
     def validate(self):
-        for name in ("hop_s", "radius_m", "reset_radius_m", "max_match_m"):
+        for name in ("hop_s", "radius_m", "reset_radius_m", "corner_reset_radius_m", "max_match_m"):
             if not getattr(self, name) > 0:
                 raise InputError(f"detection parameter {name} must be > 0 (got {getattr(self, name)})")
         if not 0 <= self.rho_band < 1:
@@ -427,6 +428,10 @@ class POIObserver:
             row, idx = self.search(cand, step_index, then_xy, then_level, heading_in)
             if idx is None:
                 continue
+            moved = self._vertical_between(then_t, t) if cand.poi_type == "Co" else None
+            if moved is not None:  # the corner's level is behind: a reset there would undo the level change
+                row.update(accepted=False, reason=f"a vertical move ({moved}) since the corner")
+                continue
             dx, dy = self._displacement(then_t, t)
             rx, ry = row["poi_x"] + dx, row["poi_y"] + dy
             jump = float(np.hypot(rx - estimate_xy[0], ry - estimate_xy[1]))
@@ -437,7 +442,8 @@ class POIObserver:
             levels = self.pois.levels[idx]
             lv = min(levels, key=lambda v: abs(v - level)) if levels and np.isfinite(level) else level
             # the POI is map-matched (POIDatabase.map_matched); the filter re-initialises on the graph near it
-            radius = self.params.reset_radius_m + 0.1 * float(np.hypot(dx, dy))
+            spread = self.params.corner_reset_radius_m if cand.poi_type == "Co" else self.params.reset_radius_m
+            radius = spread + 0.1 * float(np.hypot(dx, dy))
             out.append(PositionObservation(step_index, rx, ry, radius, float(lv),
                                            f"poi:{cand.poi_type}:{row['poi_id']}"))
         return out
@@ -446,6 +452,12 @@ class POIObserver:
         """The (t, estimate, level) recorded at the last step at or before ``t`` (the first one if none)."""
         k = np.searchsorted([h[0] for h in self._history], t, side="right") - 1
         return self._history[max(int(k), 0)]
+
+    def _vertical_between(self, t0, t1):
+        """The mode of a barometric vertical move of the PDR steps overlapping (t0, t1], or None."""
+        meta = getattr(self.steps, "meta", None) or {}
+        return next((seg.get("mode", "level change") for seg in meta.get("vertical_segments", ())
+                     if seg["t_start"] <= t1 and seg["t_end"] > t0), None)
 
     def _displacement(self, t0, t1):
         """PDR displacement (x east, y north) of the steps in (t0, t1]."""
@@ -500,12 +512,20 @@ def _heading_between(xy0, xy1, min_m=1.0):
 
 def turn_candidates(steps, params=None):
     """Co candidates from the turns of the PDR step headings (:func:`.turns.detect_turns`): decided at the
-    end of the after window, the POI passed at the turn's peak; low-confidence turns are kept, rejected."""
+    end of the after window, the POI passed at the turn's peak; low-confidence turns and turns during a
+    barometric vertical move (stairwell landings, lifts: ``steps.meta["vertical_segments"]``) are kept,
+    rejected."""
     params = (params or DetectionParams()).validate()
+    vertical = [(seg["t_start"], seg["t_end"], seg.get("mode", "level change"))
+                for seg in getattr(steps, "meta", {}).get("vertical_segments", ())]
     out = []
     for turn in detect_turns(steps.t, steps.heading, params):
         reason = "" if turn.confidence >= params.turn_min_confidence else \
             f"turn confidence {turn.confidence:.2f} < {params.turn_min_confidence:g}"
+        lo, hi = turn.t_start - params.turn_side_s, turn.t_end + params.turn_side_s
+        on = next((mode for a, b, mode in vertical if a <= hi and b >= lo), None)
+        if on is not None and not reason:  # the landings of a stairwell, or turning in a lift: not a corridor corner
+            reason = f"turn during a vertical move ({on})"
         out.append(Candidate(turn.decided, "turn", "Co", None, turn.t_end - turn.t_start, "turn", reason,
                              event_t=turn.t, angle=turn.angle, confidence=turn.confidence, turn_start=turn.t_start))
     return out

@@ -15,7 +15,8 @@ drift slowly and are noisy from step to step, but a corner turns them fast.  :fu
 Angles are in degrees, positive clockwise (a right turn, as headings are clockwise from north), negative
 for a left turn.  The event is at the peak rate; its decision time is the end of the after window
 (causal).  :func:`reference_turns` finds the turns of a track (x, y, t) the same way on the chord heading
-of the track resampled in time; they are the ground truth of the corner figures (docs/motion.md)."""
+of the track resampled in time; they are the ground truth of the corner figures (docs/motion.md), counted
+within the spans where the reference proves the heading (:func:`reference_spans`)."""
 
 from dataclasses import dataclass
 
@@ -116,16 +117,37 @@ def track_headings(t, x, y, grid_s=0.2, chord_s=1.0, min_chord_m=0.3):
     return grid[k:-k][moving], np.arctan2(dx, dy)[moving]
 
 
-def reference_turns(t, x, y, params, max_gap_s=np.inf):
+def reference_turns(t, x, y, params):
     """Ground-truth turns of a reference track (metric x, y at times t): :func:`detect_turns` on its chord
-    heading.  Parts of the track with a gap longer than ``max_gap_s`` between samples prove no turn."""
+    heading (``params.turn_min_deg``: 60° for the figures, the map's corner angle)."""
     ht, hh = track_headings(t, x, y)
-    turns = detect_turns(ht, hh, params)
-    if np.isfinite(max_gap_s):
-        ts = np.sort(np.asarray(t, float))
-        gaps = np.flatnonzero(np.diff(ts) > max_gap_s)
-        turns = [tr for tr in turns if not any(ts[g] < tr.t < ts[g + 1] for g in gaps)]
-    return turns
+    return detect_turns(ht, hh, params)
+
+
+def reference_spans(t, x, y, level=None, landmarks=False, min_speed=0.3, max_gap_s=3.0):
+    """(k, 2) array of the time spans in which a reference proves the walker's heading: a dense track
+    everywhere but across gaps longer than ``max_gap_s``; sparse landmarks only on the legs between two
+    landmarks of one level walked at ``min_speed`` m/s or more (a straight leg: a slower one, a stop or a
+    flight of stairs may hide turns the landmarks do not show, e.g. the U-turns of a stairwell)."""
+    t, x, y = (np.asarray(v, float) for v in (t, x, y))
+    order = np.argsort(t, kind="stable")
+    t, x, y = t[order], x[order], y[order]
+    dt = np.diff(t)
+    if landmarks:
+        lv = np.zeros(len(t)) if level is None else np.asarray(level, float)[order]
+        speed = np.hypot(np.diff(x), np.diff(y)) / np.where(dt > 0, dt, np.inf)
+        good = (speed >= min_speed) & (lv[1:] == lv[:-1])
+    else:
+        good = dt <= max_gap_s
+    d = np.diff(np.concatenate([[0], good.astype(np.int8), [0]]))
+    return np.column_stack([t[np.flatnonzero(d == 1)], t[np.flatnonzero(d == -1)]]).reshape(-1, 2)
+
+
+def within(times, spans, margin=0.0):
+    """Boolean mask of ``times`` inside one of ``spans`` by at least ``margin`` s."""
+    times = np.asarray(times, float)
+    spans = np.asarray(spans, float).reshape(-1, 2)
+    return ((times[:, None] >= spans[:, 0] + margin) & (times[:, None] <= spans[:, 1] - margin)).any(axis=1)
 
 
 def match_turns(detected, truth, tolerance_s, same_sign=True):

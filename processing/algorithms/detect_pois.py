@@ -16,6 +16,7 @@ from ...core.crs import parse_crs
 from ...core.errors import InputError
 from ...core.features import Feature
 from ...core.motion.detection import (
+    CORNER_SOURCES,
     DETECTION_FIELDS,
     DetectionParams,
     POIDatabase,
@@ -53,6 +54,7 @@ class DetectPois(PedNavAlgorithm):
     RHO_BAND = "RHO_BAND"
     HOP = "HOP"
     CONFIRM = "CONFIRM"
+    CORNERS = "CORNERS"
     OUTPUT_DETECTIONS = "OUTPUT_DETECTIONS"
 
     ALG_ID = "detectpois"
@@ -69,20 +71,30 @@ class DetectPois(PedNavAlgorithm):
         "sequence does (NW then US = bottom of stairs DS, US then NW = top US, NW then DS = top US, DS then NW = "
         "bottom DS); Static gives nothing. The nearest POI of that type within RADIUS m (R) of the searched "
         "position is then looked up.\n\n"
+        "CORNERS: where corner (Co) events come from. turns (default): the turns of the PDR heading (a heading "
+        "change of 50° or more within seconds, walking before and after, not on stairs or in a lift), with "
+        "their signed angle (+ right) and a confidence; a turn matches only a map corner whose angle (field "
+        "angle) is within 35° of it, turning to the same side (fields arm_a / arm_b) when the direction of "
+        "travel is known. classifier: the model's Co class (it found no corner on the real walks: "
+        "docs/motion.md, Corners); both: the two, a classifier corner near a turn being that turn.\n\n"
         "INPUT: a trace file or folder. MODEL: a .skops model from pednav:trainmotionmodel (the trace must carry "
-        "the model's sensors). POIS: the POI layer (fields poi_id, type Co/US/DS/E/Do, level, source, x, y).\n"
+        "the model's sensors); optional with CORNERS=turns (corners only). POIS: the POI layer (fields poi_id, "
+        "type Co/US/DS/E/Do, level, source, x, y; corners angle, arm_a, arm_b, as pednav:extractpois writes).\n"
         "POSITIONS: where to search: the trace's reference, a point-launched PDR track from the first GNSS "
         "fix, or auto (reference when present). In pednav:replay the propagated filter position is used "
         "instead.\n\n"
         "OUTPUT_DETECTIONS: one point per candidate, accepted or rejected (at the POI when one was found, else "
         "at the searched position): time, class, type, ρ, window length, searched position, POI found, poi_id, "
-        "distance, accepted, jump size and the reason — analysts need to see the false positives."
+        "distance, accepted, jump size and the reason, and for turns their angle, confidence and the matched "
+        "corner's angle — analysts need to see the false positives."
     )
 
     def initAlgorithm(self, config=None):
         d = DetectionParams()
         self.addParameter(QgsProcessingParameterFile(self.INPUT, self.tr("Trace file or folder")))
-        self.addParameter(QgsProcessingParameterFile(self.MODEL, self.tr("Motion model"), extension="skops"))
+        self.addParameter(QgsProcessingParameterFile(self.MODEL, self.tr("Motion model (optional with corners "
+                                                                         "from turns)"), extension="skops",
+                                                     optional=True))
         self.addParameter(QgsProcessingParameterFeatureSource(self.POIS, self.tr("POI layer"),
                                                               [QgsProcessing.TypeVectorPoint]))
         self.addParameter(QgsProcessingParameterEnum(self.POSITIONS, self.tr("Searched positions"),
@@ -93,6 +105,8 @@ class DetectPois(PedNavAlgorithm):
                 (self.HOP, "Hop between windows (s)", d.hop_s, QgsProcessingParameterNumber.Double),
                 (self.CONFIRM, "Windows to confirm", d.confirm, QgsProcessingParameterNumber.Integer)):
             self.addParameter(QgsProcessingParameterNumber(name, self.tr(label), kind, value, minValue=0))
+        self.addParameter(QgsProcessingParameterEnum(self.CORNERS, self.tr("Corners from"), list(CORNER_SOURCES),
+                                                     defaultValue=CORNER_SOURCES.index(d.corners)))
         self.addParameter(QgsProcessingParameterFeatureSink(self.OUTPUT_DETECTIONS, self.tr("POI detections"),
                                                             QgsProcessing.TypeVectorPoint))
 
@@ -100,11 +114,17 @@ class DetectPois(PedNavAlgorithm):
         from ...core.traces import load_trace
 
         trace = load_trace(self.parameterAsFile(parameters, self.INPUT, context))
-        model = load_model(self.parameterAsFile(parameters, self.MODEL, context))
+        model_path = self.parameterAsFile(parameters, self.MODEL, context)
         params = DetectionParams(hop_s=self.parameterAsDouble(parameters, self.HOP, context),
                                  rho_band=self.parameterAsDouble(parameters, self.RHO_BAND, context),
                                  confirm=self.parameterAsInt(parameters, self.CONFIRM, context),
-                                 radius_m=self.parameterAsDouble(parameters, self.RADIUS, context)).validate()
+                                 radius_m=self.parameterAsDouble(parameters, self.RADIUS, context),
+                                 corners=CORNER_SOURCES[self.parameterAsEnum(parameters, self.CORNERS, context)])
+        params.validate()
+        if not model_path and params.corners != "turns":
+            raise InputError(f"CORNERS={params.corners} needs a MODEL (without one: CORNERS=turns, corners only)",
+                             field="MODEL")
+        model = load_model(model_path) if model_path else None
         source = POSITION_SOURCES[self.parameterAsEnum(parameters, self.POSITIONS, context)]
         positions, metric, used = trace_positions(trace, source)
         feedback.pushInfo(f"searching POIs around the {used} positions" +

@@ -87,6 +87,12 @@ class Replay(TraceInputs, PedNavAlgorithm):
         "GNSS thresholds...), defaults as in docs/filter.md; BRANCH_PROPOSAL: the branch a particle takes "
         "at a node, 'heading' (in proportion to how well it fits the PDR heading, default) or 'uniform' "
         "(the thesis' Figure 80).\n\n"
+        "POI resets (§V.3.5, optional): POIS, a POI layer from pednav:extractpois, with MODEL, a motion model "
+        "from pednav:trainmotionmodel; the filter is re-initialised at the POI a detection names within "
+        "POI_RADIUS (R, m) of its estimate. CORNERS: where corner (Co) events come from: turns (default) of "
+        "the PDR heading, matched only to a map corner of the same angle and side; classifier (its Co class); "
+        "both. With CORNERS=turns, POIS alone (no MODEL) gives corner resets only. docs/motion.md, Corners, "
+        "has the measured figures.\n"
         "Outputs: OUTPUT_TRAJECTORY, one point per step with time (s, trace clock), weighted position and "
         "spread, best-edge position and edge, level, k, β, α, heading offset, Neff, resampled / recovered "
         "flags, GNSS use and the indicators of its quality test, PDR and reference positions and the "
@@ -139,11 +145,13 @@ class Replay(TraceInputs, PedNavAlgorithm):
     MODEL = "MODEL"
     POIS = "POIS"
     POI_RADIUS = "POI_RADIUS"
+    CORNERS = "CORNERS"
     OUTPUT_DETECTIONS = "OUTPUT_DETECTIONS"
 
     def add_extra_inputs(self):
-        """MODEL (motion model .skops), POIS (POI layer), POI_RADIUS (R, m): POI resets when both are given."""
-        from ...core.motion.detection import DetectionParams
+        """MODEL (motion model .skops), POIS (POI layer), POI_RADIUS (R, m), CORNERS (where Co events come
+        from): POI resets with POIS and a MODEL, or POIS alone with CORNERS=turns (corner resets only)."""
+        from ...core.motion.detection import CORNER_SOURCES, DetectionParams
 
         self.addParameter(QgsProcessingParameterFile(self.MODEL, self.tr("Motion model (POI resets)"),
                                                      extension="skops", optional=True))
@@ -152,6 +160,9 @@ class Replay(TraceInputs, PedNavAlgorithm):
         self.addParameter(QgsProcessingParameterNumber(self.POI_RADIUS, self.tr("POI search radius R (m)"),
                                                        QgsProcessingParameterNumber.Double,
                                                        DetectionParams().radius_m, minValue=0.1))
+        self.addParameter(QgsProcessingParameterEnum(
+            self.CORNERS, self.tr("Corners (POI resets) from"), list(CORNER_SOURCES),
+            defaultValue=CORNER_SOURCES.index(DetectionParams().corners)))
 
     def add_extra_outputs(self):
         self.addParameter(QgsProcessingParameterFeatureSink(self.OUTPUT_DETECTIONS, self.tr("POI detections"),
@@ -159,28 +170,33 @@ class Replay(TraceInputs, PedNavAlgorithm):
 
     def make_observer(self, parameters, context, feedback, graph, trace, steps):
         """The POI observer (core.motion.detection.replay_observer), or None without MODEL and POIS."""
-        from ...core.motion.detection import DetectionParams, POIDatabase, replay_observer
+        from ...core.motion.detection import CORNER_SOURCES, DetectionParams, POIDatabase, replay_observer
         from ...core.motion.model import load_model
 
         model_path = self.parameterAsFile(parameters, self.MODEL, context)
         pois_src = self.parameterAsSource(parameters, self.POIS, context)
+        corners = CORNER_SOURCES[self.parameterAsEnum(parameters, self.CORNERS, context)]
         if not model_path and pois_src is None:
             return None
-        if not model_path or pois_src is None:
-            raise InputError("POI resets need both a MODEL and a POIS layer", field="MODEL" if not model_path
-                             else "POIS")
+        if pois_src is None:
+            raise InputError("POI resets need a POIS layer (with MODEL)", field="POIS")
+        if not model_path and corners != "turns":
+            raise InputError(f"POI resets with CORNERS={corners} need a MODEL (without one: CORNERS=turns, "
+                             "corner resets only)", field="MODEL")
         if graph is None:
             raise InputError("POI resets (MODEL, POIS) need a graph: give EDGES", field="EDGES")
-        params = DetectionParams(radius_m=self.parameterAsDouble(parameters, self.POI_RADIUS, context)).validate()
+        params = DetectionParams(radius_m=self.parameterAsDouble(parameters, self.POI_RADIUS, context),
+                                 corners=corners).validate()
         metric = metric_graph(graph)
         pois = POIDatabase.from_feature_set(feature_set(pois_src, feedback=feedback), metric.crs)
-        observer, dropped = replay_observer(trace, metric, pois, load_model(model_path), params, steps)
+        model = load_model(model_path) if model_path else None
+        observer, dropped = replay_observer(trace, metric, pois, model, params, steps)
         if dropped:
             feedback.pushWarning(f"{len(dropped)} POI(s) farther than {params.max_match_m:g} m from the graph are "
                                  f"not used: {', '.join(str(i) for i in dropped[:20])}")
         events = sum(not c.reason for c in observer.candidates)
         feedback.pushInfo(f"POI resets: {events} events from {len(observer.candidates)} candidates, "
-                          f"{len(observer.pois)} POIs, R = {params.radius_m:g} m")
+                          f"{len(observer.pois)} POIs, R = {params.radius_m:g} m, corners from {corners}")
         return observer
 
     def write_extra_outputs(self, parameters, context, tables, out_crs):

@@ -1,0 +1,241 @@
+#!/usr/bin/env python3
+"""Corner detection on the real walks and the simulator: turns of the PDR heading vs the reference's turns,
+and the replay with and without corner resets (docs/motion.md, "Corners").
+
+Ground truth: the turns ≥ 60° of each walk's reference (core.motion.turns.reference_turns), counted only where
+the reference proves the heading (reference_spans): the dense HCU per-step track everywhere but in gaps > 3 s;
+the landmark references (IPIN 2023 logs 01 and 51, Microsoft site1) only on legs between two landmarks of one
+level walked at ≥ 0.3 m/s, with a 1 s margin (a detection or a true turn outside those spans is not scored:
+stairwells and stops hide turns the landmarks do not show).  A detection matches a true turn of the same sign
+within ±3 s (one to one).  SIMULATED: fresh campus walks (bench/motion_replay.py's seeds 300…, its users).
+
+"detected": every turn event (confidence ≥ turn_min_confidence); "accepted": the events matched to a map
+corner of the same angle and side within R around the reference position (detect_pois with the reference;
+maps: HCU floor plans → portal graph, the mall → centerline graph, the campus → portal graph; IPIN has no map).
+Replay: mean error of pednav's graph filter without and with corner resets (no motion model: corners only;
+``--classifier`` adds the classifier's POIs as bench/motion_replay.py trains it), over ``--seeds``.
+
+    .venv/bin/python bench/corner_detection.py [--seeds 1 2 … 10] [--particles 1000] [--sim-walks 4]
+        [--no-replay] [--classifier] [--detail]
+"""
+
+import argparse
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+import numpy as np
+
+HERE = Path(__file__).resolve().parent
+REPO = HERE.parent
+if "pednav" not in sys.modules:
+    _PARENT = Path(tempfile.mkdtemp(prefix="pednav-bench-"))
+    (_PARENT / "pednav").symlink_to(REPO, target_is_directory=True)
+    sys.path.insert(0, str(_PARENT))
+sys.path.insert(0, str(HERE))
+sys.path.insert(1, str(REPO / "scripts"))
+
+DATA = REPO.parent / "shared" / "data"
+TOLERANCE_S = 3.0  # a detection matches a true turn within this time
+MARGIN_S = 1.0  # scored only this far inside a span the reference proves
+
+
+def walks(n_sim):
+    """(name, trace, height, site) of every walk: site is "hcu", "mall", "campus" or None (no map)."""
+    from motion_replay import TEST_SEED0, campus_walk
+    from replay_realdata import HCU, MS
+
+    from pednav.core.traces import load_trace
+
+    out = [("HCU Zero2four", load_trace(HCU / "SensorLog" / "Zero2fourExperiment",
+                                        reference=HCU / "GroundTruthZero2Four.csv"), 1.75, "hcu")]
+    for path in sorted((DATA / "ipin2023-track3-nuremberg" / "logfiles").glob("*.txt")):
+        out.append((f"IPIN 2023 {path.stem.split('Trial')[1][:2]}", load_trace(path), 1.75, None))
+    for path in sorted((MS / "path_data_files").glob("*.txt")):
+        out.append((f"MS site1 {path.stem[-6:]}", load_trace(path), 1.75, "mall"))
+    for i in range(n_sim):
+        trace = campus_walk(TEST_SEED0 + i, i % 2 == 1)
+        out.append((f"campus {i} (SIMULATED)", trace, trace.meta["user_height"], "campus"))
+    return out
+
+
+def sites(needed):
+    """site → (metric graph, POIDatabase of its map POIs)."""
+    from motion_replay import campus_site, hcu_site, poi_database
+    from replay_realdata import build_graph, ms_scenes, ms_walkable
+
+    from pednav.core.pois import extract_pois
+
+    out = {}
+    if "hcu" in needed:
+        graph, records = hcu_site()
+        out["hcu"] = graph, poi_database(records)
+    if "mall" in needed:
+        frame, walk = ms_walkable()
+        mall = ms_scenes(frame, walk)
+        graph = build_graph("centerline", mall)
+        out["mall"] = graph, poi_database(extract_pois(mall, graph))
+    if "campus" in needed:
+        graph, records = campus_site()
+        out["campus"] = graph, poi_database(records)
+    return out
+
+
+def scored(trace):
+    """(truth turns, spans) of a walk's reference."""
+    from pednav.core.motion.detection import DetectionParams
+    from pednav.core.motion.turns import reference_spans, reference_turns, within
+
+    ref = trace.reference
+    x, y, _ = ref.to_metric()
+    spans = reference_spans(ref.t, x, y, ref.level, landmarks=ref.kind == "landmarks")
+    truth = reference_turns(ref.t, x, y, DetectionParams(turn_min_deg=60.0))
+    return [tr for tr, ok in zip(truth, within([tr.t for tr in truth], spans, MARGIN_S)) if ok], spans
+
+
+def as_turns(cands, keep):
+    from pednav.core.motion.turns import Turn
+
+    return [Turn(c.event_t if c.event_t is not None else c.t, c.t, c.t, c.angle if c.angle is not None else 0.0,
+                 c.confidence or 1.0, c.t) for c, k in zip(cands, keep) if k]
+
+
+def reference_positions(trace, crs):
+    from pednav.core.evaluate import MetricReference
+
+    ref = MetricReference.from_reference(trace.reference, crs)
+
+    def positions(q):
+        x, y, lv, inside = ref.at(np.asarray(q, float))
+        return np.where(inside, x, np.nan), np.where(inside, y, np.nan), np.where(inside, lv, np.nan)
+
+    return positions
+
+
+def score(name, trace, steps, site, params, model, detail):
+    """Detection row: walk, truth, detected, P, R, accepted, P, R (+ the classifier's corners with a model)."""
+    from pednav.core.motion.detection import candidates_for, detect_pois
+    from pednav.core.motion.turns import match_turns, within
+
+    truth, spans = scored(trace)
+    cands = candidates_for(trace, None, params, steps)
+    events = [c for c in cands if not c.reason]
+    inside = within([c.event_t for c in events], spans, MARGIN_S)
+    detected = as_turns(events, inside)
+    _, p, r = match_turns(detected, truth, TOLERANCE_S)
+    row = {"walk": name, "truth": len(truth), "detected": len(detected), "P": p, "R": r, "outside": int(
+        np.count_nonzero(~inside))}
+    if site is not None:
+        graph, pois = site
+        db, _ = pois.map_matched(graph, params.max_match_m)
+        rows = detect_pois(trace, None, db, reference_positions(trace, graph.crs), params, steps=steps)
+        ok = [not c.reason and rw["accepted"] for c, rw in zip(cands, rows)]
+        acc = [c for c, k in zip(cands, ok) if k]
+        accepted = as_turns(acc, within([c.event_t for c in acc], spans, MARGIN_S))
+        _, pa, ra = match_turns(accepted, truth, TOLERANCE_S)
+        row.update(accepted=len(accepted), Pa=pa, Ra=ra)
+        if detail:
+            for c, rw in zip(cands, rows):
+                if not c.reason:
+                    print(f"    t={c.event_t:6.1f} {c.angle:+5.0f}° conf {c.confidence:.2f}: {rw['reason']}")
+    if model is not None:
+        from pednav.core.motion.detection import DetectionParams
+
+        cls = candidates_for(trace, model, DetectionParams(corners="classifier"))
+        co = [c for c in cls if c.poi_type == "Co" and not c.reason]
+        ok = within([c.event_t if c.event_t is not None else c.t for c in co], spans, MARGIN_S)
+        _, pc, rc = match_turns(as_turns(co, ok), truth, TOLERANCE_S, same_sign=False)
+        row.update(classifier=int(ok.sum()), Pc=pc, Rc=rc)
+    if detail:
+        print(f"  {name}: truth {[(round(t.t), round(t.angle)) for t in truth]}")
+        print(f"  {name}: detected {[(round(t.t), round(t.angle)) for t in detected]}")
+    return row
+
+
+def replay_errors(trace, steps, height, site, params, seeds, particles, model):
+    """(mean errors without, with corner resets, accepted resets per run) over ``seeds``."""
+    from pednav.core.motion.detection import replay_observer
+    from pednav.core.replay import ReplayConfig, run_replay
+
+    graph, pois = site
+    base, reset, acc = [], [], []
+    for seed in seeds:
+        cfg = ReplayConfig(particles=particles, seed=seed, height=height)
+        base.append(run_replay(trace, graph, cfg, steps=steps).stats["graph"]["mean"])
+        obs, _ = replay_observer(trace, graph, pois, model, params, steps)
+        reset.append(run_replay(trace, graph, cfg, steps=steps, observer=obs).stats["graph"]["mean"])
+        acc.append(sum(r["accepted"] for r in obs.detections))
+    return np.array(base), np.array(reset), np.array(acc)
+
+
+def fmt(v, pct=True):
+    return "–" if v is None or not np.isfinite(v) else (f"{100 * v:.0f} %" if pct else f"{v:.2f}")
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--seeds", type=int, nargs="+", default=list(range(1, 11)))
+    ap.add_argument("--particles", type=int, default=1000)
+    ap.add_argument("--sim-walks", type=int, default=4)
+    ap.add_argument("--no-replay", action="store_true")
+    ap.add_argument("--classifier", action="store_true", help="also score the classifier's Co class "
+                    "(model trained as bench/motion_replay.py does) and use its other POIs in the replay")
+    ap.add_argument("--detail", action="store_true")
+    args = ap.parse_args()
+    if not DATA.is_dir():
+        sys.exit(f"no real data at {DATA}")
+    from pednav.core.motion.detection import DetectionParams
+    from pednav.core.pdr import run_pdr
+
+    t0 = time.perf_counter()
+    params = DetectionParams()
+    model = None
+    if args.classifier:
+        from motion_replay import train
+
+        model = train(8, 100)
+    all_walks = walks(args.sim_walks)
+    maps = sites({s for *_, s in all_walks if s is not None})
+    print("maps: " + ", ".join(f"{k}: {g.n_edges} edges, {int(np.sum(p.types == 'Co'))} Co POIs"
+                                for k, (g, p) in maps.items()))
+    rows = []
+    for name, trace, height, site in all_walks:
+        steps = run_pdr(trace, height)
+        row = score(name, trace, steps, maps.get(site), params, model, args.detail)
+        if site is not None and not args.no_replay:
+            base, reset, acc = replay_errors(trace, steps, height, maps[site], params, args.seeds, args.particles,
+                                             model)
+            row.update(base=base.mean(), reset=reset.mean(), better=int(np.sum(reset < base)), runs=len(base),
+                       resets=acc.mean())
+        rows.append(row)
+        print(f"  {name}: {row}", flush=True)
+    head = ("| walk | true turns | detected | precision | recall | accepted | precision | recall |"
+            + (" classifier Co | precision | recall |" if model is not None else "")
+            + ("" if args.no_replay else " replay mean, no resets (m) | with corner resets (m) | runs better |"
+                                          " resets/run |"))
+    print("\n" + head)
+    print("|" + "---|" * (head.count("|") - 1))
+    for r in rows:
+        line = (f"| {r['walk']} | {r['truth']} | {r['detected']} | {fmt(r['P'])} | {fmt(r['R'])} | "
+                f"{r.get('accepted', '–')} | {fmt(r.get('Pa'))} | {fmt(r.get('Ra'))} |")
+        if model is not None:
+            line += f" {r['classifier']} | {fmt(r['Pc'])} | {fmt(r['Rc'])} |"
+        if not args.no_replay:
+            line += (f" {fmt(r.get('base'), False)} | {fmt(r.get('reset'), False)} | "
+                     + (f"{r['better']}/{r['runs']} | {r['resets']:.1f} |" if "base" in r else "– | – |"))
+        print(line)
+    real = [r for r in rows if "SIMULATED" not in r["walk"]]
+    for label, sel in (("real walks", real), ("SIMULATED", [r for r in rows if r not in real])):
+        tp_p = sum(r["P"] * r["detected"] for r in sel if np.isfinite(r["P"]))
+        tp_r = sum(r["R"] * r["truth"] for r in sel if np.isfinite(r["R"]))
+        n_det, n_true = sum(r["detected"] for r in sel), sum(r["truth"] for r in sel)
+        if sel:
+            print(f"{label}: {n_true} true turns, {n_det} detected, precision {fmt(tp_p / n_det if n_det else np.nan)}"
+                  f", recall {fmt(tp_r / n_true if n_true else np.nan)} (pooled)")
+    print(f"({time.perf_counter() - t0:.0f} s; R = {params.radius_m:g} m, seeds {args.seeds}, "
+          f"{args.particles} particles)")
+
+
+if __name__ == "__main__":
+    main()
