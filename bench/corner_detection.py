@@ -16,7 +16,7 @@ Replay: mean error of pednav's graph filter without and with corner resets (no m
 ``--classifier`` adds the classifier's POIs as bench/motion_replay.py trains it), over ``--seeds``.
 
     .venv/bin/python bench/corner_detection.py [--seeds 1 2 … 10] [--particles 1000] [--sim-walks 4]
-        [--no-replay] [--classifier] [--detail]
+        [--every N --start-sigma S] [--no-replay] [--classifier] [--detail]
 """
 
 import argparse
@@ -153,19 +153,34 @@ def score(name, trace, steps, site, params, model, detail):
     return row
 
 
-def replay_errors(trace, steps, height, site, params, seeds, particles, model):
-    """(mean errors without, with corner resets, accepted resets per run) over ``seeds``."""
+def replay_errors(trace, steps, height, site, params, seeds, particles, model, every=0, sigma=0.0):
+    """(mean errors without, with corner resets, accepted resets per run) over ``seeds`` and, with ``every``
+    > 0, over starts every ``every`` steps (bench/anywhere.py: the reference there plus a seeded N(0, σ²)
+    start error per axis; the replay starts there)."""
+    from anywhere import slice_steps, start_error, start_indices
+
+    from pednav.core.evaluate import MetricReference
     from pednav.core.motion.detection import replay_observer
     from pednav.core.replay import ReplayConfig, run_replay
 
     graph, pois = site
+    ref = MetricReference.from_reference(trace.reference, graph.crs)
+    starts = start_indices(steps.t, every, 60, since=ref.t[0]) if every > 0 else [None]
     base, reset, acc = [], [], []
-    for seed in seeds:
-        cfg = ReplayConfig(particles=particles, seed=seed, height=height)
-        base.append(run_replay(trace, graph, cfg, steps=steps).stats["graph"]["mean"])
-        obs, _ = replay_observer(trace, graph, pois, model, params, steps)
-        reset.append(run_replay(trace, graph, cfg, steps=steps, observer=obs).stats["graph"]["mean"])
-        acc.append(sum(r["accepted"] for r in obs.detections))
+    for i in starts:
+        run_steps = steps if i is None else slice_steps(steps, i)
+        for seed in seeds:
+            start = None
+            if i is not None:
+                x, y, lv, _ = ref.at(np.array([steps.t[i]]))
+                dx, dy = start_error(seed, i, sigma)
+                start = (float(x[0]) + dx, float(y[0]) + dy, float(lv[0]))
+            cfg = ReplayConfig(particles=particles, seed=seed, height=height)
+            base.append(run_replay(trace, graph, cfg, steps=run_steps, start=start).stats["graph"]["mean"])
+            obs, _ = replay_observer(trace, graph, pois, model, params, steps)
+            reset.append(run_replay(trace, graph, cfg, steps=run_steps, start=start,
+                                    observer=obs).stats["graph"]["mean"])
+            acc.append(sum(r["accepted"] for r in obs.detections))
     return np.array(base), np.array(reset), np.array(acc)
 
 
@@ -179,6 +194,9 @@ def main():
     ap.add_argument("--particles", type=int, default=1000)
     ap.add_argument("--sim-walks", type=int, default=4)
     ap.add_argument("--no-replay", action="store_true")
+    ap.add_argument("--every", type=int, default=0, help="start anywhere: a start every N steps (0: the "
+                    "reference's start only)")
+    ap.add_argument("--start-sigma", type=float, default=3.0, help="start error σ (m) with --every")
     ap.add_argument("--classifier", action="store_true", help="also score the classifier's Co class "
                     "(model trained as bench/motion_replay.py does) and use its other POIs in the replay")
     ap.add_argument("--detail", action="store_true")
@@ -205,7 +223,7 @@ def main():
         row = score(name, trace, steps, maps.get(site), params, model, args.detail)
         if site is not None and not args.no_replay:
             base, reset, acc = replay_errors(trace, steps, height, maps[site], params, args.seeds, args.particles,
-                                             model)
+                                             model, args.every, args.start_sigma)
             row.update(base=base.mean(), reset=reset.mean(), better=int(np.sum(reset < base)), runs=len(base),
                        resets=acc.mean())
         rows.append(row)

@@ -172,3 +172,33 @@ def test_offline_detection_of_turns_without_a_model():
         candidates_for(None, None, DetectionParams(corners="both"), steps)
     with pytest.raises(InputError, match="corners"):
         DetectionParams(corners="gyro").validate()
+
+
+def test_turns_on_stairs_or_across_a_level_change_give_no_corner_reset():
+    """A stairwell's landings turn the walker too: a turn during a barometric vertical move is rejected, and
+    so is a corner whose level the walker left (a lift ride) before the reset could be applied."""
+    steps, _, _ = walk(PATH, heading_noise=np.radians(3), rng=np.random.default_rng(5))
+    first, second = [c for c in candidates_for(None, None, DetectionParams(), steps) if not c.reason]
+    ride = steps.t > second.t  # the walker stands 20 s in a lift right after the second turn was decided
+    steps.t[ride] += 20.0
+    steps.meta["vertical_segments"] = [{"t_start": first.event_t - 1.0, "t_end": first.event_t + 5.0,
+                                        "mode": "stairs"},
+                                       {"t_start": second.t + 2.0, "t_end": second.t + 15.0, "mode": "elevator"}]
+    cands = candidates_for(None, None, DetectionParams(), steps)
+    assert [c.reason for c in cands] == ["turn during a vertical move (stairs)", ""]
+    obs = POIObserver(cands, corner_db(), DetectionParams(radius_m=12.0), steps=steps)
+    replay(steps, obs)
+    assert [(r["accepted"], r["reason"]) for r in obs.detections] == [
+        (False, "turn during a vertical move (stairs)"), (False, "a vertical move (elevator) since the corner")]
+
+
+def test_a_replay_started_after_a_turn_does_not_reset_at_it():
+    steps, _, _ = walk(PATH, heading_noise=np.radians(3), rng=np.random.default_rng(5))
+    cands = candidates_for(None, None, DetectionParams(), steps)
+    later = steps.select(steps.t > cands[0].event_t + 1.0)
+    obs = POIObserver(cands, corner_db(), DetectionParams(radius_m=12.0), steps=later)
+    g = graph_from_lines([PATH], crs="EPSG:32632")
+    flt = GraphParticleFilter(GraphArrays.from_navgraph(g), FilterParams(), 500, np.random.default_rng(1))
+    i = int(np.searchsorted(steps.t, later.t[0]))
+    flt.run(later, tuple(walk(PATH, rng=np.random.default_rng(5))[1][i]), observer=obs)
+    assert [r["poi_id"] for r in obs.detections] == ["c2"]  # c1 was passed before the first step

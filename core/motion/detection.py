@@ -49,7 +49,7 @@ class DetectionParams:
     min_probability: float = 0.6  # a window's class counts only with this classifier probability (precision first)
     radius_m: float = 10.0  # R: POI search radius around the propagated position
     reset_radius_m: float = 1.5  # spread of the re-initialised particles around the map-matched POI
-    corner_reset_radius_m: float = 4.0  # the same for a corner: walkers cut corners, its POI is the graph's bend
+    corner_reset_radius_m: float = 6.0  # the same for a corner (SIMULATED walks): its POI is 2–6 m off the turn
     max_match_m: float = 3.0  # a POI farther than this from every graph edge of its level is not used
     lift_speed_mps: float = 0.35  # an E event needs this barometric vertical speed (stairs climb slower)
     flight_rise_m: float = 1.5  # a top/bottom of stairs needs this height change over flight_span_s (30 % at
@@ -417,6 +417,8 @@ class POIObserver:
         while self._next < len(self.candidates) and self.candidates[self._next].t <= t:
             cand = self.candidates[self._next]
             self._next += 1
+            if (cand.t if cand.event_t is None else cand.event_t) < self._history[0][0]:
+                continue  # passed before the replay's first step (a later START_TIME or start): not its event
             then_t = t if self.steps is None or cand.event_t is None else min(float(cand.event_t), t)
             _, then_xy, then_level = self._at(then_t)
             if cand.poi_type == "E":  # the ride goes on after the event: the lift on the level the filter is now on
