@@ -9,7 +9,8 @@ level walked at ≥ 0.3 m/s, with a 1 s margin (a detection or a true turn outsi
 stairwells and stops hide turns the landmarks do not show).  A detection matches a true turn of the same sign
 within ±3 s (one to one).  SIMULATED: fresh campus walks (bench/motion_replay.py's seeds 300…, its users).
 
-"detected": every turn event (confidence ≥ turn_min_confidence); "accepted": the events matched to a map
+"turns": every turn (confidence ≥ turn_min_confidence); "corner events": those not during a barometric
+vertical move (stairwell landings, lifts: rejected as corners); "accepted": the corner events matched to a map
 corner of the same angle and side within R around the reference position (detect_pois with the reference;
 maps: HCU floor plans → portal graph, the mall → centerline graph, the campus → portal graph; IPIN has no map).
 Replay: mean error of pednav's graph filter without and with corner resets (no motion model: corners only;
@@ -120,12 +121,16 @@ def score(name, trace, steps, site, params, model, detail):
 
     truth, spans = scored(trace)
     cands = candidates_for(trace, None, params, steps)
+    turns = [c for c in cands if not c.reason or c.reason.startswith("turn during a vertical move")]
+    inside = within([c.event_t for c in turns], spans, MARGIN_S)
+    _, pt, rt = match_turns(as_turns(turns, inside), truth, TOLERANCE_S)
     events = [c for c in cands if not c.reason]
     inside = within([c.event_t for c in events], spans, MARGIN_S)
     detected = as_turns(events, inside)
     _, p, r = match_turns(detected, truth, TOLERANCE_S)
-    row = {"walk": name, "truth": len(truth), "detected": len(detected), "P": p, "R": r, "outside": int(
-        np.count_nonzero(~inside))}
+    row = {"walk": name, "truth": len(truth), "turns": len(as_turns(turns, within([c.event_t for c in turns], spans,
+                                                                                      MARGIN_S))),
+           "Pt": pt, "Rt": rt, "detected": len(detected), "P": p, "R": r, "outside": int(np.count_nonzero(~inside))}
     if site is not None:
         graph, pois = site
         db, _ = pois.map_matched(graph, params.max_match_m)
@@ -228,14 +233,16 @@ def main():
                        resets=acc.mean())
         rows.append(row)
         print(f"  {name}: {row}", flush=True)
-    head = ("| walk | true turns | detected | precision | recall | accepted | precision | recall |"
+    head = ("| walk | true turns | turns | precision | recall | corner events | precision | recall | accepted |"
+            " precision | recall |"
             + (" classifier Co | precision | recall |" if model is not None else "")
             + ("" if args.no_replay else " replay mean, no resets (m) | with corner resets (m) | runs better |"
                                           " resets/run |"))
     print("\n" + head)
     print("|" + "---|" * (head.count("|") - 1))
     for r in rows:
-        line = (f"| {r['walk']} | {r['truth']} | {r['detected']} | {fmt(r['P'])} | {fmt(r['R'])} | "
+        line = (f"| {r['walk']} | {r['truth']} | {r['turns']} | {fmt(r['Pt'])} | {fmt(r['Rt'])} | "
+                f"{r['detected']} | {fmt(r['P'])} | {fmt(r['R'])} | "
                 f"{r.get('accepted', '–')} | {fmt(r.get('Pa'))} | {fmt(r.get('Ra'))} |")
         if model is not None:
             line += f" {r['classifier']} | {fmt(r['Pc'])} | {fmt(r['Rc'])} |"
@@ -245,12 +252,15 @@ def main():
         print(line)
     real = [r for r in rows if "SIMULATED" not in r["walk"]]
     for label, sel in (("real walks", real), ("SIMULATED", [r for r in rows if r not in real])):
-        tp_p = sum(r["P"] * r["detected"] for r in sel if np.isfinite(r["P"]))
-        tp_r = sum(r["R"] * r["truth"] for r in sel if np.isfinite(r["R"]))
-        n_det, n_true = sum(r["detected"] for r in sel), sum(r["truth"] for r in sel)
-        if sel:
-            print(f"{label}: {n_true} true turns, {n_det} detected, precision {fmt(tp_p / n_det if n_det else np.nan)}"
-                  f", recall {fmt(tp_r / n_true if n_true else np.nan)} (pooled)")
+        n_true = sum(r["truth"] for r in sel)
+        for what, n, p, rc in (("turns", "turns", "Pt", "Rt"), ("corner events", "detected", "P", "R")):
+            tp_p = sum(r[p] * r[n] for r in sel if np.isfinite(r[p]))
+            tp_r = sum(r[rc] * r["truth"] for r in sel if np.isfinite(r[rc]))
+            n_det = sum(r[n] for r in sel)
+            if sel:
+                print(f"{label}: {n_true} true turns, {n_det} {what}, precision "
+                      f"{fmt(tp_p / n_det if n_det else np.nan)}, recall {fmt(tp_r / n_true if n_true else np.nan)} "
+                      "(pooled)")
     print(f"({time.perf_counter() - t0:.0f} s; R = {params.radius_m:g} m, seeds {args.seeds}, "
           f"{args.particles} particles)")
 

@@ -152,11 +152,16 @@ def test_detectpois_corners_from_turns_without_a_model(run_alg):
 
 
 def test_replay_corner_resets_from_turns_without_a_model(run_alg):
-    from qgis.core import QgsVectorLayer
+    """CORNERS=turns (index 0): POIS alone give corner resets; the default (the classifier's corners) needs MODEL."""
+    from qgis.core import QgsProcessingException, QgsVectorLayer
 
     edges = QgsVectorLayer(f"{CAMPUS}|layername=edges", "edges", "ogr")
-    res = run_alg("replay", {"TRACE": str(WALKS / "campus_tour_back" / "trace.json"), "EDGES": edges, "PARTICLES": 300,
-                             "POIS": poi_layer(), "OUTPUT_TRAJECTORY": "memory:", "OUTPUT_DETECTIONS": "memory:"})
+    trace = str(WALKS / "campus_tour_back" / "trace.json")
+    with pytest.raises(QgsProcessingException, match="need a MODEL"):
+        run_alg("replay", {"TRACE": trace, "EDGES": edges, "PARTICLES": 50, "POIS": poi_layer(),
+                           "OUTPUT_TRAJECTORY": "memory:"})
+    res = run_alg("replay", {"TRACE": trace, "EDGES": edges, "PARTICLES": 300, "POIS": poi_layer(), "CORNERS": 0,
+                             "OUTPUT_TRAJECTORY": "memory:", "OUTPUT_DETECTIONS": "memory:"})
     det = list(res["OUTPUT_DETECTIONS"].getFeatures())
     assert det and {f["kind"] for f in det} == {"turn"}
     assert any(f["accepted"] for f in det) and all(f["jump"] <= 10.0 for f in det if f["accepted"])

@@ -29,6 +29,9 @@ from ..trace_inputs import TraceInputs
 # filter parameters exposed as advanced numbers (name → Processing parameter name)
 EXPOSED = [f.name for f in fields(FilterParams) if f.type in (float, int, "float", "int")]
 BRANCH_MODELS = ("heading", "uniform")  # FilterParams.branch_proposal
+# Co events of the POI resets: the classifier's (turns of the PDR heading made the HCU replay worse on its floor
+# plans' corners, 4.55 → 4.86 m over 10 seeds: docs/motion.md, Corners)
+REPLAY_CORNERS = "classifier"
 
 
 def optional_number(alg, parameters, name, context):
@@ -89,10 +92,11 @@ class Replay(TraceInputs, PedNavAlgorithm):
         "(the thesis' Figure 80).\n\n"
         "POI resets (§V.3.5, optional): POIS, a POI layer from pednav:extractpois, with MODEL, a motion model "
         "from pednav:trainmotionmodel; the filter is re-initialised at the POI a detection names within "
-        "POI_RADIUS (R, m) of its estimate. CORNERS: where corner (Co) events come from: turns (default) of "
-        "the PDR heading, matched only to a map corner of the same angle and side; classifier (its Co class); "
-        "both. With CORNERS=turns, POIS alone (no MODEL) gives corner resets only. docs/motion.md, Corners, "
-        "has the measured figures.\n"
+        "POI_RADIUS (R, m) of its estimate. CORNERS: where corner (Co) events come from: classifier "
+        "(default: the model's Co class); turns of the PDR heading, matched only to a map corner of the same "
+        "angle and side (they find the corners of real walks, but on the HCU floor plans resets at those "
+        "corners made the replay worse, the map's corners lying 2–6 m from where walkers turn; docs/motion.md, "
+        "Corners); both. With CORNERS=turns, POIS alone (no MODEL) gives corner resets only.\n"
         "Outputs: OUTPUT_TRAJECTORY, one point per step with time (s, trace clock), weighted position and "
         "spread, best-edge position and edge, level, k, β, α, heading offset, Neff, resampled / recovered "
         "flags, GNSS use and the indicators of its quality test, PDR and reference positions and the "
@@ -162,7 +166,7 @@ class Replay(TraceInputs, PedNavAlgorithm):
                                                        DetectionParams().radius_m, minValue=0.1))
         self.addParameter(QgsProcessingParameterEnum(
             self.CORNERS, self.tr("Corners (POI resets) from"), list(CORNER_SOURCES),
-            defaultValue=CORNER_SOURCES.index(DetectionParams().corners)))
+            defaultValue=CORNER_SOURCES.index(REPLAY_CORNERS)))
 
     def add_extra_outputs(self):
         self.addParameter(QgsProcessingParameterFeatureSink(self.OUTPUT_DETECTIONS, self.tr("POI detections"),
