@@ -229,8 +229,9 @@ def main():
         if site is not None and not args.no_replay:
             base, reset, acc = replay_errors(trace, steps, height, maps[site], params, args.seeds, args.particles,
                                              model, args.every, args.start_sigma)
-            row.update(base=base.mean(), reset=reset.mean(), better=int(np.sum(reset < base)), runs=len(base),
-                       resets=acc.mean())
+            if len(base):  # a walk too short for any start (--every) has no replay row
+                    row.update(base=base.mean(), reset=reset.mean(), better=int(np.sum(reset < base)), runs=len(base),
+                           resets=acc.mean())
         rows.append(row)
         print(f"  {name}: {row}", flush=True)
     head = ("| walk | true turns | turns | precision | recall | corner events | precision | recall | accepted |"
