@@ -49,7 +49,7 @@ class DetectionParams:
     min_probability: float = 0.6  # a window's class counts only with this classifier probability (precision first)
     radius_m: float = 10.0  # R: POI search radius around the propagated position
     reset_radius_m: float = 1.5  # spread of the re-initialised particles around the map-matched POI
-    corner_reset_radius_m: float = 6.0  # the same for a corner (SIMULATED walks): its POI is 2–6 m off the turn
+    corner_reset_radius_m: float = 6.0  # the same for a turn (SIMULATED walks): corner POIs are 2–6 m off the turn
     max_match_m: float = 3.0  # a POI farther than this from every graph edge of its level is not used
     lift_speed_mps: float = 0.35  # an E event needs this barometric vertical speed (stairs climb slower)
     flight_rise_m: float = 1.5  # a top/bottom of stairs needs this height change over flight_span_s (30 % at
@@ -444,7 +444,7 @@ class POIObserver:
             levels = self.pois.levels[idx]
             lv = min(levels, key=lambda v: abs(v - level)) if levels and np.isfinite(level) else level
             # the POI is map-matched (POIDatabase.map_matched); the filter re-initialises on the graph near it
-            spread = self.params.corner_reset_radius_m if cand.poi_type == "Co" else self.params.reset_radius_m
+            spread = self.params.corner_reset_radius_m if cand.kind == "turn" else self.params.reset_radius_m
             radius = spread + 0.1 * float(np.hypot(dx, dy))
             out.append(PositionObservation(step_index, rx, ry, radius, float(lv),
                                            f"poi:{cand.poi_type}:{row['poi_id']}"))
