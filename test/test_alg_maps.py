@@ -62,6 +62,8 @@ def test_plan_to_graph_pois_and_route(run_alg, tmp_path):
                                    "CORNER_ANGLE": 60, "OUTPUT_POIS": str(tmp_path / "pois.gpkg")})
     types = sorted(f.attributes["type"] for f in read_ogr(pois["OUTPUT_POIS"]))
     assert "Co" in types
+    corners = [f.attributes for f in read_ogr(pois["OUTPUT_POIS"]) if f.attributes["type"] == "Co"]
+    assert all(60 < c["angle"] < 180 and c["arm_a"] is not None and c["arm_b"] is not None for c in corners)
     route = run_alg("planroute", {"EDGES": edges, "NODES": nodes, "START": "566502.5,5932801 [EPSG:32632]",
                                   "END": "566511,5932813 [EPSG:32632]", "PROFILE": "pedestrian", "TOLERANCE": 3,
                                   "OUTPUT_ROUTE": str(tmp_path / "route.gpkg")})

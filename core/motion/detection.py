@@ -157,7 +157,7 @@ class Candidate:
     poi_type: str
     rho: float
     length: float
-    kind: str  # "class" or "sequence"
+    kind: str  # "class", "sequence" or "turn"
     reason: str = ""  # why it is rejected before any POI search ("" = it is an event)
     event_t: float = None  # when the walker was at the POI (≤ t, the decision time); None: t
     angle: float = None  # turns: signed heading change (degrees, + right / clockwise)
