@@ -145,13 +145,21 @@ def score(name, trace, steps, site, params, model, detail):
                 if not c.reason:
                     print(f"    t={c.event_t:6.1f} {c.angle:+5.0f}° conf {c.confidence:.2f}: {rw['reason']}")
     if model is not None:
+        from pednav.core.errors import InputError
         from pednav.core.motion.detection import DetectionParams
 
-        cls = candidates_for(trace, model, DetectionParams(corners="classifier"))
-        co = [c for c in cls if c.poi_type == "Co" and not c.reason]
-        ok = within([c.event_t if c.event_t is not None else c.t for c in co], spans, MARGIN_S)
-        _, pc, rc = match_turns(as_turns(co, ok), truth, TOLERANCE_S, same_sign=False)
-        row.update(classifier=int(ok.sum()), Pc=pc, Rc=rc)
+        try:
+            cls = candidates_for(trace, model, DetectionParams(corners="classifier"))
+        except InputError as exc:  # the model's channels need a sensor the trace lacks (MS: no barometer)
+            print(f"  {name}: classifier not run: {exc}")
+            cls = None
+        if cls is None:
+            row.update(classifier="–", Pc=np.nan, Rc=np.nan)
+        else:
+            co = [c for c in cls if c.poi_type == "Co" and not c.reason]
+            ok = within([c.event_t if c.event_t is not None else c.t for c in co], spans, MARGIN_S)
+            _, pc, rc = match_turns(as_turns(co, ok), truth, TOLERANCE_S, same_sign=False)
+            row.update(classifier=int(ok.sum()), Pc=pc, Rc=rc)
     if detail:
         print(f"  {name}: truth {[(round(t.t), round(t.angle)) for t in truth]}")
         print(f"  {name}: detected {[(round(t.t), round(t.angle)) for t in detected]}")
