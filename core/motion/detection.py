@@ -9,6 +9,11 @@ a sequence of two regimes does (NW→US bottom of stairs, US→NW top, NW→DS t
 DS→NW bottom).  Each window ends at its decision time, so the decisions are
 causal (the zero-phase filters look ahead by their own support, < 0.5 s).
 
+Corners come by default from the turns of the PDR heading (:mod:`.turns`, ``DetectionParams.corners``):
+the classifier's Co class found no corner on the real walks (docs/motion.md, "Corners").  A turn is
+matched only to a map corner (``Co`` POI) whose angle is within ``angle_tolerance_deg`` of the turn's,
+turning to the same side when the walker's incoming direction tells which way the corner is passed.
+
 :class:`POIObserver` implements the particle filter's observer protocol: at a
 detection it searches the POI of that type nearest the propagated position
 within R and returns a position observation there; every candidate is recorded
@@ -20,17 +25,19 @@ import numpy as np
 
 from ..errors import InputError
 from ..levels import parse_levels
-from ..parameters import POSITIVE, Range, settings
+from ..parameters import POSITIVE, OneOf, Range, settings
 from . import CLASS_TO_POI, MERGED, POI_TYPES, SEQUENCE_TO_POI
 from .features import compute_channels, sliding_windows, window_features
+from .turns import detect_turns
 
 STEADY = ("NW", "US", "DS")  # regimes whose changes name stairs POIs
+CORNER_SOURCES = ("turns", "classifier", "both")  # where Co events come from (DetectionParams.corners)
 
 #: Fields of a detections layer (one row per candidate, accepted or not).
 DETECTION_FIELDS = [("step", int), ("time", float), ("class", str), ("type", str), ("rho", float),
                     ("window_s", float), ("kind", str), ("search_x", float), ("search_y", float), ("found", bool),
                     ("poi_id", str), ("poi_x", float), ("poi_y", float), ("distance", float), ("accepted", bool),
-                    ("jump", float), ("reason", str)]
+                    ("jump", float), ("reason", str), ("angle", float), ("confidence", float), ("poi_angle", float)]
 
 
 @settings("detection parameter")
@@ -43,6 +50,7 @@ class DetectionParams:
     min_probability: float = 0.6  # a window's class counts only with this classifier probability (precision first)
     radius_m: float = 10.0  # R: POI search radius around the propagated position
     reset_radius_m: float = 1.5  # spread of the re-initialised particles around the map-matched POI
+    corner_reset_radius_m: float = 6.0  # the same for a turn (SIMULATED walks): corner POIs are 2–6 m off the turn
     max_match_m: float = 3.0  # a POI farther than this from every graph edge of its level is not used
     lift_speed_mps: float = 0.35  # an E event needs this barometric vertical speed (stairs climb slower)
     flight_rise_m: float = 1.5  # a top/bottom of stairs needs this height change over flight_span_s (30 % at
@@ -51,11 +59,25 @@ class DetectionParams:
     refractory_s: float = 6.0  # one event per class (or sequence) within this time
     level_tolerance: float = 1.0  # |level − POI level| allowed for stairs POIs (E: its POI on the current level first)
     keep_consistent: bool = True  # a reset keeps the particles already within its radius, in proportion to their weight
+    corners: str = "turns"  # Co events from: "turns" (PDR heading, core/motion/turns.py), "classifier", "both"
+    turn_min_deg: float = 50.0  # |heading change| of a turn (the map's corners turn by > 60°)
+    turn_rate_deg_s: float = 25.0  # a turn is a run of heading rate above this
+    turn_join_s: float = 1.0  # runs closer than this are one turn
+    turn_side_s: float = 2.5  # heading before / after a turn: steps within this span of it
+    turn_min_steps: int = 2  # steps in each side span: walking before and after
+    turn_smooth_s: float = 1.5  # Savitzky–Golay window of the heading (and its rate)
+    turn_grid_s: float = 0.1  # clock of the resampled heading
+    turn_min_confidence: float = 0.5  # a turn counts only with this confidence (detect_turns)
+    angle_tolerance_deg: float = 35.0  # |turn − corner angle| allowed when matching a map corner
 
     def extra_checks(self):
         """The ranges checked when the settings are made (see :func:`~pednav.core.parameters.settings`)."""
-        ranges = {"hop_s": POSITIVE, "radius_m": POSITIVE, "reset_radius_m": POSITIVE, "max_match_m": POSITIVE,
-                  "rho_band": Range(0, 1, hi_open=True), "confirm": Range(1)}
+        ranges = {"hop_s": POSITIVE, "radius_m": POSITIVE, "reset_radius_m": POSITIVE,
+                  "corner_reset_radius_m": POSITIVE, "max_match_m": POSITIVE,
+                  "rho_band": Range(0, 1, hi_open=True), "confirm": Range(1), "corners": OneOf(CORNER_SOURCES),
+                  "turn_min_deg": POSITIVE, "turn_rate_deg_s": POSITIVE, "turn_side_s": POSITIVE,
+                  "turn_smooth_s": POSITIVE, "turn_grid_s": POSITIVE, "angle_tolerance_deg": POSITIVE,
+                  "turn_min_confidence": Range(0, 1, hi_open=True)}
         return {name: (check(getattr(self, name)), check) for name, check in ranges.items()}
 
 
@@ -126,9 +148,12 @@ class Candidate:
     poi_type: str
     rho: float
     length: float
-    kind: str  # "class" or "sequence"
+    kind: str  # "class", "sequence" or "turn"
     reason: str = ""  # why it is rejected before any POI search ("" = it is an event)
     event_t: float = None  # when the walker was at the POI (≤ t, the decision time); None: t
+    angle: float = None  # turns: signed heading change (degrees, + right / clockwise)
+    confidence: float = None  # turns: see turns.detect_turns
+    turn_start: float = None  # turns: start of the fast part (the incoming direction is taken before it)
 
 
 def _runs(labels):
@@ -204,11 +229,18 @@ class POIDatabase:
     levels: list
     x: np.ndarray
     y: np.ndarray
+    angles: np.ndarray = None  # corners: turn angle (0–180°), NaN unknown
+    arms: np.ndarray = None  # corners: (n, 2) azimuths (° clockwise from grid north) of the two ways leaving it
+
+    def __post_init__(self):
+        n = len(self.ids)
+        self.angles = np.full(n, np.nan) if self.angles is None else np.asarray(self.angles, float)
+        self.arms = np.full((n, 2), np.nan) if self.arms is None else np.asarray(self.arms, float).reshape(n, 2)
 
     @classmethod
     def from_records(cls, records, where="POI layer"):
         """From dicts/Features with poi_id, type, level, x, y (geometry point used when present)."""
-        ids, types, levels, xs, ys = [], [], [], [], []
+        ids, types, levels, xs, ys, corner = [], [], [], [], [], []
         for i, rec in enumerate(records):
             attrs = rec.attributes if hasattr(rec, "attributes") else rec
             geom = getattr(rec, "geometry", None)
@@ -230,7 +262,10 @@ class POIDatabase:
             levels.append(parse_levels(attrs.get("level")))
             xs.append(px)
             ys.append(py)
-        return cls(ids, np.array(types, dtype=object), levels, np.array(xs, float), np.array(ys, float))
+            corner.append([_optional_number(attrs, name, where, ids[-1]) for name in ("angle", "arm_a", "arm_b")])
+        corner = np.array(corner, float).reshape(-1, 3)
+        return cls(ids, np.array(types, dtype=object), levels, np.array(xs, float), np.array(ys, float),
+                   corner[:, 0], corner[:, 1:])
 
     @classmethod
     def from_feature_set(cls, features, crs):
@@ -285,13 +320,34 @@ class POIDatabase:
             xs.append(float(x[0]))
             ys.append(float(y[0]))
         db = POIDatabase([self.ids[i] for i in keep], self.types[keep], [self.levels[i] for i in keep],
-                         np.array(xs, float), np.array(ys, float))
+                         np.array(xs, float), np.array(ys, float), self.angles[keep], self.arms[keep])
         return db, dropped
 
-    def nearest(self, poi_type, x, y, radius, level=np.nan, level_tolerance=1.0):
+    def corner_mismatch(self, index, turn_deg, heading_in_deg=np.nan):
+        """|turn − corner| (degrees) of the corners ``index`` for a walker's turn of ``turn_deg`` (signed, +
+        right): the expected turn is signed when ``heading_in_deg`` (the walker's direction of travel
+        before it, map grid) comes along one of the corner's arms within 45°, else only sizes compare.
+        A corner of unknown angle matches any turn (0)."""
+        index = np.asarray(index, int)
+        size = np.abs(abs(turn_deg) - self.angles[index])
+        if not np.isfinite(heading_in_deg):
+            return np.nan_to_num(size, nan=0.0)
+        arms = self.arms[index]
+        arrive = np.abs(_wrap_deg(heading_in_deg - (arms + 180.0)))  # arriving along arm a or b
+        along = np.argmin(np.nan_to_num(arrive, nan=np.inf), axis=1)
+        rows = np.arange(len(index))
+        expected = _wrap_deg(arms[rows, 1 - along] - arms[rows, along] - 180.0)
+        signed = np.abs(_wrap_deg(turn_deg - expected))
+        out = np.where(arrive[rows, along] <= 45.0, signed, size)
+        return np.nan_to_num(out, nan=0.0)
+
+    def nearest(self, poi_type, x, y, radius, level=np.nan, level_tolerance=1.0, turn=None):
         """(index, distance) of the nearest POI of ``poi_type`` within ``radius`` on a compatible
-        level, or (None, distance to the nearest of that type or None)."""
+        level, or (None, distance to the nearest of that type or None).  ``turn``: (signed angle,
+        incoming direction, tolerance) in degrees: only corners turning like it (:meth:`corner_mismatch`)."""
         cand = np.flatnonzero(self.types == poi_type)
+        if turn is not None and poi_type == "Co" and len(cand):
+            cand = cand[self.corner_mismatch(cand, turn[0], turn[1]) <= turn[2]]
         if not len(cand):
             return None, None
         d = np.hypot(self.x[cand] - x, self.y[cand] - y)
@@ -308,6 +364,22 @@ class POIDatabase:
             cand, d = cand[keep], d[keep]
         k = int(np.argmin(d))
         return (int(cand[k]), float(d[k])) if d[k] <= radius else (None, float(d[k]))
+
+
+def _wrap_deg(a):
+    return (np.asarray(a, float) + 180.0) % 360.0 - 180.0
+
+
+def _optional_number(attrs, name, where, poi_id):
+    """A numeric attribute that may be absent or null (NaN then); anything else is an error."""
+    value = attrs.get(name)
+    if value is None or (isinstance(value, str) and not value.strip()):
+        return np.nan
+    try:
+        return float(value)
+    except (TypeError, ValueError) as exc:
+        raise InputError(f"{where}: feature {poi_id}: field '{name}' is {value!r}, expected a number of degrees "
+                         "or empty", field=name, feature=poi_id) from exc
 
 
 @dataclass
@@ -336,12 +408,22 @@ class POIObserver:
         while self._next < len(self.candidates) and self.candidates[self._next].t <= t:
             cand = self.candidates[self._next]
             self._next += 1
+            if (cand.t if cand.event_t is None else cand.event_t) < self._history[0][0]:
+                continue  # passed before the replay's first step (a later START_TIME or start): not its event
             then_t = t if self.steps is None or cand.event_t is None else min(float(cand.event_t), t)
             _, then_xy, then_level = self._at(then_t)
             if cand.poi_type == "E":  # the ride goes on after the event: the lift on the level the filter is now on
                 then_level = level
-            row, idx = self.search(cand, step_index, then_xy, then_level)
+            heading_in = np.nan
+            if cand.turn_start is not None:  # the estimate's direction of travel before the turn (its mean
+                t_in = min(float(cand.turn_start), t) - 0.5 * self.params.turn_side_s  # lags near a corner)
+                heading_in = _heading_between(self._at(t_in - 2 * self.params.turn_side_s)[1], self._at(t_in)[1])
+            row, idx = self.search(cand, step_index, then_xy, then_level, heading_in)
             if idx is None:
+                continue
+            moved = self._vertical_between(then_t, t) if cand.poi_type == "Co" else None
+            if moved is not None:  # the corner's level is behind: a reset there would undo the level change
+                row.update(accepted=False, reason=f"a vertical move ({moved}) since the corner")
                 continue
             dx, dy = self._displacement(then_t, t)
             rx, ry = row["poi_x"] + dx, row["poi_y"] + dy
@@ -353,7 +435,8 @@ class POIObserver:
             levels = self.pois.levels[idx]
             lv = min(levels, key=lambda v: abs(v - level)) if levels and np.isfinite(level) else level
             # the POI is map-matched (POIDatabase.map_matched); the filter re-initialises on the graph near it
-            radius = self.params.reset_radius_m + 0.1 * float(np.hypot(dx, dy))
+            spread = self.params.corner_reset_radius_m if cand.kind == "turn" else self.params.reset_radius_m
+            radius = spread + 0.1 * float(np.hypot(dx, dy))
             out.append(PositionObservation(step_index, rx, ry, radius, float(lv),
                                            f"poi:{cand.poi_type}:{row['poi_id']}"))
         return out
@@ -362,6 +445,12 @@ class POIObserver:
         """The (t, estimate, level) recorded at the last step at or before ``t`` (the first one if none)."""
         k = np.searchsorted([h[0] for h in self._history], t, side="right") - 1
         return self._history[max(int(k), 0)]
+
+    def _vertical_between(self, t0, t1):
+        """The mode of a barometric vertical move of the PDR steps overlapping (t0, t1], or None."""
+        meta = getattr(self.steps, "meta", None) or {}
+        return next((seg.get("mode", "level change") for seg in meta.get("vertical_segments", ())
+                     if seg["t_start"] <= t1 and seg["t_end"] > t0), None)
 
     def _displacement(self, t0, t1):
         """PDR displacement (x east, y north) of the steps in (t0, t1]."""
@@ -373,12 +462,14 @@ class POIObserver:
         heading = np.asarray(self.steps.heading, float)[sel]
         return float(np.sum(length * np.sin(heading))), float(np.sum(length * np.cos(heading)))
 
-    def search(self, cand, step_index, estimate_xy, level):
-        """Record ``cand`` searched around ``estimate_xy``; returns (row, POI index or None)."""
+    def search(self, cand, step_index, estimate_xy, level, heading_in=np.nan):
+        """Record ``cand`` searched around ``estimate_xy``; returns (row, POI index or None).  A turn
+        (``cand.angle``) matches only corners turning like it, to its side when ``heading_in`` (degrees, the
+        walker's direction of travel before it) is known."""
         row = {"step": step_index, "t": cand.t, "cls": cand.cls, "poi_type": cand.poi_type, "rho": cand.rho,
                "window_s": cand.length, "kind": cand.kind, "search_x": None, "search_y": None, "found": False,
                "poi_id": None, "poi_x": None, "poi_y": None, "distance": None, "accepted": False, "jump": None,
-               "reason": cand.reason}
+               "reason": cand.reason, "angle": cand.angle, "confidence": cand.confidence, "poi_angle": None}
         self.detections.append(row)
         if estimate_xy is not None and all(v is not None and np.isfinite(v) for v in estimate_xy):
             row["search_x"], row["search_y"] = float(estimate_xy[0]), float(estimate_xy[1])
@@ -388,23 +479,74 @@ class POIObserver:
             row["reason"] = "no propagated position to search around"
             return row, None
         level = np.nan if level is None else float(level)
+        turn = None if cand.angle is None else (cand.angle, heading_in, self.params.angle_tolerance_deg)
         idx, dist = self.pois.nearest(cand.poi_type, row["search_x"], row["search_y"], self.params.radius_m,
-                                      level, self.params.level_tolerance)
+                                      level, self.params.level_tolerance, turn)
         row["distance"] = dist
         if idx is None:
-            row["reason"] = (f"no {cand.poi_type} POI within R={self.params.radius_m:g} m" +
+            like = "" if turn is None else f" turning {cand.angle:+.0f}° ± {turn[2]:g}°"
+            row["reason"] = (f"no {cand.poi_type} POI{like} within R={self.params.radius_m:g} m" +
                              (f" (nearest {dist:.1f} m)" if dist is not None else " (none of that type)"))
             return row, None
+        angle = self.pois.angles[idx]
         row.update(found=True, poi_id=self.pois.ids[idx], poi_x=float(self.pois.x[idx]),
-                   poi_y=float(self.pois.y[idx]), accepted=True, jump=dist, reason="accepted")
+                   poi_y=float(self.pois.y[idx]), accepted=True, jump=dist, reason="accepted",
+                   poi_angle=float(angle) if np.isfinite(angle) else None)
         return row, idx
 
 
-def candidates_for(trace, model, params=None):
-    """Classified windows → candidates for ``trace`` (what :class:`POIObserver` consumes), with the
-    barometric check of elevator events (:func:`check_vertical_speed`)."""
+def _heading_between(xy0, xy1, min_m=1.0):
+    """Azimuth (degrees) from ``xy0`` to ``xy1``, NaN when either is unknown or they are closer than ``min_m``."""
+    if xy0 is None or xy1 is None:
+        return np.nan
+    dx, dy = float(xy1[0]) - float(xy0[0]), float(xy1[1]) - float(xy0[1])
+    return float(np.degrees(np.arctan2(dx, dy))) if np.hypot(dx, dy) >= min_m else np.nan
+
+
+def turn_candidates(steps, params=None):
+    """Co candidates from the turns of the PDR step headings (:func:`.turns.detect_turns`): decided at the
+    end of the after window, the POI passed at the turn's peak; low-confidence turns and turns during a
+    barometric vertical move (stairwell landings, lifts: ``steps.meta["vertical_segments"]``) are kept,
+    rejected."""
     params = params or DetectionParams()
-    cands = check_vertical_speed(find_candidates(classify_windows(trace, model, params), params), trace, params)
+    vertical = [(seg["t_start"], seg["t_end"], seg.get("mode", "level change"))
+                for seg in getattr(steps, "meta", {}).get("vertical_segments", ())]
+    out = []
+    for turn in detect_turns(steps.t, steps.heading, params):
+        reason = "" if turn.confidence >= params.turn_min_confidence else \
+            f"turn confidence {turn.confidence:.2f} < {params.turn_min_confidence:g}"
+        lo, hi = turn.t_start - params.turn_side_s, turn.t_end + params.turn_side_s
+        on = next((mode for a, b, mode in vertical if a <= hi and b >= lo), None)
+        if on is not None and not reason:  # the landings of a stairwell, or turning in a lift: not a corridor corner
+            reason = f"turn during a vertical move ({on})"
+        out.append(Candidate(turn.decided, "turn", "Co", None, turn.t_end - turn.t_start, "turn", reason,
+                             event_t=turn.t, angle=turn.angle, confidence=turn.confidence, turn_start=turn.t_start))
+    return out
+
+
+def candidates_for(trace, model, params=None, steps=None):
+    """Candidates for ``trace`` (what :class:`POIObserver` consumes): the classified windows (``model``; None:
+    corners only) with the barometric check of elevator events (:func:`check_vertical_speed`), and the turns
+    of the PDR ``steps`` (default: ``run_pdr(trace)``) as corners when ``params.corners`` says so."""
+    params = params or DetectionParams()
+    if model is None and params.corners != "turns":
+        raise InputError(f"corners={params.corners!r} needs a motion model (MODEL)", field="MODEL")
+    cands = []
+    if model is not None:
+        cands = check_vertical_speed(find_candidates(classify_windows(trace, model, params), params), trace, params)
+        if params.corners == "turns":
+            cands = [c for c in cands if c.poi_type != "Co"]
+    if params.corners in ("turns", "both"):
+        if steps is None:
+            from ..pdr import run_pdr
+
+            steps = run_pdr(trace)
+        turns = turn_candidates(steps, params)
+        events = [c.t for c in turns if not c.reason]
+        for c in cands:  # "both": a classifier corner near a turn is that turn
+            if c.poi_type == "Co" and not c.reason and any(abs(c.t - t) < params.refractory_s for t in events):
+                c.reason = "repeat of a turn event"
+        cands += turns
     return sorted(cands, key=lambda c: c.t)  # a settled top/bottom of stairs is decided later
 
 
@@ -461,23 +603,29 @@ def replay_observer(trace, graph, pois, model, params=None, steps=None):
     and, with the PDR ``steps`` the replay uses, the decision lag is corrected."""
     params = params or DetectionParams()
     db, dropped = pois.map_matched(graph, params.max_match_m)
-    return POIObserver(candidates_for(trace, model, params), db, params, steps=steps), dropped
+    return POIObserver(candidates_for(trace, model, params, steps), db, params, steps=steps), dropped
 
 
-def detect_pois(trace, model, pois, positions, params=None, progress=None):
+def detect_pois(trace, model, pois, positions, params=None, progress=None, steps=None):
     """Offline detection over a whole trace: ``positions(t) -> (x, y, level)`` arrays give the
-    searched position at each candidate time (e.g. the reference or a PDR track).
-    Returns the detection rows (dicts, see :class:`POIObserver`)."""
+    searched position at each candidate time (e.g. the reference or a PDR track); a turn is searched
+    where the walker was at its peak, with the direction of travel before it.  ``model`` None: corners
+    only (``params.corners == "turns"``).  Returns the detection rows (dicts, see :class:`POIObserver`)."""
     params = params or DetectionParams()
     if progress:
         progress(0.0, "classifying windows")
-    cands = candidates_for(trace, model, params)
+    cands = candidates_for(trace, model, params, steps)
     obs = POIObserver(cands, pois, params)
     if cands:
-        x, y, lv = positions(np.array([c.t for c in cands]))
+        at = np.array([c.t if c.kind != "turn" else c.event_t for c in cands])
+        x, y, lv = positions(at)
+        before = np.array([np.nan if c.turn_start is None else c.turn_start for c in cands])
+        x0, y0, _ = positions(before - params.turn_side_s)  # the walker's direction of travel before the turn
+        x1, y1, _ = positions(before)
         for i, c in enumerate(cands):
             xy = (x[i], y[i]) if np.isfinite(x[i]) and np.isfinite(y[i]) else None
-            obs.search(c, None, xy, lv[i])
+            heading_in = _heading_between((x0[i], y0[i]), (x1[i], y1[i]))
+            obs.search(c, None, xy, lv[i], heading_in)
     if progress:
         progress(1.0, f"{len(cands)} candidates, {sum(r['accepted'] for r in obs.detections)} accepted")
     return obs.detections
@@ -491,7 +639,8 @@ def detection_records(rows, to_output=None):
         attrs = {"step": r["step"], "time": r["t"], "class": r["cls"], "type": r["poi_type"], "rho": r["rho"],
                  "window_s": r["window_s"], "kind": r["kind"], "found": r["found"],
                  "poi_id": None if r["poi_id"] is None else str(r["poi_id"]), "distance": r["distance"],
-                 "accepted": r["accepted"], "jump": r["jump"], "reason": r["reason"]}
+                 "accepted": r["accepted"], "jump": r["jump"], "reason": r["reason"], "angle": r.get("angle"),
+                 "confidence": r.get("confidence"), "poi_angle": r.get("poi_angle")}
         for a, b in (("search_x", "search_y"), ("poi_x", "poi_y")):
             x, y = r[a], r[b]
             if x is not None and to_output is not None:
