@@ -91,8 +91,8 @@ class TraceInputs:
             raise InputError(f"no trace given (parameter {self.TRACE} or {self.trace_folder_name})")
         return path
 
-    def read_trace(self, parameters, context, feedback, skip_bad_lines=False, need_reference_crs=False, warn=True):
-        """The trace with its reference; every problem found is pushed to the log as a warning (``warn``)."""
+    def read_trace(self, parameters, context, feedback, skip_bad_lines=False, need_reference_crs=False):
+        """The trace with its reference; every problem found is pushed to the log as a warning."""
         path = self.trace_path(parameters, context)
         crs = self.parameterAsCrs(parameters, REFERENCE_CRS, context)
         reference_crs = (crs.authid() or crs_to_wkt(crs)) if crs.isValid() else None
@@ -102,7 +102,7 @@ class TraceInputs:
                            floor_geojson=self.parameterAsFile(parameters, FLOOR_MAP, context) or None,
                            floor_info=self.parameterAsFile(parameters, FLOOR_INFO, context) or None,
                            skip_bad_lines=skip_bad_lines)
-        for issue in trace.issues if warn else ():
+        for issue in trace.issues:
             feedback.pushWarning(f"[{issue.kind}] {issue.sensor}: {issue.message}")
         ref = trace.reference
         if need_reference_crs and ref is not None and len(ref) and ref.crs is None:

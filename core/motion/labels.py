@@ -8,6 +8,7 @@ vertical and horizontal speed), building entry/exit where it crosses a building
 outline through a door.  Whatever cannot be decided is reported, not guessed."""
 
 import csv
+import io
 from collections import Counter
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -20,6 +21,7 @@ from scipy.ndimage import uniform_filter1d
 from ..angles import wrap_angle
 from ..crs import LocalFrame, parse_crs
 from ..errors import InputError
+from ..traces.common import read_text
 from . import CLASSES
 
 CSV_FIELDS = ("trace_id", "t_start", "t_end", "class", "simulated", "source")
@@ -51,33 +53,29 @@ def check_segment(seg, where):
 
 
 def read_labels_csv(path):
-    """Segments from a CSV with a header ``trace_id,t_start,t_end,class`` (optional ``simulated``, ``source``)."""
+    """Segments from a CSV with a header ``trace_id,t_start,t_end,class`` (optional ``simulated``, ``source``);
+    read as any text table (UTF-8 or Latin-1, BOM dropped, a binary file refused: ``read_text``)."""
     path = Path(path)
-    try:
-        handle = path.open(newline="", encoding="utf-8")
-    except OSError as exc:
-        raise InputError(f"{path}: cannot open the labels file ({exc})") from exc
-    with handle:
-        reader = csv.DictReader(handle)
-        missing = [f for f in CSV_FIELDS[:4] if f not in (reader.fieldnames or [])]
-        if missing:
-            raise InputError(f"{path}: line 1: missing column(s) {', '.join(missing)}; expected a header "
-                             f"{','.join(CSV_FIELDS[:4])}[,simulated,source]")
-        out = []
-        for line, row in enumerate(reader, start=2):
-            where = f"{path}: line {line}"
-            try:
-                t0, t1 = float(row["t_start"]), float(row["t_end"])
-            except (TypeError, ValueError) as exc:
-                raise InputError(f"{where}: t_start/t_end must be numbers (s), got "
-                                 f"'{row['t_start']}', '{row['t_end']}'") from exc
-            sim = str(row.get("simulated") or "").strip().lower() in ("1", "true", "yes")
-            seg = LabelSegment(str(row["trace_id"]).strip(), t0, t1, str(row["class"]).strip(), sim,
-                               (row.get("source") or "csv").strip())
-            if not seg.trace_id:
-                raise InputError(f"{where}: field 'trace_id' is empty")
-            check_segment(seg, where)
-            out.append(seg)
+    reader = csv.DictReader(io.StringIO(read_text(path), newline=""))
+    missing = [f for f in CSV_FIELDS[:4] if f not in (reader.fieldnames or [])]
+    if missing:
+        raise InputError(f"{path}: line 1: missing column(s) {', '.join(missing)}; expected a header "
+                         f"{','.join(CSV_FIELDS[:4])}[,simulated,source]")
+    out = []
+    for line, row in enumerate(reader, start=2):
+        where = f"{path}: line {line}"
+        try:
+            t0, t1 = float(row["t_start"]), float(row["t_end"])
+        except (TypeError, ValueError) as exc:
+            raise InputError(f"{where}: t_start/t_end must be numbers (s), got "
+                             f"'{row['t_start']}', '{row['t_end']}'") from exc
+        sim = str(row.get("simulated") or "").strip().lower() in ("1", "true", "yes")
+        seg = LabelSegment(str(row["trace_id"]).strip(), t0, t1, str(row["class"]).strip(), sim,
+                           (row.get("source") or "csv").strip())
+        if not seg.trace_id:
+            raise InputError(f"{where}: field 'trace_id' is empty")
+        check_segment(seg, where)
+        out.append(seg)
     return out
 
 

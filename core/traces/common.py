@@ -291,9 +291,11 @@ def _check_span(t, order, name, source, lines):
         raise InputError(f"{name} time {ts[i + 1]:.6g} s is {dt[i]:.3g} s after the previous sample ({before}): a "
                          f"wrong timestamp? (gaps over {MAX_GAP_S:g} s are refused)", source=source, line=line,
                          field="time")
-    if ts[-1] - ts[0] > MAX_SPAN_S:
-        raise InputError(f"{name} samples span {ts[-1] - ts[0]:.3g} s, over the {MAX_SPAN_S:g} s a trace may "
-                         "last", source=source, line=_where(lines, int(order[-1]))[0], field="time")
+    span = ts[-1] - ts[0]
+    if span > MAX_SPAN_S:
+        hint = " (times in milliseconds where seconds are expected?)" if span / 1000.0 <= MAX_SPAN_S else ""
+        raise InputError(f"{name} samples span {span:.3g} s, over the {MAX_SPAN_S:g} s a trace may last{hint}",
+                         source=source, line=_where(lines, int(order[-1]))[0], field="time")
 
 
 def _check_values(name, t, values, errors, source, lines):

@@ -77,7 +77,7 @@ class ImportTrace(TraceInputs, PedNavAlgorithm):
 
     def process(self, parameters, context, feedback):
         skip = self.parameterAsBool(parameters, self.SKIP_BAD_LINES, context)
-        trace = self.read_trace(parameters, context, feedback, skip_bad_lines=skip, warn=False)
+        trace = self.read_trace(parameters, context, feedback, skip_bad_lines=skip)
         check_cancelled(feedback)
         text = summary_text(trace)
         for line in text.splitlines():

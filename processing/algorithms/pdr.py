@@ -113,6 +113,11 @@ class Pdr(TraceInputs, PedNavAlgorithm):
         check_cancelled(feedback)
         steps = run_pdr(trace, self.parameterAsDouble(parameters, self.HEIGHT, context), params, frame=frame,
                         progress=progress_callback(feedback, 0, 90))
+        if not len(steps):
+            acc = trace.acc
+            feedback.pushWarning(f"{trace.source}, field 'acc': no step detected in {acc.t[-1] - acc.t[0]:.0f} s of "
+                                 "accelerometer samples: the phone did not move like a walker's (lying still, or the "
+                                 "walk is not in this trace); the outputs are empty")
         begin, steps = resolve_start(trace, steps, frame, start, start_crs,
                                      optional_number(self, parameters, self.START_SIGMA, context),
                                      optional_number(self, parameters, self.START_TIME, context),
