@@ -32,6 +32,25 @@ def utm_crs_for_lonlat(lon, lat):
     return CRS.from_epsg((32600 if lat >= 0 else 32700) + zone)
 
 
+def check_coordinates_fit(crs, bounds, what="layer"):
+    """Refuse coordinates that cannot be in ``crs`` (pyproj CRS): metres labelled as degrees (beyond ±180° /
+    ±90°), or degrees labelled as metres (lon/lat-sized values spanning less than 1 m, a site 10⁻⁴ m wide).
+    ``bounds``: (xmin, ymin, xmax, ymax) of the data; nothing is checked when they are not finite."""
+    xmin, ymin, xmax, ymax = (float(b) for b in bounds)
+    if not np.isfinite([xmin, ymin, xmax, ymax]).all():
+        return
+    far = max(abs(xmin), abs(xmax)), max(abs(ymin), abs(ymax))
+    if crs.is_geographic and (far[0] > 180.0 or far[1] > 90.0):
+        raise InputError(f"coordinates up to ({far[0]:.6g}, {far[1]:.6g}) are beyond ±180° / ±90°, but the CRS "
+                         f"{crs.name} is in degrees: metres labelled as longitude/latitude? Set the layer's CRS "
+                         "(e.g. its UTM zone)", source=what)
+    width, height = xmax - xmin, ymax - ymin
+    if _is_metric(crs) and far[0] <= 180.0 and far[1] <= 90.0 and 0.0 < max(width, height) < 1.0:
+        raise InputError(f"coordinates ({xmin:.6g}, {ymin:.6g}) span {width:.2g} m × {height:.2g} m in the CRS "
+                         f"{crs.name} (metres): longitude/latitude labelled as metres? Set the layer's CRS "
+                         "(e.g. EPSG:4326)", source=what)
+
+
 @functools.lru_cache(maxsize=64)
 def _transformer(source, target, thread):
     """One Transformer per CRS pair and thread (building one costs ~15 ms: once per feature, it was 80 % of

@@ -34,6 +34,7 @@ from qgis.core import (
 from qgis.PyQt.QtCore import QCoreApplication, QDateTime, Qt, QVariant
 from qgis.PyQt.QtGui import QIcon
 
+from ..core.crs import check_coordinates_fit
 from ..core.errors import CancelledError, PedNavError
 from ..core.features import Feature, FeatureSet
 from ..core.log import get_logger
@@ -187,7 +188,8 @@ def _attribute_value(value):
 
 def feature_set(source, name=None, feedback=None):
     """Read a QGIS feature source or vector layer into a core ``FeatureSet``
-    (shapely geometries; NULL attributes become None)."""
+    (shapely geometries; NULL attributes become None).  Coordinates that cannot be in the layer's CRS (metres
+    labelled as degrees, or the reverse) are refused (:func:`pednav.core.crs.check_coordinates_fit`)."""
     fields = [f.name() for f in source.fields()]
     crs = source.sourceCrs() if hasattr(source, "sourceCrs") else source.crs()
     out = FeatureSet(name or (source.sourceName() if hasattr(source, "sourceName") else source.name()),
@@ -199,7 +201,31 @@ def feature_set(source, name=None, feedback=None):
         shp = None if geom is None or geom.isNull() else shapely.from_wkb(bytes(geom.asWkb()))
         attrs = {n: _attribute_value(feat[n]) for n in fields}
         out.features.append(Feature(feat.id(), shp, attrs, out.name))
+    geometries = [f.geometry for f in out.features if f.geometry is not None and not f.geometry.is_empty]
+    if out.crs and geometries:
+        check_coordinates_fit(CRS.from_user_input(out.crs), shapely.total_bounds(geometries), out.name)
     return out
+
+
+def repaired_polygons(fs, parameter, feedback):
+    """``fs`` with every invalid polygon (e.g. self-intersecting) repaired by ``make_valid``, and those with no
+    area left dropped; all of them named in one warning (``parameter``, feature id, why)."""
+    from ..core.maps.scenes import repair_polygon
+
+    issues, kept = [], []
+    for f in fs.features:
+        geometry = f.geometry
+        if geometry is not None and geometry.geom_type in ("Polygon", "MultiPolygon") and not geometry.is_valid:
+            f.geometry = repair_polygon(geometry, f"feature {f.fid}", issues)
+            if f.geometry is None:
+                continue
+        kept.append(f)
+    fs.features = kept
+    if issues:
+        feedback.pushWarning(f"{parameter}: {len(issues)} invalid polygon(s), fix the layer: "
+                             + "; ".join(f"{i.ref}: {i.message}" for i in issues[:5])
+                             + (f"; and {len(issues) - 5} more" if len(issues) > 5 else ""))
+    return fs
 
 
 def qgs_fields(spec):

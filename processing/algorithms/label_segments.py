@@ -13,7 +13,7 @@ from qgis.core import (
 from ...core.errors import InputError
 from ...core.features import Feature
 from ...core.motion.labels import LabelParams, derive_labels, write_labels_csv
-from ..base import PedNavAlgorithm, feature_set, write_features
+from ..base import PedNavAlgorithm, feature_set, repaired_polygons, write_features
 
 TABLE_FIELDS = [("trace_id", str), ("t_start", float), ("t_end", float), ("class", str), ("simulated", bool),
                 ("source", str), ("reason", str)]
@@ -76,7 +76,7 @@ class LabelSegments(PedNavAlgorithm):
         src = self.parameterAsSource(parameters, name, context)
         if src is None:
             return None, None
-        fs = feature_set(src, feedback=feedback)
+        fs = repaired_polygons(feature_set(src, feedback=feedback), name, feedback)
         feats = [f for f in fs.features if f.geometry is not None]
         if door_filter and feats and "type" in feats[0].attributes:
             feats = [f for f in feats if f.attributes.get("type") == "Do"]

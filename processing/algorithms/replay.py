@@ -23,7 +23,15 @@ from ...core.navgraph import NavGraph
 from ...core.replay import ReplayConfig, metric_graph, replay_crs, replay_steps, run_replay, transform_point
 from ...core.replay_tables import replay_tables
 from ...core.report import from_replay, write_report
-from ..base import PedNavAlgorithm, check_cancelled, crs_to_wkt, feature_set, progress_callback, write_table
+from ..base import (
+    PedNavAlgorithm,
+    check_cancelled,
+    crs_to_wkt,
+    feature_set,
+    progress_callback,
+    repaired_polygons,
+    write_table,
+)
 from ..trace_inputs import TraceInputs
 
 # filter parameters exposed as advanced numbers (name → Processing parameter name)
@@ -221,7 +229,8 @@ class Replay(TraceInputs, PedNavAlgorithm):
                 raise InputError("the START point has no CRS", field="START")
             start = transform_point(pt.x(), pt.y(), pt_crs, crs)
         walkable_src = self.parameterAsSource(parameters, self.WALKABLE, context)
-        walkable = feature_set(walkable_src, feedback=feedback) if walkable_src is not None else None
+        walkable = repaired_polygons(feature_set(walkable_src, feedback=feedback), self.WALKABLE, feedback) \
+            if walkable_src is not None else None
         steps = replay_steps(trace, config, progress=progress_callback(feedback, 0, 10))
         observer = self.make_observer(parameters, context, feedback, graph, trace, steps)
         check_cancelled(feedback)
