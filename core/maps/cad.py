@@ -169,7 +169,10 @@ def scenes_from_cad(entities, layer_roles=None, scale=None, level=0.0, gcps=None
         found = ", ".join(f"{n} ({c})" for n, c in sorted(names.items()))
         raise InputError(f"no CAD layer matches the walls or rooms role; layers found: {found}. "
                          "Map them with LAYER_ROLES, e.g. 'MyWalls*=walls;MyDoors*=doors'", source=entities.name)
-    issues = []
+    issues = [MapIssue("unused_layer_role", f"LAYER_ROLES pattern '{pattern}={role}' matches no layer of the DXF "
+                       f"(layers: {', '.join(sorted(names)[:20])})")
+              for pattern, role in roles if (pattern, role) not in DEFAULT_LAYER_ROLES
+              if not any(fnmatch.fnmatchcase(n.casefold(), pattern.casefold()) for n in names)]
     if gcps:
         if gcp_crs is None:
             raise InputError("GCP_CRS is needed with ground control points", field="GCP_CRS")

@@ -110,6 +110,7 @@ def scenes_from_plan(units, type_field, roles=None, level=None, level_field=None
     out = SceneSet(frame)
     unknown, no_geom = {}, 0
     doors, obstacles = [], {}
+    values_seen = {_normalise(f.attributes.get(type_field)) for f in units if f.attributes.get(type_field) is not None}
     for fs, forced in ((units, None), (openings, "door")):
         if fs is None:
             continue
@@ -148,6 +149,9 @@ def scenes_from_plan(units, type_field, roles=None, level=None, level_field=None
     progress(0.4, "obstacles and doors")
     if no_geom:
         out.issues.append(MapIssue("no_geometry", f"{no_geom} feature(s) without geometry skipped"))
+    for value in sorted(set(roles or {}) - values_seen - {v.split(".")[0] for v in values_seen}):
+        out.issues.append(MapIssue("unused_role", f"ROLE_MAP entry '{value}' matches no feature's {type_field} "
+                                   f"(values: {', '.join(sorted(values_seen)[:20]) or 'none'})"))
     for value, n in sorted(unknown.items()):
         out.issues.append(MapIssue("unknown_type", f"{n} feature(s) with {type_field}='{value}' have no role "
                                    "(skipped; map it with ROLE_MAP)"))

@@ -7,6 +7,8 @@ from ...core.pois import POI_FIELDS, extract_pois, poi_features
 from ..base import PedNavAlgorithm, write_features
 from ._maps_io import add_graph_inputs, add_scene_inputs, output_crs, read_graph, read_scene_set, reproject
 
+MAX_CORNER_MERGE = 50.0  # m: corners farther apart than a long corridor are not one place (1e12 merged them all)
+
 
 class ExtractPois(PedNavAlgorithm):
     CORNER_ANGLE = "CORNER_ANGLE"
@@ -32,9 +34,9 @@ class ExtractPois(PedNavAlgorithm):
         "Co: corners where the walkable direction turns by more than CORNER_ANGLE (default 60°) along "
         "corridors, halls, footways and sidewalks: bends of the edge polylines (they bend at obstacle "
         "corners) and graph nodes joining two such edges. On each level the two closest corners are merged "
-        f"until none is closer than CORNER_MERGE (default {DEFAULT_CORNER_MERGE:g} m; 0 keeps them all): each "
-        "cluster is one POI (its member nearest the cluster centroid), so that a corner detection is not "
-        "ambiguous.\n\n"
+        f"until none is closer than CORNER_MERGE (default {DEFAULT_CORNER_MERGE:g} m, at most "
+        f"{MAX_CORNER_MERGE:g} m; 0 keeps them all): each cluster is one POI (its member nearest the cluster "
+        "centroid), so that a corner detection is not ambiguous.\n\n"
         "Output: points with poi_id, type, level, source (what it came from), x, y, in the project CRS. It "
         "is a database: edit it by hand afterwards."
     )
@@ -47,7 +49,7 @@ class ExtractPois(PedNavAlgorithm):
                                                        maxValue=179.0))
         self.addParameter(QgsProcessingParameterNumber(self.CORNER_MERGE, self.tr("Corner merge distance (m)"),
                                                        QgsProcessingParameterNumber.Double, DEFAULT_CORNER_MERGE,
-                                                       minValue=0.0))
+                                                       minValue=0.0, maxValue=MAX_CORNER_MERGE))
         self.addParameter(QgsProcessingParameterFeatureSink(self.OUTPUT_POIS, self.tr("POIs")))
 
     def process(self, parameters, context, feedback):

@@ -1,5 +1,7 @@
 """pednav:importosm – scenes and portals from an OpenStreetMap file (indoor + outdoor)."""
 
+import math
+
 from qgis.core import QgsProcessingParameterBoolean, QgsProcessingParameterFile, QgsProcessingParameterString
 
 from ...core.errors import InputError
@@ -12,9 +14,12 @@ def parse_levels_param(text):
     """'0;1;2' → [0.0, 1.0, 2.0] (None when empty)."""
     parts = [p.strip() for p in (text or "").replace(",", ";").split(";") if p.strip()]
     try:
-        return [float(p) for p in parts] or None
+        levels = [float(p) for p in parts]
     except ValueError:
-        raise InputError(f"LEVELS '{text}' must be numbers separated by ';' (e.g. 0;1)", field="LEVELS") from None
+        levels = [math.nan]
+    if not all(math.isfinite(v) for v in levels):
+        raise InputError(f"LEVELS '{text}' must be finite numbers separated by ';' (e.g. 0;1)", field="LEVELS")
+    return levels or None
 
 
 def parse_widths_param(text):
