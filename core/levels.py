@@ -2,7 +2,8 @@
 
 Accepted forms: ``0``, ``-1``, ``0.5``, lists ``0;1`` and ranges ``-2--1``
 or ``1-3`` (integer steps; half-levels at the ends are kept).  Garbage raises
-``InputError`` naming the value.
+``InputError`` naming the value.  :func:`storey_level` reads the storey a file or
+layer name gives (``PlanEG`` → 0, ``Plan4OG`` → 4).
 """
 
 import math
@@ -13,6 +14,9 @@ from .errors import InputError
 _NUMBER = r"-?\d+(?:[.,]\d+)?"
 _RANGE = re.compile(rf"^\s*({_NUMBER})\s*-\s*({_NUMBER})\s*$")
 _SINGLE = re.compile(rf"^\s*({_NUMBER})\s*$")
+# a storey token at a word or camel-case boundary: EG / GF (ground), 1OG / 1.OG (German upper floors), UG / 2UG
+# (below ground), F1 (first floor = ground, the Microsoft competition's naming), B1 (first basement)
+_STOREY = re.compile(r"(?:^|(?<=[^A-Za-z])|(?<=[a-z]))(?:(EG|GF)|(\d+)\.?OG|(\d*)\.?UG|F(\d+)|B(\d+))(?![A-Za-z0-9])")
 
 
 def _number(text):
@@ -57,3 +61,22 @@ def parse_levels(value, repeat_on=None):
 def format_levels(levels):
     """Inverse of :func:`parse_levels` for a set of levels: ``'0;0.5;1'``."""
     return ";".join(f"{lv:g}" for lv in sorted(levels))
+
+
+def storey_level(name):
+    """The level a name gives by its storey token (see ``_STOREY``): ``PlanEG`` → 0, ``Plan1OG`` / ``1.OG``
+    → 1, ``UG`` → −1, ``2UG`` → −2, ``F1`` → 0, ``F3`` → 2, ``B1`` → −1; None when it names no storey or
+    several."""
+    found = [m.groups() for m in _STOREY.finditer(str(name or ""))]
+    if len(found) != 1:
+        return None
+    ground, upper, below, floor, basement = found[0]
+    if ground:
+        return 0.0
+    if upper is not None:
+        return float(int(upper))
+    if below is not None:
+        return -float(int(below or 1))
+    if floor is not None:
+        return float(int(floor) - 1)
+    return -float(int(basement))
