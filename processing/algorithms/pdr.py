@@ -113,6 +113,9 @@ class Pdr(TraceInputs, PedNavAlgorithm):
         check_cancelled(feedback)
         steps = run_pdr(trace, self.parameterAsDouble(parameters, self.HEIGHT, context), params, frame=frame,
                         progress=progress_callback(feedback, 0, 90))
+        if trace.step_count:  # a step counter's ground truth (Oxford)
+            feedback.pushInfo(f"ground-truth step count {trace.step_count}: {len(steps)} steps detected, "
+                              f"{100.0 * (len(steps) - trace.step_count) / trace.step_count:+.2f} %")
         if not len(steps):
             acc = trace.acc
             feedback.pushWarning(f"{trace.source}, field 'acc': no step detected in {acc.t[-1] - acc.t[0]:.0f} s of "
