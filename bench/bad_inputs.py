@@ -254,35 +254,38 @@ def _times(rows, f):
 
 
 TRACE_CASES = [
-    *trace_case("trace-json-list", ("importtrace", "pdr"), _list_json, "error",
+    *trace_case("trace-json-list", ("importtrace", "pdr", "replay"), _list_json, "error",
                 r"trace\.json.*expected a JSON object.*found a list", "trace.json"),
     *trace_case("timestamp-1e9", ("pdr", "replay"), acc_rows(lambda rows: set_cell(rows, 400, 0, "1e9")), "error",
                 r"acc\.csv.*line.*1e\+09.*(gap|after the previous)"),
     *trace_case("acc-in-ms", ("pdr",), _acc_in_ms, "error", r"acc\.csv.*milliseconds"),
-    *trace_case("acc-x1e300", ("pdr", "importtrace"), acc_rows(lambda rows: [[r[0], r[1] + "e300"] + r[2:]
+    *trace_case("acc-x1e300", ("pdr", "importtrace", "replay"), acc_rows(lambda rows: [[r[0], r[1] + "e300"] + r[2:]
                                                                              for r in rows]),
                 "error", r"acc\.csv.*line 2.*not finite or beyond"),
     *trace_case("timestamps-duplicated", ("pdr",), acc_rows(lambda rows: [r for r in rows for _ in (0, 1)]), "error",
                 r"acc\.csv.*repeat another"),
-    *trace_case("timestamps-equal", ("pdr",), acc_rows(lambda rows: _times(rows, lambda i, t: "5")), "error",
+    *trace_case("timestamps-equal", ("pdr", "replay"), acc_rows(lambda rows: _times(rows, lambda i, t: "5")), "error",
                 r"acc\.csv.*all \d+ acc timestamps are equal"),
-    *trace_case("rows-shuffled", ("pdr", "importtrace"), acc_rows(_shuffle), "error",
+    *trace_case("rows-shuffled", ("pdr", "importtrace", "replay"), acc_rows(_shuffle), "error",
                 r"acc\.csv.*go back in time.*shuffled"),
     *trace_case("no-accelerometer", ("pdr", "replay"), _no_acc, "error", r"no accelerometer"),
     *trace_case("no-accelerometer", ("importtrace",), _no_acc, "warning", r"missing_sensor"),
-    *trace_case("header-only-acc", ("pdr",), _header_only, "error", r"acc\.csv.*a header and no sample"),
-    *trace_case("text-time", ("pdr",), acc_rows(lambda rows: set_cell(rows, 10, 0, "yesterday")), "error",
+    *trace_case("header-only-acc", ("pdr", "importtrace"), _header_only, "error", r"acc\.csv.*a header and no sample"),
+    *trace_case("text-time", ("pdr", "importtrace"), acc_rows(lambda rows: set_cell(rows, 10, 0, "yesterday")), "error",
                 r"acc\.csv.*line 12.*non-numeric"),
     *trace_case("standing-still", ("pdr",), standing_still, "warning", r"walk, field 'acc': no step detected in 120 s"),
     *trace_case("standing-still", ("replay",), standing_still, "error", r"trace '.*' has no detected step"),
 ]
 
 
-def _reference_case(name, bad):
-    def build(folder):
-        return {"TRACE": str(walk(folder)), "REFERENCE": reference_table(folder, bad), "REFERENCE_CRS": "EPSG:32630",
-                **TRACE_OUTPUTS["pdr"]}
-    return Case(name, "pdr", build, "error", r"truth\.csv.*line 6.*not finite or beyond")
+def _reference_cases(name, bad):
+    cases = []
+    for alg in ("pdr", "replay", "importtrace"):
+        def build(folder, alg=alg):
+            return {"INPUT" if alg == "importtrace" else "TRACE": str(walk(folder)),
+                    "REFERENCE": reference_table(folder, bad), "REFERENCE_CRS": "EPSG:32630", **TRACE_OUTPUTS[alg]}
+        cases.append(Case(f"{name}-{alg}", alg, build, "error", r"truth\.csv.*line 6.*not finite or beyond"))
+    return cases
 
 
 def _evaluate_text_time(folder):
@@ -417,8 +420,8 @@ MAP_CASES = [
 ]
 
 OTHER_CASES = [
-    _reference_case("reference-inf", "inf"),
-    _reference_case("reference-1e308", "1e308"),
+    *_reference_cases("reference-inf", "inf"),
+    *_reference_cases("reference-1e308", "1e308"),
     Case("evaluate-text-time", "evaluate", _evaluate_text_time, "error", r"feature \d+.*field 'time'.*yesterday"),
     Case("labelsegments-self-intersecting-buildings", "labelsegments", _labelsegments_bowtie, "warning",
          r"BUILDINGS: 1 invalid polygon.*feature 1.*Self-intersection"),

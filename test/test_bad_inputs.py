@@ -9,6 +9,7 @@ from pyproj import CRS
 from pednav.bench.bad_inputs import CASES, run_case
 from pednav.core.crs import check_coordinates_fit
 from pednav.core.errors import InputError
+from pednav.core.levels import storey_level
 from pednav.processing.algorithms.importosm import parse_levels_param
 
 
@@ -26,8 +27,8 @@ def test_the_sweep_covers_the_issue_list():
                      "png-named-csv-as-labels", "centerline-spacing-0.001", "mesh-cell-0.05", "simulate-10000-km",
                      "plan-lonlat-labelled-utm", "plan-utm-labelled-4326", "cad-layer-roles-match-no-layer",
                      "osm-level-tag-garbage", "acc-x1e300-pdr", "timestamps-duplicated-pdr", "timestamps-equal-pdr",
-                     "rows-shuffled-pdr", "no-accelerometer-pdr", "header-only-acc-pdr", "reference-inf",
-                     "reference-1e308", "standing-still-pdr", "corner-merge-1e12", "pois-as-nodes"):
+                     "rows-shuffled-pdr", "no-accelerometer-pdr", "header-only-acc-pdr", "reference-inf-pdr",
+                     "reference-1e308-replay", "standing-still-pdr", "corner-merge-1e12", "pois-as-nodes"):
         assert expected in names
 
 
@@ -59,3 +60,48 @@ def test_levels_parameter_must_be_finite_numbers():
     for text in ("0;1e309", "ground;;-;1e309", "nan"):
         with pytest.raises(InputError, match=r"field 'LEVELS'.*finite numbers"):
             parse_levels_param(text)
+
+
+# ------------------------------------------------------------------ one command per dataset (docs/formats.md)
+
+@pytest.mark.parametrize("name, level", [("PlanEG", 0.0), ("Plan1OG", 1.0), ("Plan4OG", 4.0), ("planEG_polygon", 0.0),
+                                         ("2.OG", 2.0), ("UG", -1.0), ("2UG", -2.0), ("F1", 0.0), ("B1", -1.0),
+                                         ("plan", None), ("Gallery", None), ("BUG", None), ("EG_and_1OG", None)])
+def test_storey_from_a_file_or_layer_name(name, level):
+    assert storey_level(name) == level
+
+
+def test_importplan_takes_one_layer_per_floor_with_levels_from_their_names(run_alg, tmp_path):
+    """PlanEG and Plan1OG (the HCU naming) imported in one run: scenes on levels 0 and 1, stairs on both."""
+    from qgis.core import QgsProcessingException
+
+    from pednav.bench.bad_inputs import PLAN, plan
+    from pednav.core.features import read_ogr
+
+    paths = [plan(tmp_path, PLAN, name=name) for name in ("PlanEG", "Plan1OG")]
+    res = run_alg("importplan", {"INPUT": paths, "OUTPUT_SCENES": str(tmp_path / "scenes.gpkg"),
+                                 "OUTPUT_PORTALS": str(tmp_path / "portals.gpkg")})
+    scenes = read_ogr(res["OUTPUT_SCENES"])
+    kinds = sorted((f.attributes["kind"], str(f.attributes["level"])) for f in scenes)
+    assert kinds == [("corridor", "0"), ("corridor", "1"), ("room", "0"), ("room", "1"), ("stairs", "0"),
+                     ("stairs", "1")]
+
+    with pytest.raises(QgsProcessingException, match=r"layer 'plan' names no storey .*give LEVEL or LEVEL_FIELD"):
+        run_alg("importplan", {"INPUT": [plan(tmp_path, PLAN, name="plan")], "OUTPUT_SCENES": "memory:",
+                               "OUTPUT_PORTALS": "memory:"})
+
+
+@pytest.mark.slow
+def test_pdr_logs_the_oxford_ground_truth_step_count(run_alg, data_dir, tmp_path):
+    from qgis.core import QgsProcessingFeedback
+
+    class Log(QgsProcessingFeedback):
+        infos = []
+
+        def pushInfo(self, info):
+            self.infos.append(info)
+
+    res = run_alg("pdr", {"TRACE": str(data_dir / "oxford-step-counter-validation" / "user1_hand_1506421989895.csv"),
+                          "OUTPUT_STEPS": str(tmp_path / "s.gpkg"), "OUTPUT_TRACK": str(tmp_path / "t.gpkg")}, Log())
+    assert res["STEP_COUNT"] == 328
+    assert "ground-truth step count 326: 328 steps detected, +0.61 %" in Log.infos
