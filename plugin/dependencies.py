@@ -33,8 +33,9 @@ def install_hint(requirements):
     """How to install ``requirements`` into the Python that QGIS runs, per platform (--user: never over
     the numpy/scipy/pyproj QGIS ships)."""
     reqs = " ".join(f'"{r}"' for r in requirements)
-    return (f"PedNav needs these Python packages: {', '.join(requirements)}. Install them into QGIS's Python, "
-            f"then restart QGIS. Debian 12 / Ubuntu 23.04 and later: /usr/bin/python3 -m pip install --user "
+    return (f"PedNav needs these Python packages: {', '.join(requirements)}. Install them with PedNav › Install "
+            f"dependencies… or into QGIS's Python yourself, then restart QGIS. Debian 12 / Ubuntu 23.04 and later: "
+            f"/usr/bin/python3 -m pip install --user "
             f"--break-system-packages {reqs} (the flag is needed for --user installs there; nothing of the "
             f"system is replaced). Older Debian/Ubuntu and other Linux: python3 -m pip install --user {reqs}. "
             f"Windows: in the OSGeo4W Shell, python -m pip install --user {reqs}. macOS: "

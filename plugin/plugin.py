@@ -31,6 +31,7 @@ class PedNavPlugin:
         self.iface = iface
         self.provider = None
         self.actions = []
+        self.greyed = []  # (action, callback) disabled while a dependency is missing
         self.toolbar = None
         self.log_handler = None
         self.replay_dock = None
@@ -58,6 +59,8 @@ class PedNavPlugin:
         self.toolbar.setObjectName("PedNavToolbar")
         self._add_action("Check map layers…", self._open_algorithm("pednav:checklayers"), ICONS / "check.svg")
         self._add_action("Replay a walk…", self.show_replay_dock, ICONS / "replay.svg")
+        self._add_action(self.tr("Install dependencies…"), self.install_dependencies, ICONS / "install.svg",
+                         toolbar=False, always=True)
         self._add_action("Help", self.show_help, ICONS / "help.svg", toolbar=False, always=True)
         self._add_action("About PedNav…", self.show_about, ICON, toolbar=False, always=True)
 
@@ -68,6 +71,7 @@ class PedNavPlugin:
         if self.missing and not always:
             action.setEnabled(False)
             action.setToolTip(dependencies.install_hint(self.missing))
+            self.greyed.append((action, callback))
         else:
             action.triggered.connect(callback)
         self.iface.addPluginToMenu(MENU, action)
@@ -75,6 +79,46 @@ class PedNavPlugin:
             self.toolbar.addAction(action)
         self.actions.append(action)
         return action
+
+    def install_dependencies(self):
+        """Install the missing packages with QGIS's pip (--user), show its output, re-enable the actions
+        and register the algorithms when nothing required is missing any more, ask for a restart."""
+        from qgis.PyQt.QtWidgets import QMessageBox
+
+        from . import installer
+        from .install_dialog import InstallDialog
+
+        parent = self.iface.mainWindow()
+        requirements, qgis_owned = installer.split_missing(installer.all_missing())
+        if qgis_owned:
+            QMessageBox.warning(parent, self.tr("PedNav"), self.tr(
+                "{0} must come with QGIS itself (PedNav never installs them with pip): update or repair your "
+                "QGIS installation (OSGeo4W Setup on Windows, your distribution's python3-numpy, python3-scipy, "
+                "python3-pyproj on Linux).").format(", ".join(qgis_owned)))
+        if not requirements:
+            if not qgis_owned:
+                QMessageBox.information(parent, self.tr("PedNav"), self.tr("All PedNav dependencies are installed."))
+            return None
+        dialog = InstallDialog(requirements, parent)
+        dialog.show()
+        if dialog.run():
+            self.missing = dependencies.missing()
+            if not self.missing:
+                for action, callback in self.greyed:
+                    action.triggered.connect(callback)
+                    action.setEnabled(True)
+                    action.setToolTip(action.text())
+                self.greyed = []
+                self.initProcessing()
+            QMessageBox.information(parent, self.tr("PedNav"), self.tr(
+                "The dependencies are installed. Please restart QGIS."))
+        return dialog
+
+    @staticmethod
+    def tr(text):
+        from qgis.PyQt.QtCore import QCoreApplication
+
+        return QCoreApplication.translate("PedNav", text)
 
     def _open_algorithm(self, alg_id):
         def open_dialog():
@@ -127,6 +171,7 @@ class PedNavPlugin:
             if self.iface is not None:
                 self.iface.removePluginMenu(MENU, action)
         self.actions = []
+        self.greyed = []
         if self.toolbar is not None:
             self.toolbar.deleteLater()
             self.toolbar = None

@@ -39,15 +39,15 @@ def test_gui_menu_and_toolbar(plugin, qgis_iface, monkeypatch):
     plugin.initGui()
     try:
         names = [a.text() for a in plugin.actions]
-        assert names == ["Check map layers…", "Replay a walk…", "Help", "About PedNav…"]
+        assert names == ["Check map layers…", "Replay a walk…", "Install dependencies…", "Help", "About PedNav…"]
         assert plugin.toolbar is not None and len(plugin.toolbar.actions()) == 2
         icons = [a.icon().pixmap(16, 16).toImage() for a in plugin.actions]
-        assert len({bytes(i.constBits().asarray(i.sizeInBytes())) for i in icons}) == 4, "two actions share an icon"
+        assert len({bytes(i.constBits().asarray(i.sizeInBytes())) for i in icons}) == 5, "two actions share an icon"
         opened, shown = [], []
         monkeypatch.setattr(QDesktopServices, "openUrl", lambda url: opened.append(url.toString()))
         monkeypatch.setattr(QMessageBox, "about", lambda parent, title, text: shown.append(text))
-        plugin.actions[2].trigger()
         plugin.actions[3].trigger()
+        plugin.actions[4].trigger()
         meta = plugin_module.plugin_metadata()
         assert opened == [meta["homepage"]]
         assert f"PedNav {meta['version']}" in shown[0] and "GNU GENERAL PUBLIC LICENSE Version 2" in shown[0]
@@ -172,8 +172,9 @@ def test_missing_dependencies_grey_the_actions(qgis_app, qgis_iface, monkeypatch
     instance = PedNavPlugin(qgis_iface)
     instance.initGui()
     try:
-        assert instance.provider is None and len(instance.actions) == 4
-        for action in instance.actions[:2]:  # Help and About stay usable
+        assert instance.provider is None and len(instance.actions) == 5
+        assert all(action.isEnabled() for action in instance.actions[2:])  # Install, Help and About
+        for action in instance.actions[:2]:
             assert not action.isEnabled()
             assert "shapely>=2.0" in action.toolTip()
             action.trigger()  # a disabled action runs nothing
