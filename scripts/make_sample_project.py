@@ -99,12 +99,13 @@ def _context_style(layer, fill, outline):
 
 def make_project(path=PROJECT):
     from qgis.core import (
+        QgsApplication,
         QgsCoordinateReferenceSystem,
         QgsExpressionContextUtils,
         QgsProject,
-        QgsRectangle,
         QgsReferencedRectangle,
     )
+    from qgis.gui import QgsMapCanvas
 
     from pednav.core.features import ogr_layer_names
     from pednav.plugin import styling
@@ -152,13 +153,51 @@ def make_project(path=PROJECT):
     add(site, road)
 
     QgsExpressionContextUtils.setProjectVariable(project, "pednav_trace", f"resources/sample/walks/{DEFAULT_WALK}")
-    edges = project.mapLayersByName("graph edges")[0]
-    extent = QgsRectangle(edges.extent())
-    extent.grow(12.0)
+    scenes = project.mapLayersByName("scenes")[0]
+    extent = _project_extent(project, scenes)
     project.viewSettings().setDefaultViewExtent(QgsReferencedRectangle(extent, crs))
+    _add_level_bookmarks(project, scenes)
+    canvas = QgsMapCanvas()  # writes the <mapcanvas> extent QGIS Desktop opens the project on
+    canvas.setObjectName("theMapCanvas")
+    canvas.setDestinationCrs(crs)
+    canvas.resize(1200, 800)
+    canvas.show()  # the map settings take the widget's size once it is shown and the events processed
+    QgsApplication.processEvents()
+    canvas.setExtent(extent)
     if not project.write(str(path)):
         sys.exit(f"cannot write {path}: {project.error()}")
-    print(f"wrote {path} ({len(project.mapLayers())} layers)")
+    print(f"wrote {path} ({len(project.mapLayers())} layers, {len(project.bookmarkManager().bookmarks())} bookmarks)")
+
+
+def _project_extent(project, layer, margin=12.0, expression=None):
+    """The extent of ``layer``'s features (matching ``expression``) in the project CRS, grown by ``margin`` m."""
+    from qgis.core import QgsCoordinateTransform, QgsFeatureRequest, QgsRectangle
+
+    request = QgsFeatureRequest()
+    if expression:
+        request.setFilterExpression(expression)
+    transform = QgsCoordinateTransform(layer.crs(), project.crs(), project)
+    extent = QgsRectangle()
+    extent.setMinimal()
+    for feature in layer.getFeatures(request):
+        extent.combineExtentWith(transform.transformBoundingBox(feature.geometry().boundingBox()))
+    extent.grow(margin)
+    return extent
+
+
+def _add_level_bookmarks(project, scenes):
+    """One spatial bookmark per level: the extent of the scenes on it ("0;1" stairs count on both)."""
+    from qgis.core import QgsBookmark, QgsReferencedRectangle
+
+    levels = sorted({float(v) for f in scenes.getFeatures() for v in str(f["level"]).split(";") if v})
+    for level in levels:
+        label = f"{level:g}"
+        bookmark = QgsBookmark()
+        bookmark.setName(f"Level {label}")
+        bookmark.setGroup("PedNav sample")
+        bookmark.setExtent(QgsReferencedRectangle(_project_extent(
+            project, scenes, 4.0, f"array_contains(string_to_array(\"level\", ';'), '{label}')"), project.crs()))
+        project.bookmarkManager().addBookmark(bookmark)
 
 
 def main():
@@ -169,7 +208,7 @@ def main():
         build_site()
     from qgis.core import QgsApplication
 
-    app = QgsApplication([], False)
+    app = QgsApplication([], True)  # a map canvas needs the GUI (offscreen)
     app.initQgis()
     make_project()
     app.exitQgis()

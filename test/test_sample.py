@@ -111,3 +111,62 @@ def test_sample_project_layers_valid_and_paths_relative(qgis_app, tmp_path):
         assert not Path(trace).is_absolute() and (tmp_path / trace / "trace.json").exists()
     finally:
         project.clear()
+
+
+def _signature(path, layer, fields):
+    """The sorted attribute tuples ``fields`` of every feature of ``layer`` in ``path``."""
+    from pednav.core.features import read_ogr
+
+    return sorted(tuple(f.attributes[name] for name in fields) for f in read_ogr(path, layer))
+
+
+GRAPH_SIGNATURE = {"nodes": ("node_id", "kind", "level"), "edges": ("node_a", "node_b", "kind", "scene_id"),
+                   "pois": ("poi_id", "type", "level")}
+
+
+def test_shipped_sample_site_is_what_todays_algorithms_build(run_alg, tmp_path):
+    """resources/sample/campus.gpkg = importosm → buildportalgraph → extractpois on campus.osm today (the osm
+    itself is what make_sample_site.py writes: test_site_generator_is_deterministic). Stale? Run
+    ``scripts/make_sample_project.py --build``."""
+    osm = SAMPLE / "campus.osm"
+    out = {name: str(tmp_path / f"{name}.gpkg") for name in ("scenes", "portals", "nodes", "edges", "pois")}
+    run_alg("importosm", {"INPUT": str(osm), "OUTPUT_SCENES": out["scenes"], "OUTPUT_PORTALS": out["portals"]})
+    run_alg("buildportalgraph", {"SCENES": out["scenes"], "PORTALS": out["portals"], "OUTPUT_NODES": out["nodes"],
+                                 "OUTPUT_EDGES": out["edges"]})
+    run_alg("extractpois", {"SCENES": out["scenes"], "PORTALS": out["portals"], "EDGES": out["edges"],
+                            "NODES": out["nodes"], "OUTPUT_POIS": out["pois"]})
+    shipped = SAMPLE / "campus.gpkg"
+    for layer, fields in GRAPH_SIGNATURE.items():
+        built = _signature(out[layer], None, fields)
+        assert _signature(shipped, layer, fields) == built, f"campus.gpkg '{layer}' is stale ({len(built)} built)"
+    assert len(_signature(shipped, "scenes", ("scene_id",))) == len(_signature(out["scenes"], None, ("scene_id",)))
+
+
+def test_sample_project_opens_on_the_campus_with_a_bookmark_per_level(qgis_app, tmp_path):
+    """QGIS Desktop opens a project on its <mapcanvas> extent: it must frame the campus (in the project CRS),
+    and each level has a bookmark framing that level's scenes."""
+    import xml.etree.ElementTree as ET
+
+    from qgis.core import QgsCoordinateTransform, QgsProject, QgsRectangle
+
+    with zipfile.ZipFile(PROJECT) as z:
+        root = ET.fromstring(z.read(next(n for n in z.namelist() if n.endswith(".qgs"))))
+    canvas = root.find("mapcanvas[@name='theMapCanvas']/extent")
+    view = QgsRectangle(*(float(canvas.find(k).text) for k in ("xmin", "ymin", "xmax", "ymax")))
+    project = QgsProject.instance()
+    assert project.read(str(copy_sample_project(tmp_path)))
+    try:
+        scenes = project.mapLayersByName("scenes")[0]
+        to_project = QgsCoordinateTransform(scenes.crs(), project.crs(), project)
+        campus = to_project.transformBoundingBox(scenes.extent())
+        assert view.contains(campus) and view.width() < 3 * campus.width(), (view.toString(), campus.toString())
+        assert project.viewSettings().defaultViewExtent().contains(campus)
+        bookmarks = sorted(project.bookmarkManager().bookmarks(), key=lambda b: b.name())
+        assert [b.name() for b in bookmarks] == ["Level 0", "Level 1"]
+        for level, bookmark in enumerate(bookmarks):
+            on_level = [to_project.transformBoundingBox(f.geometry().boundingBox()) for f in scenes.getFeatures()
+                        if str(level) in str(f["level"]).split(";")]
+            assert on_level and all(bookmark.extent().contains(box) for box in on_level), bookmark.name()
+        assert bookmarks[1].extent().width() < bookmarks[0].extent().width()  # only building A has a level 1
+    finally:
+        project.clear()
