@@ -21,13 +21,14 @@ from qgis.PyQt.QtCore import Qt
 from qgis.PyQt.QtGui import QColor
 
 from ..core.motion.detection import detection_records
+from ..core.palette import palette, run_colour
 from . import styling
 
-FILTERED = QColor("#1f4fd1")
-PDR = QColor("#ef6c00")
-REFERENCE = QColor("#212121")
-ACCEPTED = QColor("#2e7d32")
-REJECTED = QColor("#c62828")
+FILTERED = QColor(run_colour("graph"))
+PDR = QColor(run_colour("pdr"))
+REFERENCE = QColor(run_colour("reference"))
+ACCEPTED = QColor(palette()["detections"]["accepted"])
+REJECTED = QColor(palette()["detections"]["rejected"])
 
 
 def _marker(canvas, icon, colour, size, width=2, fill=None):

@@ -10,8 +10,11 @@ from matplotlib.figure import Figure
 from qgis.PyQt.QtCore import pyqtSignal
 from qgis.PyQt.QtWidgets import QSizePolicy
 
-RUN_STYLE = {"graph": ("filtered", "#1f4fd1", "-"), "surface": ("surface filter", "#8e24aa", "-"),
-             "pdr": ("PDR only", "#ef6c00", "--")}
+from ..core.palette import palette, run_colour
+
+RUN_STYLE = {"graph": ("filtered", run_colour("graph"), "-"), "surface": ("surface filter", run_colour("surface"), "-"),
+             "pdr": ("PDR only", run_colour("pdr"), "--")}
+SERIES = palette()["series"]
 
 
 class ReplayPlots(FigureCanvasQTAgg):
@@ -36,7 +39,7 @@ class ReplayPlots(FigureCanvasQTAgg):
         for ax in (self.ax_error, self.ax_k, self.ax_beta, self.ax_neff):
             ax.clear()
         self.ax_error.text(0.5, 0.5, "run a replay to see its plots", ha="center", va="center",
-                           transform=self.ax_error.transAxes, color="#757575")
+                           transform=self.ax_error.transAxes, color=SERIES["muted"])
         self.cursors = []
         self.draw_idle()
 
@@ -62,23 +65,23 @@ class ReplayPlots(FigureCanvasQTAgg):
             ax.legend(loc="upper left", fontsize=7, frameon=False)
         else:
             ax.text(0.5, 0.5, "no reference: no error", ha="center", va="center", transform=ax.transAxes,
-                    color="#757575")
+                    color=SERIES["muted"])
         ax.set_ylabel("error (m)", fontsize=8)
         ax.set_ylim(bottom=0)
-        self.ax_k.plot(t, f["k"], color="#00796b", lw=1.2)
-        self.ax_k.set_ylabel("k̂ (step scale)", fontsize=8, color="#00796b")
-        self.ax_beta.plot(t, np.degrees(f["beta"]), color="#c2185b", lw=0.9, alpha=0.8)
-        self.ax_beta.set_ylabel("β̂ (°)", fontsize=8, color="#c2185b")
+        self.ax_k.plot(t, f["k"], color=SERIES["k"], lw=1.2)
+        self.ax_k.set_ylabel("k̂ (step scale)", fontsize=8, color=SERIES["k"])
+        self.ax_beta.plot(t, np.degrees(f["beta"]), color=SERIES["beta"], lw=0.9, alpha=0.8)
+        self.ax_beta.set_ylabel("β̂ (°)", fontsize=8, color=SERIES["beta"])
         neff = np.asarray(f["neff"], dtype=float)
         np_total = float(getattr(result.config, "particles", 0) or 0)
         frac = neff / np_total if np_total > 0 else neff
-        self.ax_neff.plot(t, frac, color="#455a64", lw=1.0)
+        self.ax_neff.plot(t, frac, color=SERIES["neff"], lw=1.0)
         resampled = np.asarray(f["resampled"], dtype=bool)
         if resampled.any():
-            self.ax_neff.plot(t[resampled], frac[resampled], "|", color="#90a4ae", ms=5, label="resampled")
+            self.ax_neff.plot(t[resampled], frac[resampled], "|", color=SERIES["resampled"], ms=5, label="resampled")
         recovered = np.asarray(f["recovered"], dtype=bool)
         if recovered.any():
-            self.ax_neff.plot(t[recovered], frac[recovered], "v", color="#c62828", ms=5, label="recovered")
+            self.ax_neff.plot(t[recovered], frac[recovered], "v", color=SERIES["recovered"], ms=5, label="recovered")
         if resampled.any() or recovered.any():
             self.ax_neff.legend(loc="upper right", fontsize=7, frameon=False)
         self.ax_neff.set_ylabel("Neff / Np" if np_total > 0 else "Neff", fontsize=8)
@@ -87,7 +90,8 @@ class ReplayPlots(FigureCanvasQTAgg):
             a.tick_params(labelsize=7)
             if a is not self.ax_beta:
                 a.grid(True, lw=0.3, alpha=0.6)
-        self.cursors = [a.axvline(t[0], color="#d32f2f", lw=1.0) for a in (self.ax_error, self.ax_k, self.ax_neff)]
+        self.cursors = [a.axvline(t[0], color=SERIES["cursor"], lw=1.0)
+                        for a in (self.ax_error, self.ax_k, self.ax_neff)]
         self.draw_idle()
 
     def set_step(self, i):

@@ -41,37 +41,32 @@ from qgis.PyQt.QtGui import QColor, QFont  # noqa: E402
 
 OUT = Path(__file__).resolve().parent.parent / "resources" / "styles"
 
+from _bootstrap import import_pednav  # noqa: E402
+
+import_pednav()
+from pednav.core.palette import palette  # noqa: E402
+
+COLOURS = palette()
 #: Error classes (m) and colours, green (good) to dark red (lost).
-ERROR_CLASSES = [(0, 1, "#1a9850"), (1, 2, "#66bd63"), (2, 3, "#a6d96a"), (3, 5, "#fee08b"), (5, 10, "#fdae61"),
-                 (10, 20, "#f46d43"), (20, None, "#a50026")]
+ERROR_CLASSES = [tuple(c) for c in COLOURS["error_classes"]]
 #: POI / detection types: (label, marker shape, colour, angle).
-POI_TYPES = {
-    "Co": ("corner", "diamond", "#7b3294", 0),
-    "US": ("top of stairs", "triangle", "#c2185b", 0),
-    "DS": ("bottom of stairs", "triangle", "#e65100", 180),
-    "E": ("elevator", "square", "#00796b", 0),
-    "Do": ("building door", "pentagon", "#1565c0", 0),
-}
-TRACK_KINDS = {
-    "filtered": ("graph particle filter", "#1f4fd1", 0.9, "solid"),
-    "surface": ("surface particle filter", "#8e24aa", 0.6, "solid"),
-    "pdr": ("PDR only", "#ef6c00", 0.6, "dash"),
-    "reference": ("reference (ground truth)", "#212121", 0.5, "dot"),
-}
-EDGE_KINDS = {
-    "corridor": "#5d4037", "room": "#8d6e63", "hall": "#a1887f", "footway": "#2e7d32", "sidewalk": "#558b2f",
-    "crossing": "#f9a825", "square": "#00897b", "stairs": "#c62828", "elevator": "#00796b", "open_area": "#78909c",
-}
-SCENE_KINDS = {
-    "room": "#f3e5d0", "corridor": "#e8d9b5", "hall": "#efe0c0", "footway": "#dcedc8", "sidewalk": "#e6ee9c",
-    "crossing": "#fff59d", "square": "#c8e6c9", "stairs": "#ffcdd2", "elevator": "#b2dfdb", "open_area": "#eceff1",
-}
-PORTAL_KINDS = {
-    "door": ("#6d4c41", "circle"), "building_entrance": ("#1565c0", "pentagon"),
-    "corridor_end": ("#8d6e63", "circle"), "footway_end": ("#2e7d32", "circle"),
-    "junction": ("#33691e", "circle"), "crossing": ("#f9a825", "circle"),
-    "stairs_end": ("#c62828", "triangle"), "elevator_door": ("#00796b", "square"),
-}
+POI_TYPES = {poi: (label, shape, COLOURS["poi_types"][poi], angle) for poi, (label, shape, angle) in {
+    "Co": ("corner", "diamond", 0),
+    "US": ("top of stairs", "triangle", 0),
+    "DS": ("bottom of stairs", "triangle", 180),
+    "E": ("elevator", "square", 0),
+    "Do": ("building door", "pentagon", 0),
+}.items()}
+TRACK_KINDS = {kind: (label, COLOURS["runs"][run], width, style) for kind, (label, run, width, style) in {
+    "filtered": ("graph particle filter", "graph", 0.9, "solid"),
+    "surface": ("surface particle filter", "surface", 0.6, "solid"),
+    "pdr": ("PDR only", "pdr", 0.6, "dash"),
+    "reference": ("reference (ground truth)", "reference", 0.5, "dot"),
+}.items()}
+EDGE_KINDS = COLOURS["edge_kinds"]
+SCENE_KINDS = COLOURS["scene_kinds"]
+PORTAL_SHAPES = {"building_entrance": "pentagon", "stairs_end": "triangle", "elevator_door": "square"}
+PORTAL_KINDS = {kind: (colour, PORTAL_SHAPES.get(kind, "circle")) for kind, colour in COLOURS["portal_kinds"].items()}
 
 
 def marker(colour, shape="circle", size=2.0, outline="#ffffff", angle=0, width=0.2):
@@ -100,7 +95,7 @@ def trajectory(layer):
         label = f"{lo}–{hi} m" if hi is not None else f"≥ {lo} m"
         root.appendChild(QgsRuleBasedRenderer.Rule(marker(colour, size=1.8, outline="#303030", width=0.1),
                                                    filterExp=expr, label=f"error {label}"))
-    root.appendChild(QgsRuleBasedRenderer.Rule(marker("#9e9e9e", size=1.4, outline="#616161", width=0.1),
+    root.appendChild(QgsRuleBasedRenderer.Rule(marker(COLOURS["no_error"], size=1.4, outline="#616161", width=0.1),
                                                filterExp='"error" IS NULL', label="no reference"))
     layer.setRenderer(rule_based(root))
 
@@ -165,7 +160,7 @@ def nodes(layer):
 
 def scenes(layer):
     cats = [QgsRendererCategory(kind, QgsFillSymbol.createSimple(
-        {"color": colour, "outline_color": "#9e9e9e", "outline_width": "0.15"}), kind)
+        {"color": colour, "outline_color": COLOURS["scene_outline"], "outline_width": "0.15"}), kind)
         for kind, colour in SCENE_KINDS.items()]
     layer.setRenderer(QgsCategorizedSymbolRenderer("kind", cats))
 
