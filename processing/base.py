@@ -18,6 +18,7 @@ import numpy as np
 import shapely
 from pyproj import CRS
 from qgis.core import (
+    Qgis,
     QgsCoordinateReferenceSystem,
     QgsFeature,
     QgsFeatureSink,
@@ -27,6 +28,7 @@ from qgis.core import (
     QgsProcessingAlgorithm,
     QgsProcessingException,
     QgsProcessingOutputLayerDefinition,
+    QgsProcessingParameterEnum,
     QgsProcessingParameterNumber,
     QgsProviderRegistry,
     QgsWkbTypes,
@@ -132,6 +134,27 @@ class PedNavAlgorithm(QgsProcessingAlgorithm):
 
     def process(self, parameters, context, feedback):  # pragma: no cover - abstract
         raise NotImplementedError
+
+    def report_context(self, parameters, context):
+        """What an HTML report shows it was made from: every input given (files and layers), every other
+        parameter's value, defaults included (enums by their label), each as "label (NAME)" so that the run can be
+        repeated with qgis_process, the PedNav and QGIS versions, the date (core knows no QGIS)."""
+        from ..core.report import ReportContext
+
+        inputs, values = {}, {}
+        for definition in self.parameterDefinitions():
+            if definition.isDestination():
+                continue
+            value = parameters.get(definition.name(), definition.defaultValue())
+            if value is None or value == "":
+                continue
+            if isinstance(definition, QgsProcessingParameterEnum):
+                text = definition.options()[self.parameterAsEnum(parameters, definition.name(), context)]
+            else:
+                text = definition.valueAsPythonString(value, context).strip("'\"")
+            layer_like = definition.type() in ("source", "vector", "raster", "layer", "multilayer", "file")
+            (inputs if layer_like else values)[f"{definition.description()} ({definition.name()})"] = text
+        return ReportContext(inputs, values, {"PedNav": plugin_metadata()["version"], "QGIS": Qgis.QGIS_VERSION})
 
 
 def progress_callback(feedback, start=0.0, end=100.0):

@@ -120,7 +120,7 @@ def test_detectpois_and_bad_model(run_alg, trained, tmp_path):
         run_alg("detectpois", {"INPUT": back, "MODEL": str(bad), "POIS": poi_layer(), "OUTPUT_DETECTIONS": "memory:"})
 
 
-def test_replay_with_poi_resets(run_alg, trained):
+def test_replay_with_poi_resets(run_alg, trained, tmp_path):
     from qgis.core import QgsVectorLayer
 
     edges = QgsVectorLayer(f"{CAMPUS}|layername=edges", "edges", "ogr")
@@ -128,9 +128,13 @@ def test_replay_with_poi_resets(run_alg, trained):
     res = run_alg("replay", {"TRACE": str(WALKS / "campus_tour_back" / "trace.json"), "EDGES": edges, "PARTICLES": 300,
                              "MODEL": trained["OUTPUT_MODEL"], "POIS": poi_layer(), "POI_RADIUS": 10.0,
                              "OUTPUT_TRAJECTORY": "memory:", "OUTPUT_LINES": "memory:",
-                             "OUTPUT_DETECTIONS": "memory:"})
+                             "OUTPUT_DETECTIONS": "memory:", "OUTPUT_REPORT": str(tmp_path / "report.html")})
     det = list(res["OUTPUT_DETECTIONS"].getFeatures())
     accepted = [f for f in det if f["accepted"]]
     assert accepted and all(f["jump"] <= 10.0 for f in accepted)
+    html = Path(res["OUTPUT_REPORT"]).read_text(encoding="utf-8")  # the report lists every detection
+    assert f"POI detections: {len(accepted)} accepted of {len(det)}" in html
+    assert html.count("<tr class='accepted'>") == len(accepted)
+    assert html.count("<tr class='rejected'>") == len(det) - len(accepted)
     traj = list(res["OUTPUT_TRAJECTORY"].getFeatures())
     assert sum(f["observations"] for f in traj) >= 1

@@ -52,6 +52,14 @@ def test_replay_outputs(replayed):
     assert runs["filtered"]["mean"] < runs["pdr"]["mean"]
     html = Path(res["OUTPUT_REPORT"]).read_text(encoding="utf-8")
     assert html.count("data:image/png;base64,") >= 5
+    from qgis.core import Qgis
+
+    from pednav.plugin.metadata import plugin_metadata
+
+    assert f"with PedNav {plugin_metadata()['version']}, QGIS {Qgis.QGIS_VERSION}." in html
+    assert f"(TRACE)</th><td>{WALK}</td>" in html and f"(EDGES)</th><td>{EDGES}</td>" in html  # the inputs
+    assert "<th>Particles (PARTICLES)</th><td>1000</td>" in html and "(SEED)</th><td>4</td>" in html
+    assert "(VANISH_LIKELIHOOD)</th><td>1e-08</td>" in html  # defaults too: the run can be repeated
 
 
 def test_evaluate_compares_layers(replayed, run_alg, tmp_path):

@@ -8,7 +8,7 @@ from shapely.geometry import LineString
 from pednav.core.errors import CancelledError, InputError
 from pednav.core.filter.synthetic import graph_from_lines, walk
 from pednav.core.replay import PER_STEP_FIELDS, ReplayConfig, run_replay
-from pednav.core.report import from_replay, html_report
+from pednav.core.report import from_replay, html_report, level_map
 from pednav.core.trace import Reference, Steps
 
 X0, Y0 = 500000.0, 5930000.0
@@ -50,7 +50,7 @@ def test_outputs_and_baselines(case):
     for arr in list(r.filtered.values()) + list(r.surface.values()):
         if arr.dtype.kind == "f":
             assert np.isfinite(arr).all()
-    text = html_report([from_replay("L", r)], edges=g.edge_geometry)
+    text = html_report([from_replay("L", r)], layers=level_map(r.crs, g))
     assert "surface" in text and text.count("base64") >= 5
 
 

@@ -135,7 +135,7 @@ class Evaluate(PedNavAlgorithm):
             feedback.pushInfo(f"{layer.name()}: {st['n']} points evaluated, mean error {mean}; {floors}")
             per_step = errors_at_steps(t, x, y, lv, ref).error
             traces.append(TraceReport(layer.name(), {layer.name(): (t, x, y, lv)},
-                                      {layer.name(): (t, per_step)}, {layer.name(): st}, {}, (ref.x, ref.y),
+                                      {layer.name(): (t, per_step)}, {layer.name(): st}, {}, (ref.x, ref.y, ref.level),
                                       [floors]))
             feedback.setProgress(100.0 * (i + 1) / len(layers))
         table = write_features(self, parameters, self.OUTPUT_TABLE, context, rows, TABLE_FIELDS,
@@ -143,7 +143,8 @@ class Evaluate(PedNavAlgorithm):
         outputs = {self.OUTPUT_TABLE: table}
         report = self.parameterAsFileOutput(parameters, self.OUTPUT_REPORT, context)
         if report:
-            write_report(report, traces, title="PedNav trajectory evaluation")
+            write_report(report, traces, title="PedNav trajectory evaluation",
+                         context=self.report_context(parameters, context))
             outputs[self.OUTPUT_REPORT] = report
         return outputs
 

@@ -22,7 +22,7 @@ from ...core.filter.params import PARAMETER_HELP, FilterParams
 from ...core.navgraph import NavGraph
 from ...core.replay import ReplayConfig, metric_graph, replay_crs, replay_steps, run_replay, transform_point
 from ...core.replay_tables import replay_tables
-from ...core.report import from_replay, write_report
+from ...core.report import from_replay, level_map, write_report
 from ..base import PedNavAlgorithm, check_cancelled, crs_to_wkt, feature_set, progress_callback, write_table
 from ..trace_inputs import TraceInputs
 
@@ -244,9 +244,10 @@ class Replay(TraceInputs, PedNavAlgorithm):
                                                      out_crs)
         report = self.parameterAsFileOutput(parameters, self.OUTPUT_REPORT, context)
         if report:
-            write_report(report, [from_replay(name, result)],
+            write_report(report, [from_replay(name, result, observer.detections if observer is not None else ())],
                          title=f"PedNav replay: {trace.name}",
-                         edges=graph.edge_geometry if graph is not None and graph.crs == result.crs else None)
+                         layers=level_map(result.crs, metric_graph(graph) if graph is not None else None, walkable),
+                         context=self.report_context(parameters, context))
             outputs[self.OUTPUT_REPORT] = report
         outputs.update(self.write_extra_outputs(parameters, context, tables, out_crs))
         feedback.setProgress(100)
