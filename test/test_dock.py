@@ -1,6 +1,9 @@
 """The replay dock driven like a user would: inputs, Run in a QgsTask, slider, plots, level filter,
 cancel, never overwriting, errors in the message bar, and the styled GeoPackage layers it adds."""
 
+import os
+import subprocess
+import sys
 import time
 from pathlib import Path
 
@@ -221,3 +224,76 @@ def test_the_dock_and_the_temporal_controller_move_together(dock, edges, project
     end = navigation.dateTimeRangeForFrameNumber(navigation.currentFrameNumber()).end().toMSecsSinceEpoch()
     i = dock.slider.value()
     assert when[i] <= end and (i == len(when) - 1 or when[i + 1] > end) and i > 120
+
+
+# GUI = batch: the dock's run path (form → QgsTask → GeoPackage) and pednav:replay (processing.run, and qgis_process
+# on the command line) give the same trajectory for the sample walk with the same seed, every other setting at its
+# default — so no widget changes a default (vanish_likelihood 1e-8 once ran as 0 in the GUI).
+TRACE = WALK / "trace.json"
+PARTICLES, SEED = 300, 5
+FIELDS = ("step", "level", "spread", "edge", "k", "beta_deg", "alpha", "neff", "resampled", "recovered",
+          "error", "error_pdr")
+
+
+def trajectory(path, layer=None):
+    """Step → (x, y, fields) of a trajectory layer, positions in the sample's UTM 30N (the dock writes its metric
+    CRS, the batch the graph layer's: WGS 84 here)."""
+    from qgis.core import QgsCoordinateReferenceSystem, QgsCoordinateTransform, QgsProject, QgsVectorLayer
+
+    source = f"{path}|layername={layer}" if layer else str(path)
+    lyr = QgsVectorLayer(source, "trajectory", "ogr")
+    assert lyr.isValid(), source
+    to_crs = QgsCoordinateTransform(lyr.crs(), QgsCoordinateReferenceSystem("EPSG:32630"), QgsProject.instance())
+    rows = {}
+    for f in lyr.getFeatures():
+        point = to_crs.transform(f.geometry().asPoint())
+        rows[f["step"]] = (point.x(), point.y(), tuple(f[n] for n in FIELDS))
+    return rows
+
+
+def batch_replay(how, edges, out):
+    if how == "processing.run":
+        import processing
+        from qgis.core import QgsProcessingContext, QgsProcessingFeedback
+
+        processing.run("pednav:replay", {"TRACE": str(TRACE), "EDGES": edges.source(), "PARTICLES": PARTICLES,
+                                         "SEED": SEED, "OUTPUT_TRAJECTORY": str(out)},
+                       context=QgsProcessingContext(), feedback=QgsProcessingFeedback())
+    else:
+        env = dict(os.environ, PEDNAV_VENV=os.environ.get("PEDNAV_VENV", str(Path(sys.executable).parents[1])))
+        done = subprocess.run([str(REPO / "scripts" / "qgis-process"), "run", "pednav:replay", "--",
+                               f"TRACE={TRACE}", f"EDGES={edges.source()}", f"PARTICLES={PARTICLES}", f"SEED={SEED}",
+                               f"OUTPUT_TRAJECTORY={out}"], capture_output=True, text=True, timeout=300, env=env)
+        assert done.returncode == 0, done.stdout[-2000:] + done.stderr[-2000:]
+    return trajectory(out)
+
+
+# Found by this test, not fixed (outside the GUI): the first replays of a pytest process (dock or processing.run)
+# give y = 5228404.2898 at step 0 of this walk; every replay after a dock replay in the same process, and a fresh
+# qgis_process, give 5228404.4116 (same inputs, configs equal field by field, same pyproj transformation). Some
+# process-wide numerical state (BLAS threads? FPU flags set by the QgsTask thread?) changes the particle filter's
+# path. Strict: it fails as soon as the two agree, then drop the mark.
+STATE_LEAK = pytest.mark.xfail(strict=True, reason="replays after a dock (QgsTask) replay differ in one process")
+
+
+@pytest.mark.parametrize("how", [pytest.param("processing.run", marks=STATE_LEAK),
+                                 pytest.param("qgis_process", marks=[pytest.mark.slow, STATE_LEAK])])
+def test_dock_and_batch_replays_are_identical(how, dock, edges, tmp_path):
+    dock.set_inputs(trace=TRACE, edges=edges, output=tmp_path / "dock.gpkg", particles=PARTICLES, seed=SEED)
+    task = run_and_wait(dock)
+    assert task.outcome is not None, task.error
+    gui = trajectory(tmp_path / "dock.gpkg", "trajectory")
+    batch = batch_replay(how, edges, tmp_path / "batch.gpkg")
+    assert len(gui) == len(task.outcome.result.t) > 300
+    assert sorted(gui) == sorted(batch)
+    for step, (x, y, values) in gui.items():
+        bx, by, batch_values = batch[step]
+        assert abs(x - bx) < 1e-6 and abs(y - by) < 1e-6, f"step {step}: dock ({x}, {y}) vs {how} ({bx}, {by})"
+        assert values == batch_values, f"step {step}: {dict(zip(FIELDS, values))} vs {dict(zip(FIELDS, batch_values))}"
+
+
+
+
+
+
+
