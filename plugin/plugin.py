@@ -35,6 +35,9 @@ class PedNavPlugin:
         self.toolbar = None
         self.log_handler = None
         self.replay_dock = None
+        from . import translation
+
+        self.translator = translation.install()
         self.missing = dependencies.missing()
 
     def initProcessing(self):
@@ -57,12 +60,12 @@ class PedNavPlugin:
         self.initProcessing()
         self.toolbar = self.iface.addToolBar("PedNav")
         self.toolbar.setObjectName("PedNavToolbar")
-        self._add_action("Check map layers…", self._open_algorithm("pednav:checklayers"), ICONS / "check.svg")
-        self._add_action("Replay a walk…", self.show_replay_dock, ICONS / "replay.svg")
+        self._add_action(self.tr("Check map layers…"), self._open_algorithm("pednav:checklayers"), ICONS / "check.svg")
+        self._add_action(self.tr("Replay a walk…"), self.show_replay_dock, ICONS / "replay.svg")
         self._add_action(self.tr("Install dependencies…"), self.install_dependencies, ICONS / "install.svg",
                          toolbar=False, always=True)
-        self._add_action("Help", self.show_help, ICONS / "help.svg", toolbar=False, always=True)
-        self._add_action("About PedNav…", self.show_about, ICON, toolbar=False, always=True)
+        self._add_action(self.tr("Help"), self.show_help, ICONS / "help.svg", toolbar=False, always=True)
+        self._add_action(self.tr("About PedNav…"), self.show_about, ICON, toolbar=False, always=True)
 
     def _add_action(self, text, callback, icon=ICON, toolbar=True, always=False):
         """A menu (and toolbar) action; unless ``always``, greyed with the install hint as tooltip while a
@@ -118,7 +121,7 @@ class PedNavPlugin:
     def tr(text):
         from qgis.PyQt.QtCore import QCoreApplication
 
-        return QCoreApplication.translate("PedNav", text)
+        return QCoreApplication.translate("PedNavPlugin", text)  # pylupdate5's context: the class name
 
     def _open_algorithm(self, alg_id):
         def open_dialog():
@@ -138,7 +141,7 @@ class PedNavPlugin:
     def show_about(self):
         from qgis.PyQt.QtWidgets import QMessageBox
 
-        QMessageBox.about(self.iface.mainWindow(), "About PedNav", about_text())
+        QMessageBox.about(self.iface.mainWindow(), self.tr("About PedNav"), about_text())
 
     def show_replay_dock(self):
         """Open (or raise) the replay dock."""
@@ -183,3 +186,7 @@ class PedNavPlugin:
 
             get_logger().removeHandler(self.log_handler)
             self.log_handler = None
+        from . import translation
+
+        translation.remove(self.translator)
+        self.translator = None

@@ -101,67 +101,73 @@ class ReplayDock(QgsDockWidget):
         layout = QVBoxLayout(body)
         layout.setContentsMargins(4, 4, 4, 4)
 
-        self.inputs_box = QgsCollapsibleGroupBox("Inputs")
+        self.inputs_box = QgsCollapsibleGroupBox(self.tr("Inputs"))
         form = QFormLayout(self.inputs_box)
         self.trace_widget = QgsFileWidget()
         self.trace_widget.setFilter("Traces (*.csv *.txt *.json *.gpx *.log);;All files (*)")
-        self.trace_widget.setToolTip("A walk in any format PedNav reads: PedNav CSV (file, or trace.json of a "
+        self.trace_widget.setToolTip(self.tr("A walk in any format PedNav reads: PedNav CSV (file, or trace.json of a "
                                      "folder), IPIN logfile, Microsoft indoor competition, per-sensor CSV "
-                                     "folder, GPX.")
+                                     "folder, GPX."))
         self.trace_widget.fileChanged.connect(self._trace_changed)
-        form.addRow("Trace", self.trace_widget)
+        form.addRow(self.tr("Trace"), self.trace_widget)
         self.edges_combo = QgsMapLayerComboBox()
         self.edges_combo.setFilters(QgsMapLayerProxyModel.LineLayer)
-        self.edges_combo.setToolTip("Edges of a PedNav navigation graph (portal, centerline or mesh): "
-                                    "fields node_a, node_b, kind, level_from, level_to...")
-        form.addRow("Graph edges", self.edges_combo)
+        self.edges_combo.setToolTip(self.tr("Edges of a PedNav navigation graph (portal, centerline or mesh): "
+                                    "fields node_a, node_b, kind, level_from, level_to..."))
+        form.addRow(self.tr("Graph edges"), self.edges_combo)
         self.pois_combo = QgsMapLayerComboBox()
         self.pois_combo.setFilters(QgsMapLayerProxyModel.PointLayer)
         self.pois_combo.setAllowEmptyLayer(True)
         self.pois_combo.setLayer(None)
-        self.pois_combo.setToolTip("POI layer (type Co/US/DS/E/Do) for the POI resets (§V.3.5); needs a motion model.")
-        form.addRow("POIs", self.pois_combo)
+        self.pois_combo.setToolTip(self.tr(
+            "POI layer (type Co/US/DS/E/Do) for the POI resets (§V.3.5); needs a motion model."))
+        form.addRow(self.tr("POIs"), self.pois_combo)
         self.model_widget = QgsFileWidget()
         self.model_widget.setFilter("Motion models (*.skops);;All files (*)")
-        self.model_widget.setToolTip("Motion-recognition model (pednav:trainmotionmodel) that detects POIs online.")
-        form.addRow("Motion model", self.model_widget)
+        self.model_widget.setToolTip(self.tr(
+            "Motion-recognition model (pednav:trainmotionmodel) that detects POIs online."))
+        form.addRow(self.tr("Motion model"), self.model_widget)
         self.radius_spin = QgsDoubleSpinBox()
         self.radius_spin.setRange(0.5, 100.0)
         self.radius_spin.setDecimals(1)
         self.radius_spin.setSuffix(" m")
-        self.radius_spin.setToolTip("R: a detected POI is searched within this radius of the propagated position "
-                                    "(§V.3.5); farther detections are rejected.")
-        form.addRow("POI search radius R", self.radius_spin)
+        self.radius_spin.setToolTip(self.tr(
+            "R: a detected POI is searched within this radius of the propagated position "
+                                    "(§V.3.5); farther detections are rejected."))
+        form.addRow(self.tr("POI search radius R"), self.radius_spin)
         self.reference_widget = QgsFileWidget()
-        self.reference_widget.setToolTip("Ground truth (a trace or GPX file with a reference). Empty: the trace's "
-                                         "own reference when it has one.")
-        form.addRow("Reference", self.reference_widget)
+        self.reference_widget.setToolTip(self.tr(
+            "Ground truth (a trace or GPX file with a reference). Empty: the trace's "
+                                         "own reference when it has one."))
+        form.addRow(self.tr("Reference"), self.reference_widget)
         self.scenes_combo = QgsMapLayerComboBox()
         self.scenes_combo.setFilters(QgsMapLayerProxyModel.PolygonLayer)
         self.scenes_combo.setAllowEmptyLayer(True)
         self.scenes_combo.setLayer(None)
-        self.scenes_combo.setToolTip("Walkable scenes (with a level field) for the surface particle filter baseline "
-                                     "(§V.2.4); empty: no surface filter.")
-        form.addRow("Scenes (surface PF)", self.scenes_combo)
+        self.scenes_combo.setToolTip(self.tr(
+            "Walkable scenes (with a level field) for the surface particle filter baseline "
+                                     "(§V.2.4); empty: no surface filter."))
+        form.addRow(self.tr("Scenes (surface PF)"), self.scenes_combo)
         self.height_spin = QgsDoubleSpinBox()
         self.height_spin.setRange(0.5, 2.5)
         self.height_spin.setDecimals(2)
         self.height_spin.setSingleStep(0.01)
         self.height_spin.setSuffix(" m")
-        self.height_spin.setToolTip("User height h of the step-length model s = h·(a·f + b) + c (E. 15).")
-        form.addRow("User height", self.height_spin)
+        self.height_spin.setToolTip(self.tr("User height h of the step-length model s = h·(a·f + b) + c (E. 15)."))
+        form.addRow(self.tr("User height"), self.height_spin)
         self.particles_spin = QgsSpinBox()
         self.particles_spin.setRange(10, 200_000)
         self.particles_spin.setSingleStep(500)
-        self.particles_spin.setToolTip("Np, the number of particles.")
-        form.addRow("Particles", self.particles_spin)
+        self.particles_spin.setToolTip(self.tr("Np, the number of particles."))
+        form.addRow(self.tr("Particles"), self.particles_spin)
         self.seed_spin = QgsSpinBox()
         self.seed_spin.setRange(0, 2**31 - 1)
-        self.seed_spin.setToolTip("Seed of the random generator: the same inputs and seed give the same result.")
-        form.addRow("Seed", self.seed_spin)
+        self.seed_spin.setToolTip(self.tr(
+            "Seed of the random generator: the same inputs and seed give the same result."))
+        form.addRow(self.tr("Seed"), self.seed_spin)
         layout.addWidget(self.inputs_box)
 
-        self.advanced_box = QgsCollapsibleGroupBox("Filter parameters (advanced)")
+        self.advanced_box = QgsCollapsibleGroupBox(self.tr("Filter parameters (advanced)"))
         self.advanced_box.setCollapsed(True)
         self.param_widgets = {}
         self._build_params(QFormLayout(self.advanced_box))
@@ -171,16 +177,16 @@ class ReplayDock(QgsDockWidget):
         self.output_widget = QgsFileWidget()
         self.output_widget.setStorageMode(QgsFileWidget.SaveFile)
         self.output_widget.setFilter("GeoPackage (*.gpkg)")
-        self.output_widget.setToolTip("GeoPackage of the results. A new name is proposed after every run; an "
-                                      "existing file is only overwritten after asking.")
+        self.output_widget.setToolTip(self.tr("GeoPackage of the results. A new name is proposed after every run; an "
+                                      "existing file is only overwritten after asking."))
         self.output_widget.fileChanged.connect(self._output_edited)
-        out_row.addRow("Save results to", self.output_widget)
+        out_row.addRow(self.tr("Save results to"), self.output_widget)
         layout.addLayout(out_row)
 
         run_row = QHBoxLayout()
-        self.run_button = QPushButton("Run replay")
+        self.run_button = QPushButton(self.tr("Run replay"))
         self.run_button.clicked.connect(self.run)
-        self.cancel_button = QPushButton("Cancel")
+        self.cancel_button = QPushButton(self.tr("Cancel"))
         self.cancel_button.setEnabled(False)
         self.cancel_button.clicked.connect(self.cancel)
         self.progress = QProgressBar()
@@ -194,7 +200,7 @@ class ReplayDock(QgsDockWidget):
         self.status.setWordWrap(True)
         layout.addWidget(self.status)
 
-        self.playback_box = QgsCollapsibleGroupBox("Playback")
+        self.playback_box = QgsCollapsibleGroupBox(self.tr("Playback"))
         play = QVBoxLayout(self.playback_box)
         self.slider = QSlider(Qt.Horizontal)
         self.slider.setRange(0, 0)
@@ -202,23 +208,24 @@ class ReplayDock(QgsDockWidget):
         self.play_button = QToolButton()
         self.play_button.setCheckable(True)
         self.play_button.setIcon(QgsApplication.getThemeIcon("/mActionPlay.svg"))
-        self.play_button.setToolTip("Play / pause")
+        self.play_button.setToolTip(self.tr("Play / pause"))
         self.play_button.toggled.connect(self._play_toggled)
         self.speed_combo = QComboBox()
         for s in SPEEDS:
             self.speed_combo.addItem(f"{s}×", s)
         self.speed_combo.setCurrentIndex(2)
-        self.speed_combo.setToolTip("Playback speed (× real time)")
+        self.speed_combo.setToolTip(self.tr("Playback speed (× real time)"))
         scrub = QHBoxLayout()
         scrub.addWidget(self.play_button)
         scrub.addWidget(self.slider, 1)
         scrub.addWidget(self.speed_combo)
         play.addLayout(scrub)
-        self.follow_check = QCheckBox("Follow walker")
+        self.follow_check = QCheckBox(self.tr("Follow walker"))
         self.follow_check.setChecked(True)
-        self.level_check = QCheckBox("Current level only")
+        self.level_check = QCheckBox(self.tr("Current level only"))
         self.level_check.setChecked(True)
-        self.level_check.setToolTip("Filter the scenes, portals, POIs and graph layers to the estimated level.")
+        self.level_check.setToolTip(self.tr(
+            "Filter the scenes, portals, POIs and graph layers to the estimated level."))
         self.level_check.toggled.connect(self._level_toggled)
         options = QHBoxLayout()
         options.addWidget(self.follow_check)
@@ -268,7 +275,7 @@ class ReplayDock(QgsDockWidget):
             lab.setToolTip(widget.toolTip())
             form.addRow(lab, widget)
             self.param_widgets[f.name] = (widget, f.default)
-        reset = QPushButton("Reset to defaults")
+        reset = QPushButton(self.tr("Reset to defaults"))
         reset.clicked.connect(self.reset_parameters)
         form.addRow(reset)
 
@@ -424,7 +431,7 @@ class ReplayDock(QgsDockWidget):
         if answer == "new":
             self.output_widget.setFilePath(str(fresh))
             return fresh
-        self.status.setText("Not run: the results file exists already.")
+        self.status.setText(self.tr("Not run: the results file exists already."))
         return None
 
     def _ask_overwrite(self, path, fresh):
@@ -474,7 +481,7 @@ class ReplayDock(QgsDockWidget):
     def cancel(self):
         """Cancel the running replay (it stops at the next step and writes nothing)."""
         if self.task is not None:
-            self.status.setText("Cancelling…")
+            self.status.setText(self.tr("Cancelling…"))
             self.task.cancel()
 
     def is_running(self):
@@ -488,7 +495,7 @@ class ReplayDock(QgsDockWidget):
         self.cancel_button.setEnabled(False)
         if task.was_cancelled:
             self.progress.setValue(0)
-            self.status.setText("Replay cancelled; nothing was written.")
+            self.status.setText(self.tr("Replay cancelled; nothing was written."))
             return
         if task.outcome is None:
             self.progress.setValue(0)

@@ -78,7 +78,15 @@ class PedNavAlgorithm(QgsProcessingAlgorithm):
                             "(QgsProcessingAlgorithm.run is QGIS's own entry point)")
 
     def tr(self, text):
-        return QCoreApplication.translate("PedNav", text)
+        """``text`` translated in the context pylupdate5 gives ``self.tr("...")``: the class that makes the call
+        (the algorithm's, else a PedNav base class's)."""
+        for cls in type(self).__mro__:
+            if cls is QgsProcessingAlgorithm:
+                break
+            translated = QCoreApplication.translate(cls.__name__, text)
+            if translated != text:
+                return translated
+        return text
 
     def createInstance(self):
         return type(self)()
