@@ -96,7 +96,7 @@ def test_bad_inputs_are_clear_errors(run_alg, tmp_path):
                               "OUTPUT_SCENES": "TEMPORARY_OUTPUT", "OUTPUT_PORTALS": "TEMPORARY_OUTPUT"})
     out = run_alg("importplan", {"INPUT": plan_layer(), "TYPE_FIELD": "Type", "LEVEL": 0,
                                  "OUTPUT_SCENES": "TEMPORARY_OUTPUT", "OUTPUT_PORTALS": "TEMPORARY_OUTPUT"})
-    with pytest.raises(QgsProcessingException, match="unknown profile"):
+    with pytest.raises(QgsProcessingException, match="Incorrect parameter value for PROFILE"):  # an enum now
         run_alg("buildportalgraph", {"SCENES": out["OUTPUT_SCENES"], "PORTALS": out["OUTPUT_PORTALS"],
                                      "PROFILE": "jetpack", "OUTPUT_NODES": "TEMPORARY_OUTPUT",
                                      "OUTPUT_EDGES": "TEMPORARY_OUTPUT"})

@@ -5,10 +5,10 @@ import numpy as np
 from pyproj import CRS, Transformer
 from qgis.core import (
     QgsProcessing,
+    QgsProcessingParameterEnum,
     QgsProcessingParameterFeatureSink,
     QgsProcessingParameterFeatureSource,
     QgsProcessingParameterFile,
-    QgsProcessingParameterString,
     QgsProject,
     QgsWkbTypes,
 )
@@ -98,17 +98,22 @@ def read_scene_set(alg, parameters, context, feedback):
     return scene_set_from_features(feature_set(scenes, "SCENES", feedback), feature_set(portals, "PORTALS", feedback))
 
 
+def profile_parameter(alg, name, label, multiple, default):
+    """An enum of the profiles of resources/profiles.csv, by name (static strings: qgis_process keeps taking
+    ``PROFILE=wheelchair`` or ``PROFILE=pedestrian,wheelchair`` as before)."""
+    alg.addParameter(QgsProcessingParameterEnum(name, alg.tr(label), list(load_profiles()), allowMultiple=multiple,
+                                                defaultValue=default, optional=multiple, usesStaticStrings=True))
+
+
 def add_profile_params(alg):
-    alg.addParameter(QgsProcessingParameterString(
-        "PROFILE", alg.tr("Mobility profiles (comma-separated names; empty = every profile of the table)"),
-        defaultValue="", optional=True))
+    profile_parameter(alg, "PROFILE", "Mobility profiles (none: every profile of the table)", True, None)
     alg.addParameter(QgsProcessingParameterFile(
         "PROFILE_TABLE", alg.tr("Profile table (CSV; empty = PedNav's resources/profiles.csv)"),
         extension="csv", optional=True))
 
 
 def profiles_from(alg, parameters, context):
-    names = [n.strip() for n in (alg.parameterAsString(parameters, "PROFILE", context) or "").split(",") if n.strip()]
+    names = [n for n in alg.parameterAsEnumStrings(parameters, "PROFILE", context) if n]
     table = alg.parameterAsFile(parameters, "PROFILE_TABLE", context) or None
     return select_profiles(load_profiles(table), names)
 

@@ -6,7 +6,6 @@ from qgis.core import (
     QgsProcessingParameterFeatureSink,
     QgsProcessingParameterNumber,
     QgsProcessingParameterPoint,
-    QgsProcessingParameterString,
     QgsWkbTypes,
 )
 
@@ -14,7 +13,7 @@ from ...core.errors import InputError
 from ...core.features import Feature, FeatureSet
 from ...core.route import plan_route
 from ..base import PedNavAlgorithm, qgis_crs, write_features
-from ._maps_io import add_graph_inputs, output_crs, read_graph, reproject
+from ._maps_io import add_graph_inputs, output_crs, profile_parameter, read_graph, reproject
 
 ROUTE_FIELDS = [("profile", str), ("length", float), ("cost", float), ("levels", str), ("level_changes", int),
                 ("edges", str), ("obstacles_met", str), ("blocked_by", str)]
@@ -58,8 +57,7 @@ class PlanRoute(PedNavAlgorithm):
         add_graph_inputs(self)
         self.addParameter(QgsProcessingParameterPoint(self.START, self.tr("Start point")))
         self.addParameter(QgsProcessingParameterPoint(self.END, self.tr("End point")))
-        self.addParameter(QgsProcessingParameterString(self.PROFILE, self.tr("Mobility profile"),
-                                                       defaultValue="pedestrian"))
+        profile_parameter(self, self.PROFILE, "Mobility profile", False, "pedestrian")
         self.addParameter(QgsProcessingParameterNumber(self.TOLERANCE, self.tr("Snapping tolerance (m)"),
                                                        QgsProcessingParameterNumber.Double, 10.0, minValue=0.0))
         for name, label in ((self.START_LEVEL, "Start level"), (self.END_LEVEL, "End level")):
@@ -78,7 +76,7 @@ class PlanRoute(PedNavAlgorithm):
 
     def process(self, parameters, context, feedback):
         graph, frame, obstacles = read_graph(self, parameters, context, feedback)
-        profile = (self.parameterAsString(parameters, self.PROFILE, context) or "pedestrian").strip()
+        profile = self.parameterAsEnumString(parameters, self.PROFILE, context) or "pedestrian"
         levels = [self.parameterAsDouble(parameters, n, context) if parameters.get(n) not in (None, "") else None
                   for n in (self.START_LEVEL, self.END_LEVEL)]
         route = plan_route(graph, self._point(parameters, self.START, context, frame),
