@@ -16,7 +16,7 @@ from pathlib import Path
 
 REPO = Path(__file__).resolve().parent.parent
 TOP = "pednav"
-SHIPPED_DIRS = ("core", "plugin", "processing", "resources")
+SHIPPED_DIRS = ("core", "i18n", "plugin", "processing", "resources")
 SHIPPED_FILES = ("__init__.py", "metadata.txt", "LICENSE", "README.md", "CHANGELOG.md", "requirements.txt",
                  "sample_project.qgz")
 
