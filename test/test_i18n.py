@@ -48,6 +48,7 @@ def test_translation_file_for_the_locale(tmp_path):
 
 def test_plugin_loads_the_translation_of_the_qgis_locale(french, qgis_iface, provider):
     from qgis.core import QgsApplication
+    from qgis.PyQt.QtCore import QCoreApplication
 
     from pednav.core.log import get_logger
     from pednav.plugin.plugin import PedNavPlugin
@@ -58,8 +59,9 @@ def test_plugin_loads_the_translation_of_the_qgis_locale(french, qgis_iface, pro
     instance.initGui()
     try:
         assert "Rejouer une marche…" in [a.text() for a in instance.actions]
-        dock = instance.show_replay_dock()
-        assert dock.run_button.text() == "Lancer le rejeu"
+        # the dock's self.tr() is PyQt's, in its class's context, as pylupdate5 extracts it (no dock built here:
+        # one left after the test makes a later QgsProject.read() abort under pytest-qgis)
+        assert QCoreApplication.translate("ReplayDock", "Run replay") == "Lancer le rejeu"
         replay = QgsApplication.processingRegistry().algorithmById("pednav:replay").create()
         replay.initAlgorithm()
         assert replay.parameterDefinition("PARTICLES").description() == "Particules"
@@ -68,8 +70,6 @@ def test_plugin_loads_the_translation_of_the_qgis_locale(french, qgis_iface, pro
         get_logger().handlers.clear()  # initGui routed the log to QGIS: back to stderr for the next tests
         get_logger()
     assert instance.translator is None
-    from qgis.PyQt.QtCore import QCoreApplication
-
     assert QCoreApplication.translate("PedNavPlugin", "Replay a walk…") == "Replay a walk…"  # removed on unload
 
 
@@ -80,3 +80,4 @@ def test_make_i18n_targets_say_what_is_missing(target, tool):
     assert done.returncode != 0
     assert "no-such-tool-xyz not found: install it (Debian/Ubuntu: sudo apt install" in done.stdout
     assert "Traceback" not in done.stdout + done.stderr
+

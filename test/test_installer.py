@@ -76,6 +76,10 @@ def _install(qgis_iface, monkeypatch, code, missing_after):
     monkeypatch.setattr(QMessageBox, "information", lambda parent, title, text: told.append(text))
     _FakePopen.calls, _FakePopen.code = [], code
     instance = PedNavPlugin(qgis_iface)
+    opened = []
+    instance.show_replay_dock = lambda: opened.append("dock")  # what the action calls, without building a dock
+    instance.initProcessing = lambda: opened.append("provider")  # the session's provider may be registered
+    instance.opened = opened
     instance.initGui()
     assert not instance.actions[0].isEnabled() and not instance.actions[1].isEnabled()
     try:
@@ -102,9 +106,9 @@ def test_install_runs_qgis_pip_and_reenables_the_actions(qgis_app, qgis_iface, m
         assert any(line.startswith("numpy==") for line in constraints)
         assert "Successfully installed networkx-3.6.1" in dialog.output.toPlainText()
         assert dialog.succeeded and all(action.isEnabled() for action in instance.actions)
-        assert instance.provider is not None  # algorithms registered without a restart
+        assert instance.opened == ["provider", "provider"]  # at initGui, and again once installed: no restart
         instance.actions[1].trigger()
-        assert instance.replay_dock is not None  # and the re-enabled actions work
+        assert instance.opened[-1] == "dock"  # and the re-enabled actions work
         assert told and "restart QGIS" in told[-1]
 
 
@@ -112,7 +116,7 @@ def test_failed_install_keeps_the_actions_greyed(qgis_app, qgis_iface, monkeypat
     for instance, dialog, told in _install(qgis_iface, monkeypatch, code=1, missing_after=["networkx"]):
         assert not dialog.succeeded and "exit code 1" in dialog.status.text()
         assert not instance.actions[0].isEnabled() and not instance.actions[1].isEnabled()
-        assert instance.provider is None and not told
+        assert instance.opened == ["provider"] and not told
 
 
 def test_qgis_owned_packages_are_never_pip_installed(qgis_app, qgis_iface, monkeypatch):
@@ -131,3 +135,4 @@ def test_qgis_owned_packages_are_never_pip_installed(qgis_app, qgis_iface, monke
     assert instance.install_dependencies() is None
     assert _FakePopen.calls == [] and "numpy" in warned[0] and "QGIS" in warned[0]
     assert sys.modules.get("numpy") is not None
+
