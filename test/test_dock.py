@@ -268,13 +268,14 @@ def batch_replay(how, edges, out):
     return trajectory(out)
 
 
-# Found by this test, not fixed (outside the GUI): the first replays of a pytest process (dock or processing.run)
-# give y = 5228404.2898 at step 0 of this walk; every replay after a dock replay in the same process, and a fresh
-# qgis_process, give 5228404.4116 (same inputs, configs equal field by field, same pyproj transformation; core's
-# run_replay gives .2898 in the main thread and in a plain Python thread alike, with 1 or more BLAS threads). Some
-# process-wide state that the dock's run path (QgsTask, layers added to the project) and qgis_process's start-up
-# share changes the particle filter's path. Strict: it fails as soon as the two agree, then drop the mark.
-STATE_LEAK = pytest.mark.xfail(strict=True, reason="replays after a dock (QgsTask) replay differ in one process")
+# Found by this test, not fixed (outside the GUI): in a fresh pytest process the first replays (dock or
+# processing.run) give y = 5228404.2898 at step 0 of this walk; replays after a dock replay in the same process, and
+# a fresh qgis_process, give 5228404.4116 (same inputs, configs equal field by field, same pyproj transformation;
+# core's run_replay gives .2898 in the main thread and in a plain Python thread alike, with 1 or more BLAS threads).
+# After other QGIS tests of the suite the two agree (the test passes). Some process-wide state that the dock's run
+# path and qgis_process's start-up set changes the particle filter's path; a candidate is which GEOS shapely binds
+# to (plugin/shapely_loader.py). Not strict, since it depends on what ran before in the process.
+STATE_LEAK = pytest.mark.xfail(strict=False, reason="the first replays of a fresh process differ from later ones")
 
 
 @pytest.mark.parametrize("how", [pytest.param("processing.run", marks=STATE_LEAK),
