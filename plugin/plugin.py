@@ -31,9 +31,13 @@ class PedNavPlugin:
         self.iface = iface
         self.provider = None
         self.actions = []
+        self.greyed = []  # (action, callback) disabled while a dependency is missing
         self.toolbar = None
         self.log_handler = None
         self.replay_dock = None
+        from . import translation
+
+        self.translator = translation.install()
         self.missing = dependencies.missing()
 
     def initProcessing(self):
@@ -56,10 +60,12 @@ class PedNavPlugin:
         self.initProcessing()
         self.toolbar = self.iface.addToolBar("PedNav")
         self.toolbar.setObjectName("PedNavToolbar")
-        self._add_action("Check map layers…", self._open_algorithm("pednav:checklayers"), ICONS / "check.svg")
-        self._add_action("Replay a walk…", self.show_replay_dock, ICONS / "replay.svg")
-        self._add_action("Help", self.show_help, ICONS / "help.svg", toolbar=False, always=True)
-        self._add_action("About PedNav…", self.show_about, ICON, toolbar=False, always=True)
+        self._add_action(self.tr("Check map layers…"), self._open_algorithm("pednav:checklayers"), ICONS / "check.svg")
+        self._add_action(self.tr("Replay a walk…"), self.show_replay_dock, ICONS / "replay.svg")
+        self._add_action(self.tr("Install dependencies…"), self.install_dependencies, ICONS / "install.svg",
+                         toolbar=False, always=True)
+        self._add_action(self.tr("Help"), self.show_help, ICONS / "help.svg", toolbar=False, always=True)
+        self._add_action(self.tr("About PedNav…"), self.show_about, ICON, toolbar=False, always=True)
 
     def _add_action(self, text, callback, icon=ICON, toolbar=True, always=False):
         """A menu (and toolbar) action; unless ``always``, greyed with the install hint as tooltip while a
@@ -68,6 +74,7 @@ class PedNavPlugin:
         if self.missing and not always:
             action.setEnabled(False)
             action.setToolTip(dependencies.install_hint(self.missing))
+            self.greyed.append((action, callback))
         else:
             action.triggered.connect(callback)
         self.iface.addPluginToMenu(MENU, action)
@@ -75,6 +82,46 @@ class PedNavPlugin:
             self.toolbar.addAction(action)
         self.actions.append(action)
         return action
+
+    def install_dependencies(self):
+        """Install the missing packages with QGIS's pip (--user), show its output, re-enable the actions
+        and register the algorithms when nothing required is missing any more, ask for a restart."""
+        from qgis.PyQt.QtWidgets import QMessageBox
+
+        from . import installer
+        from .install_dialog import InstallDialog
+
+        parent = self.iface.mainWindow()
+        requirements, qgis_owned = installer.split_missing(installer.all_missing())
+        if qgis_owned:
+            QMessageBox.warning(parent, self.tr("PedNav"), self.tr(
+                "{0} must come with QGIS itself (PedNav never installs them with pip): update or repair your "
+                "QGIS installation (OSGeo4W Setup on Windows, your distribution's python3-numpy, python3-scipy, "
+                "python3-pyproj on Linux).").format(", ".join(qgis_owned)))
+        if not requirements:
+            if not qgis_owned:
+                QMessageBox.information(parent, self.tr("PedNav"), self.tr("All PedNav dependencies are installed."))
+            return None
+        dialog = InstallDialog(requirements, parent)
+        dialog.show()
+        if dialog.run():
+            self.missing = dependencies.missing()
+            if not self.missing:
+                for action, callback in self.greyed:
+                    action.triggered.connect(callback)
+                    action.setEnabled(True)
+                    action.setToolTip(action.text())
+                self.greyed = []
+                self.initProcessing()
+            QMessageBox.information(parent, self.tr("PedNav"), self.tr(
+                "The dependencies are installed. Please restart QGIS."))
+        return dialog
+
+    @staticmethod
+    def tr(text):
+        from qgis.PyQt.QtCore import QCoreApplication
+
+        return QCoreApplication.translate("PedNavPlugin", text)  # pylupdate5's context: the class name
 
     def _open_algorithm(self, alg_id):
         def open_dialog():
@@ -94,7 +141,7 @@ class PedNavPlugin:
     def show_about(self):
         from qgis.PyQt.QtWidgets import QMessageBox
 
-        QMessageBox.about(self.iface.mainWindow(), "About PedNav", about_text())
+        QMessageBox.about(self.iface.mainWindow(), self.tr("About PedNav"), about_text())
 
     def show_replay_dock(self):
         """Open (or raise) the replay dock."""
@@ -127,6 +174,7 @@ class PedNavPlugin:
             if self.iface is not None:
                 self.iface.removePluginMenu(MENU, action)
         self.actions = []
+        self.greyed = []
         if self.toolbar is not None:
             self.toolbar.deleteLater()
             self.toolbar = None
@@ -138,3 +186,7 @@ class PedNavPlugin:
 
             get_logger().removeHandler(self.log_handler)
             self.log_handler = None
+        from . import translation
+
+        translation.remove(self.translator)
+        self.translator = None
