@@ -9,7 +9,8 @@ import csv
 import gzip
 import json
 import re
-from dataclasses import dataclass, replace
+from dataclasses import dataclass, field, replace
+from datetime import datetime, timezone
 from pathlib import Path
 
 import numpy as np
@@ -27,19 +28,61 @@ GALAXY_CLASSES = {1: "NW", 2: "US", 3: "DS", 4: "Static", 5: "Static"}
 GALAXY_RATE = 2840.0 / 60.0
 
 
+#: Cross-validation groupings, coarsest first: the phone, the user, the session day, the recording.
+GROUPINGS = ("phone", "user", "day", "recording")
+
+
 @dataclass
 class LabelledTrace:
-    """A trace with its label segments; ``group`` is the unit kept together in
-    cross-validation (subject, session or building)."""
+    """A trace with its label segments.  ``group`` is the unit held out for validation
+    (subject, session or trace); ``keys`` is what the data says about the recording:
+    ``phone``, ``user``, ``day`` (absent when the data does not say it) and ``recording``
+    (always known: the trace, or the original of an augmented copy)."""
 
     trace: Trace
     segments: list
     group: str
     dataset: str
+    keys: dict = field(default_factory=dict)
 
     @property
     def simulated(self):
         return bool(self.trace.simulated)
+
+    def group_labels(self):
+        """{grouping: group name, or None where the data does not say it}; the recording is always named."""
+        out = {g: (f"{self.dataset}:{g}={self.keys[g]}" if self.keys.get(g) is not None else None)
+               for g in GROUPINGS}
+        out["recording"] = f"{self.dataset}:recording={self.keys.get('recording') or self.trace.name}"
+        out["augmented"] = bool(self.keys.get("augmented"))
+        return out
+
+
+def group_at(labels, grouping):
+    """The group at ``grouping`` from :meth:`LabelledTrace.group_labels`: the trace's own key where the data
+    says it, else the next finer key it has (so a recording is never split)."""
+    if grouping not in GROUPINGS:
+        raise InputError(f"unknown grouping '{grouping}'; expected auto or one of {', '.join(GROUPINGS)}")
+    return next(labels[g] for g in GROUPINGS[GROUPINGS.index(grouping):] if labels.get(g) is not None)
+
+
+def trace_keys(trace, **known):
+    """Grouping keys of a trace: ``known`` values, else its recording day (UTC, from ``t0_unix``) and the
+    phone its header names (``Model:``); a simulated trace has only ``phone='simulated'``."""
+    keys = {"recording": trace.name}
+    if trace.simulated:
+        keys["phone"] = "simulated"
+    else:
+        t0 = trace.meta.get("t0_unix")
+        if t0 is not None and np.isfinite(t0) and t0 > 0:
+            keys["day"] = datetime.fromtimestamp(float(t0), tz=timezone.utc).strftime("%Y-%m-%d")
+        header = trace.meta.get("header")
+        header = "\n".join(map(str, header)) if isinstance(header, (list, tuple)) else str(header or "")
+        phone = re.search(r"Model:\s*(\S[^\n]*)", header)  # GetSensorData's "% Model: SM-A520F"
+        if phone:
+            keys["phone"] = phone.group(1).strip()
+    keys.update({k: v for k, v in known.items() if v is not None})
+    return keys
 
 
 def is_iphone_folder(path):
@@ -123,8 +166,10 @@ def read_iphone_coremotion(folder):
         for path in sorted((folder / name).glob("*.json*")):
             trace, seg = read_iphone_recording(path, label, fresh.get(f"{name}/{path.name}"))
             day = re.match(r"(\d{4}-\d{2}-\d{2})", path.name)
+            # one phone model ("iPhone", users not told apart: "the author and his family", SOURCE.md)
+            keys = {"recording": trace.name, "phone": "iPhone", "day": day.group(1) if day else None}
             out.append(LabelledTrace(trace, [seg], f"iphone:{day.group(1) if day else trace.name}",
-                                     "iphone-coremotion"))
+                                     "iphone-coremotion", keys))
     if not out:
         raise InputError(f"{folder}: no recording found under {', '.join(IPHONE_CLASSES)}")
     return out
@@ -195,7 +240,9 @@ def read_galaxy_har(folder, rate=GALAXY_RATE):
                                "dataset:galaxy-har")
             check_segment(seg, f"{labels_path}: line {line}")
             segs.append(seg)
-        out.append(LabelledTrace(trace, segs, f"galaxy:user{user:02d}", "galaxy-har"))
+        # the phone is "a Galaxy S8 (or S7)" for every user (SOURCE.md): not a key that tells users apart
+        out.append(LabelledTrace(trace, segs, f"galaxy:user{user:02d}", "galaxy-har",
+                                 {"recording": trace.name, "user": f"user{user:02d}"}))
     return out
 
 
@@ -211,14 +258,14 @@ def from_simulated(trace):
         check_segment(seg, f"trace '{trace.name}' simulator label {i}")
         segs.append(seg)
     trace_sim = trace if trace.simulated else replace(trace, simulated=True)
-    return LabelledTrace(trace_sim, resolve_overlaps(segs), f"sim:{trace.name}", "simulated")
+    return LabelledTrace(trace_sim, resolve_overlaps(segs), f"sim:{trace.name}", "simulated", trace_keys(trace_sim))
 
 
 def from_reference(trace, buildings=None, doors=None, params=None, group=None, map_crs=None):
     """Labels derived from the trace's reference and the map; returns (LabelledTrace, LabelReport)."""
     segs, report = derive_labels(trace, buildings, doors, params, map_crs)
-    return LabelledTrace(trace, segs, group or f"trace:{trace.name}", "simulated" if trace.simulated else "derived"), \
-        report
+    return LabelledTrace(trace, segs, group or f"trace:{trace.name}", "simulated" if trace.simulated else "derived",
+                         trace_keys(trace)), report
 
 
 def load_labelled(path, labels=None, **derive_options):
@@ -240,7 +287,8 @@ def load_labelled(path, labels=None, **derive_options):
         if not mine:
             raise InputError(f"{path}: the labels name no segment for trace_id '{trace.name}' "
                              f"(they name {sorted({s.trace_id for s in labels})[:5]})")
-        return [LabelledTrace(trace, mine, f"trace:{trace.name}", "simulated" if trace.simulated else "csv")], []
+        return [LabelledTrace(trace, mine, f"trace:{trace.name}", "simulated" if trace.simulated else "csv",
+                              trace_keys(trace))], []
     if trace.meta.get("labels"):
         return [from_simulated(trace)], [f"{trace.name}: simulator labels (simulated)"]
     lt, report = from_reference(trace, **derive_options)

@@ -9,11 +9,12 @@ from dataclasses import dataclass, field
 
 import numpy as np
 from sklearn.base import clone
-from sklearn.model_selection import GroupKFold
+from sklearn.model_selection import GroupKFold, LeaveOneGroupOut
 
 from ..errors import InputError
 from . import CLASSES, MERGED
 from .classifiers import CLASSIFIERS, make_pipeline
+from .datasets import GROUPINGS, group_at
 from .selection import SELECTORS
 
 
@@ -81,6 +82,33 @@ class Evaluation:
     validation: dict = field(default_factory=dict)
     n_selected: int = 0
     selected: list = field(default_factory=list)
+    grouping: str = ""  # the cross-validation grouping (phone / user / day / recording / time blocks)
+    folds: list = field(default_factory=list)  # Fold per cross-validation fold
+
+    def fold_spread(self):
+        """(min, max) of the per-fold OA, or None without folds."""
+        oas = [f.oa for f in self.folds]
+        return (min(oas), max(oas)) if oas else None
+
+
+@dataclass
+class Fold:
+    """One cross-validation fold: the held-out groups, their window count and OA."""
+
+    groups: list
+    n: int
+    oa: float
+
+
+@dataclass
+class CVResult:
+    """Out-of-fold predictions (None where not tested: augmented copies), the grouping and the folds."""
+
+    pred: np.ndarray
+    tested: np.ndarray
+    grouping: str
+    folds: list
+    note: str
 
 
 def _scores(y_true, y_pred, simulated):
@@ -90,40 +118,97 @@ def _scores(y_true, y_pred, simulated):
     return out
 
 
-def cv_groups(samples, n_blocks=3):
-    """The CV groups: subject / session / trace; with a single group, contiguous time blocks
-    of each trace (so that neighbouring, overlapping windows never straddle train and test)."""
-    if len(set(samples.groups)) >= 2:
-        return samples.groups, None
+def _time_blocks(samples, n_blocks):
+    """Contiguous time blocks of each recording (an augmented copy's blocks are its original's)."""
+    recordings = groups_at(samples, "recording") if samples.trace_groups else samples.trace_ids
     blocks = np.empty(len(samples), dtype=object)
-    for tid in set(samples.trace_ids):
-        m = samples.trace_ids == tid
+    for rec in set(recordings):
+        m = recordings == rec
         t = samples.t_start[m]
         edges = np.quantile(t, np.linspace(0, 1, n_blocks + 1)[1:-1])
-        blocks[m] = [f"{tid}#{k}" for k in np.searchsorted(edges, t)]
-    return blocks, f"a single group of traces: cross-validation over {n_blocks} contiguous time blocks per trace"
+        blocks[m] = [f"{rec}#{k}" for k in np.searchsorted(edges, t)]
+    return blocks
 
 
-def cross_validate(pipeline, samples, n_splits=5, progress=None):
-    """Out-of-fold predictions with GroupKFold (groups = subject / session / trace)."""
-    groups, _ = cv_groups(samples)
+def groups_at(samples, grouping):
+    """The group of every window at ``grouping`` (see :func:`~pednav.core.motion.datasets.group_at`)."""
+    if not samples.trace_groups:  # samples built by hand, without the traces' keys
+        return np.asarray(samples.groups, dtype=object)
+    per_trace = {tid: group_at(labels, grouping) for tid, labels in samples.trace_groups.items()}
+    return np.array([per_trace[t] for t in samples.trace_ids], dtype=object)
+
+
+def choose_grouping(samples, min_groups=3):
+    """The coarsest grouping the data supports, and why the coarser ones were not: the data must say it
+    for some trace, give ``min_groups`` groups or more, and every class must occur in two groups or more
+    (else a class is only ever tested on a model that never saw it).  Falls back to the recording."""
+    refused = []
+    for grouping in GROUPINGS[:-1]:
+        if not any(labels.get(grouping) for labels in samples.trace_groups.values()):
+            continue
+        groups = groups_at(samples, grouping)
+        n = len(set(groups))
+        lonely = sorted(c for c in set(samples.y) if len(set(groups[samples.y == c])) < 2)
+        if n < min_groups:
+            refused.append(f"{grouping}: {n} group(s)")
+        elif lonely:
+            refused.append(f"{grouping}: class(es) {', '.join(lonely)} in one group only")
+        else:
+            return grouping, refused
+    return "recording", refused
+
+
+def cv_groups(samples, grouping="auto", n_blocks=3):
+    """The CV groups of the windows at ``grouping`` (``auto``: :func:`choose_grouping`): returns
+    (groups, grouping used, note).  With a single recording, contiguous time blocks of it (so that
+    neighbouring, overlapping windows never straddle train and test)."""
+    if grouping != "auto" and grouping not in GROUPINGS:
+        raise InputError(f"unknown grouping '{grouping}'; expected auto or one of {', '.join(GROUPINGS)}",
+                         field="GROUPING")
+    refused = []
+    if grouping == "auto":
+        grouping, refused = choose_grouping(samples) if samples.trace_groups else ("group", [])
+    groups = groups_at(samples, grouping) if grouping != "group" else np.asarray(samples.groups, dtype=object)
+    n = len(set(groups))
+    note = f"cross-validation grouped by {grouping}: {n} groups" + (
+        f" (coarser groupings refused: {'; '.join(refused)})" if refused else "")
+    if n >= 2:
+        return groups, grouping, note
+    if grouping not in ("recording", "group") and len(set(samples.trace_ids)) >= 2:
+        raise InputError(f"grouping '{grouping}' gives a single group of traces; choose a finer one",
+                         field="GROUPING")
+    return _time_blocks(samples, n_blocks), "time blocks", \
+        f"a single group of traces: cross-validation over {n_blocks} contiguous time blocks per trace"
+
+
+def cross_validate(pipeline, samples, n_splits=10, progress=None, grouping="auto"):
+    """Out-of-fold predictions with whole groups held out (see :func:`cv_groups`): leave-one-group-out
+    up to ``n_splits`` groups, else GroupKFold(``n_splits``).  Windows of augmented copies
+    (``trace_groups[..]["augmented"]``) are trained on, never tested.  Returns a :class:`CVResult`."""
+    groups, used, note = cv_groups(samples, grouping)
     n_groups = len(set(groups))
-    if n_groups < 2:
-        raise InputError(f"cross-validation needs at least 2 groups of training windows, got {n_groups}")
-    pred = np.empty(len(samples), dtype=object)
-    folds = GroupKFold(n_splits=min(n_splits, n_groups))
-    for k, (train, test) in enumerate(folds.split(samples.X, samples.y, groups)):
+    augmented = {tid for tid, labels in samples.trace_groups.items() if labels.get("augmented")}
+    tested = ~np.isin(samples.trace_ids, list(augmented)) if augmented else np.ones(len(samples), bool)
+    pred = np.full(len(samples), None, dtype=object)
+    splitter = LeaveOneGroupOut() if n_groups <= n_splits else GroupKFold(n_splits=n_splits)
+    splits = list(splitter.split(samples.X, samples.y, groups))
+    folds = []
+    for k, (train, test) in enumerate(splits):
         if progress:
-            progress(k / folds.n_splits, None)
+            progress(k / len(splits), None)
+        test = test[tested[test]]
+        if not len(test):
+            continue
         model = clone(pipeline).fit(samples.X[train], samples.y[train])
         pred[test] = model.predict(samples.X[test])
-    return pred
+        folds.append(Fold(sorted(set(groups[test])), len(test), float(np.mean(pred[test] == samples.y[test]))))
+    return CVResult(pred, tested, used, folds, note)
 
 
 def evaluate(train, validation=None, selectors=tuple(SELECTORS), classifiers=CLASSIFIERS, seed=0, n_trees=500,
-             n_splits=5, progress=None):
-    """Every selector × classifier: grouped CV on ``train``, then a fit on all of ``train``
-    scored on ``validation`` (traces never seen in training).  Returns (evaluations, fitted)."""
+             n_splits=10, progress=None, grouping="auto"):
+    """Every selector × classifier: grouped CV on ``train`` (see :func:`cross_validate`), then a fit on
+    all of ``train`` scored on ``validation`` (traces never seen in training).  Returns (evaluations, fitted)."""
     if validation is not None:
         overlap = set(train.trace_ids) & set(validation.trace_ids)
         if overlap:
@@ -135,8 +220,9 @@ def evaluate(train, validation=None, selectors=tuple(SELECTORS), classifiers=CLA
             progress(i / len(combos), f"evaluating {sel}-{clf}")
         pipe = make_pipeline(sel, clf, seed, n_trees)
         ev = Evaluation(sel, clf)
-        pred = cross_validate(pipe, train, n_splits)
-        ev.cv = _scores(train.y, pred, train.simulated)
+        cv = cross_validate(pipe, train, n_splits, grouping=grouping)
+        ev.cv = _scores(train.y[cv.tested], cv.pred[cv.tested], train.simulated[cv.tested])
+        ev.grouping, ev.folds = cv.grouping, cv.folds
         model = clone(pipe).fit(train.X, train.y)
         fitted[(sel, clf)] = model
         ev.selected = selected_columns(model, train.columns)
@@ -189,6 +275,27 @@ def _confusion_html(s, title):
             f"<table><tr><th></th>{head}</tr>{body}</table>")
 
 
+def _folds_html(evaluations):
+    """The grouping and the per-fold spread of OA of each classifier's cross-validation."""
+    rows = []
+    for ev in evaluations:
+        if not ev.folds:
+            continue
+        lo, hi = ev.fold_spread()
+        worst = min(ev.folds, key=lambda f: f.oa)
+        per_fold = ", ".join(f"{'+'.join(g.split(':', 1)[-1] for g in f.groups)} {_pct(f.oa)}" for f in ev.folds)
+        rows.append(f"<tr><th>{html.escape(ev.classifier)}</th><td>{html.escape(ev.grouping)}</td>"
+                    f"<td>{len(ev.folds)}</td><td>{_pct(lo)}</td><td>{_pct(ev.cv['classes'].oa)}</td>"
+                    f"<td>{_pct(hi)}</td><td>{html.escape(', '.join(worst.groups))}</td></tr>"
+                    f"<tr><td colspan='7' class='small' style='text-align:left'>per fold (held-out group, OA %): "
+                    f"{html.escape(per_fold)}</td></tr>")
+    if not rows:
+        return ""
+    return ("<h4>Cross-validation folds (whole groups held out)</h4><table><tr><th>Classifier</th><th>grouping</th>"
+            "<th>folds</th><th>min fold OA</th><th>OA</th><th>max fold OA</th><th>worst fold</th></tr>"
+            + "".join(rows) + "</table>")
+
+
 def _counts_html(samples, title):
     if samples is None or not len(samples):
         return f"<p>{html.escape(title)}: none.</p>"
@@ -213,7 +320,7 @@ def evaluate_model(pipeline, samples, selector="", classifier=""):
 
 
 def html_report(evaluations, train, validation=None, notes=(), title="PedNav motion model evaluation",
-                train_title="Training (cross-validation grouped by subject/session/trace)"):
+                train_title="Training (cross-validation holds out whole groups)"):
     """The evaluation report: data summary, then per selector the sensitivity and precision tables
     (CV and unseen validation) and the confusion matrices."""
     sim_note = ""
@@ -236,6 +343,7 @@ def html_report(evaluations, train, validation=None, notes=(), title="PedNav mot
         parts.append(f"<h2>Selection {html.escape(sel)}</h2><p>features kept: " + "; ".join(
             f"{ev.classifier}: {ev.n_selected}" for ev in evs) + f"<br><span class='small'>"
             f"{html.escape(', '.join(evs[0].selected))}</span></p>")
+        parts.append(_folds_html(evs))
         for part, name in (("cv", "cross-validation"), ("validation", "validation on unseen traces")):
             if not any(getattr(ev, part) for ev in evs):
                 continue

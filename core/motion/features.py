@@ -4,7 +4,7 @@ The 8 channels are computed once over a whole trace on a uniform time grid,
 then every window is a strided view of them; the 10 descriptors are computed
 along the window axis for all windows of one length at once."""
 
-from dataclasses import asdict, dataclass, field
+from dataclasses import asdict, dataclass, field, replace
 
 import numpy as np
 from numpy.lib.stride_tricks import sliding_window_view
@@ -15,9 +15,17 @@ from ..errors import InputError
 
 #: Table 6, in the thesis's order, with the prefix it gives each channel.
 CHANNELS = ("Acc", "Mag", "Grad_Mag", "Gyro", "Pres", "Grad_Pres", "AccUpEnv", "Grad_AccUpEnv")
-#: The trace sensor each channel is computed from.
-CHANNEL_SENSOR = {"Acc": "acc", "Mag": "mag", "Grad_Mag": "mag", "Gyro": "gyro", "Pres": "pressure",
-                  "Grad_Pres": "pressure", "AccUpEnv": "acc", "Grad_AccUpEnv": "acc"}
+#: Channels projected on the vertical (gravity low-passed from the accelerometer's axes), independent of how
+#: the phone is held: vertical dynamic acceleration, horizontal acceleration norm, turn rate about the vertical.
+#: Not in the default set (the thesis's Table 6); ask for them by name.
+ATTITUDE_CHANNELS = ("AccVert", "AccHor", "GyroVert")
+ALL_CHANNELS = CHANNELS + ATTITUDE_CHANNELS
+#: The trace sensors each channel is computed from.
+CHANNEL_SENSORS = {"Acc": ("acc",), "Mag": ("mag",), "Grad_Mag": ("mag",), "Gyro": ("gyro",),
+                   "Pres": ("pressure",), "Grad_Pres": ("pressure",), "AccUpEnv": ("acc",), "Grad_AccUpEnv": ("acc",),
+                   "AccVert": ("acc",), "AccHor": ("acc",), "GyroVert": ("gyro", "acc")}
+#: The trace sensor each channel is computed from (the first of its sensors).
+CHANNEL_SENSOR = {c: v[0] for c, v in CHANNEL_SENSORS.items()}
 #: Table 8 suffixes.
 DESCRIPTORS = ("RMS", "Var", "Max", "MaxABS", "Moy", "NRJ", "Height", "Fr", "A", "Time")
 
@@ -38,6 +46,7 @@ class FeatureDefinition:
     cutoff_hz: float = 5.0  # zero-phase Butterworth low-pass (§IV.4.4.1)
     filter_order: int = 2
     pressure_centre_hz: float = 0.5  # mean envelope of the filtered pressure
+    gravity_hz: float = 0.3  # zero-phase low-pass of the accelerometer's axes giving gravity (attitude channels)
     nfft_min: int = 256  # zero-padding of the Fourier descriptors
     version: int = 1
 
@@ -47,7 +56,7 @@ class FeatureDefinition:
 
     def sensors(self):
         """Trace sensors the channels need."""
-        return sorted({CHANNEL_SENSOR[c] for c in self.channels})
+        return sorted({s for c in self.channels for s in CHANNEL_SENSORS[c]})
 
     def to_dict(self):
         d = asdict(self)
@@ -58,28 +67,27 @@ class FeatureDefinition:
     @classmethod
     def from_dict(cls, d):
         d = dict(d)
+        d.setdefault("gravity_hz", cls.gravity_hz)  # files written before the attitude channels
         d["channels"] = tuple(d["channels"])
         d["descriptors"] = tuple(d["descriptors"])
         return cls(**d)
 
     def for_channels(self, channels):
-        """The same definition restricted to ``channels`` (kept in Table 6 order)."""
-        unknown = set(channels) - set(CHANNELS)
+        """The same definition restricted to ``channels`` (kept in Table 6 order, then the attitude channels)."""
+        unknown = set(channels) - set(ALL_CHANNELS)
         if unknown:
-            raise InputError(f"unknown channel(s) {sorted(unknown)}; expected some of {list(CHANNELS)}")
-        return FeatureDefinition(tuple(c for c in CHANNELS if c in channels), self.descriptors, self.cutoff_hz,
-                                 self.filter_order, self.pressure_centre_hz, self.nfft_min, self.version)
+            raise InputError(f"unknown channel(s) {sorted(unknown)}; expected some of {list(ALL_CHANNELS)}")
+        return replace(self, channels=tuple(c for c in ALL_CHANNELS if c in channels))
 
 
-def available_channels(trace):
-    """Channels whose sensor the trace carries."""
-    present = set(trace.sensors())
-    return tuple(c for c in CHANNELS if CHANNEL_SENSOR[c] in present)
+def available_channels(trace, channels=CHANNELS):
+    """Those of ``channels`` (default: Table 6) whose sensors the trace carries."""
+    return channels_for_sensors(trace.sensors(), channels)
 
 
-def channels_for_sensors(sensors):
-    """Channels computable from a set of sensor names."""
-    return tuple(c for c in CHANNELS if CHANNEL_SENSOR[c] in set(sensors))
+def channels_for_sensors(sensors, channels=CHANNELS):
+    """Those of ``channels`` (default: Table 6) computable from a set of sensor names."""
+    return tuple(c for c in channels if set(CHANNEL_SENSORS[c]) <= set(sensors))
 
 
 @dataclass
@@ -128,8 +136,8 @@ def compute_channels(trace, definition=None, rate=None):
     definition = definition or FeatureDefinition()
     missing = [s for s in definition.sensors() if s not in trace.sensors()]
     if missing:
-        raise InputError(f"trace '{trace.name}' ({trace.source}) has no {', '.join(missing)} data, "
-                         f"which channels {[c for c in definition.channels if CHANNEL_SENSOR[c] in missing]} need")
+        raise InputError(f"trace '{trace.name}' ({trace.source}) has no {', '.join(missing)} data, which channels "
+                         f"{[c for c in definition.channels if set(CHANNEL_SENSORS[c]) & set(missing)]} need")
     series = {s: getattr(trace, s) for s in definition.sensors()}
     base = series.get("acc") or series.get("gyro") or next(iter(series.values()))
     rate = float(rate or base.rate)
@@ -162,13 +170,37 @@ def compute_channels(trace, definition=None, rate=None):
         centre_sos = signal.butter(definition.filter_order, definition.pressure_centre_hz, fs=rate, output="sos")
         pres = _filtfilt(centre_sos, _filtfilt(sos, norms["pressure"]))
         out.update(Pres=pres, Grad_Pres=np.gradient(pres) * rate)
-    rows = tuple(c for c in CHANNELS if c in out and (c in definition.channels or c == "Acc" and any(
+    if any(c in definition.channels for c in ATTITUDE_CHANNELS):
+        out.update(_attitude_channels(series, t_grid, definition, rate))
+    rows = tuple(c for c in ALL_CHANNELS if c in out and (c in definition.channels or c == "Acc" and any(
         e in definition.channels for e in _ENVELOPE)))
     return ChannelSignals(trace.name, t0, rate, np.vstack([out[c] for c in rows]), valid, definition, rows)
 
 
+def _axes_on_grid(series, t_grid):
+    values = np.asarray(series.values, dtype=float)
+    return np.column_stack([_on_grid(series, t_grid, values[:, k])[0] for k in range(3)])
+
+
+def _attitude_channels(series, t_grid, definition, rate):
+    """AccVert, AccHor, GyroVert: the accelerometer's axes low-passed at ``gravity_hz`` give the vertical
+    (unit gravity ĝ, up); AccVert = a·ĝ − |g|, AccHor = |a − (a·ĝ)ĝ|, GyroVert = ω·ĝ (turn rate about the
+    vertical).  A phone held in any fixed orientation gives the same values."""
+    acc = _axes_on_grid(series["acc"], t_grid)
+    gravity_sos = signal.butter(definition.filter_order, definition.gravity_hz, fs=rate, output="sos")
+    gravity = _filtfilt(gravity_sos, acc.T).T
+    g_norm = np.maximum(np.linalg.norm(gravity, axis=1), 1e-9)
+    up = gravity / g_norm[:, None]
+    vertical = np.sum(acc * up, axis=1)
+    out = {"AccVert": vertical - g_norm,
+           "AccHor": np.linalg.norm(acc - vertical[:, None] * up, axis=1)}
+    if "gyro" in series:
+        out["GyroVert"] = np.sum(_axes_on_grid(series["gyro"], t_grid) * up, axis=1)
+    return out
+
+
 def _filtfilt(sos, x):
-    padlen = min(3 * (2 * len(sos) + 1), len(x) - 1)
+    padlen = min(3 * (2 * len(sos) + 1), x.shape[-1] - 1)
     return signal.sosfiltfilt(sos, x, padlen=padlen)
 
 

@@ -31,6 +31,8 @@ class Samples:
     t_end: np.ndarray
     definition: FeatureDefinition
     notes: list = field(default_factory=list)
+    #: {trace_id: LabelledTrace.group_labels()}: the phone / user / day / recording groups of each trace
+    trace_groups: dict = field(default_factory=dict)
 
     def __len__(self):
         return len(self.y)
@@ -49,7 +51,7 @@ class Samples:
 
     def subset(self, mask):
         return Samples(self.X[mask], self.y[mask], self.groups[mask], self.trace_ids[mask], self.simulated[mask],
-                       self.t_start[mask], self.t_end[mask], self.definition, list(self.notes))
+                       self.t_start[mask], self.t_end[mask], self.definition, list(self.notes), self.trace_groups)
 
 
 def choose_channels(labelled, channels=None):
@@ -102,5 +104,5 @@ def build_samples(labelled, channels=None, windows=None, hop=None, progress=None
         raise InputError("no training window could be cut from the labelled segments")
     cols = [np.concatenate([p[k] for p in parts]) for k in range(7)]
     return Samples(cols[0], cols[1].astype(str), cols[2].astype(str), cols[3].astype(str), cols[4].astype(bool),
-                   cols[5], cols[6], definition, notes)
+                   cols[5], cols[6], definition, notes, {lt.trace.name: lt.group_labels() for lt in kept})
 

@@ -4,11 +4,12 @@ selector × classifier → the chosen pipeline fitted on all training traces."""
 from dataclasses import replace
 
 import numpy as np
+from scipy.spatial.transform import Rotation
 from sklearn.model_selection import GroupShuffleSplit
 
 from ..errors import InputError
 from .classifiers import CLASSIFIERS
-from .datasets import class_counts
+from .datasets import class_counts, group_at
 from .evaluation import cv_groups, evaluate, html_report
 from .features import DEFAULT_WINDOWS
 from .model import MotionModel
@@ -16,9 +17,11 @@ from .samples import Samples, build_samples
 from .selection import SELECTORS
 
 
-def split_unseen(labelled, fraction=0.3, seed=0):
-    """Hold out whole groups (subjects / sessions / traces) for validation: (train, validation)."""
-    groups = np.array([lt.group for lt in labelled])
+def split_unseen(labelled, fraction=0.3, seed=0, grouping="auto"):
+    """Hold out whole groups for validation: (train, validation).  ``grouping`` auto: each data set's own
+    group (subject / session / trace), else the groups at that grouping (phone / user / day / recording)."""
+    groups = np.array([lt.group if grouping == "auto" else group_at(lt.group_labels(), grouping)
+                       for lt in labelled])
     if len(set(groups)) < 3:
         raise InputError(f"need at least 3 groups of traces to hold some out for validation, got {len(set(groups))}")
     split = GroupShuffleSplit(n_splits=1, test_size=fraction, random_state=seed)
@@ -46,14 +49,68 @@ def shift_pressure(labelled, offset_hpa, seed=0):
     return out
 
 
+#: Augmentation defaults: the phone turned at random, ±5 % sensor gain, ±3 % clock, resampled at 50/100/200 Hz.
+AUGMENT_GAIN = 0.05
+AUGMENT_CLOCK = 0.03
+AUGMENT_RATES = (50.0, 100.0, 200.0)
+
+
+def _resampled(series, clock, rate, matrix=None, gain=1.0):
+    """``series`` with its clock stretched by ``clock``, on a uniform grid at ``rate`` Hz (linear
+    interpolation per axis), its axes turned by ``matrix`` and scaled by ``gain``."""
+    t = np.asarray(series.t, dtype=float) * clock
+    values = np.asarray(series.values, dtype=float)
+    grid = t[0] + np.arange(int(np.floor((t[-1] - t[0]) * rate)) + 1) / rate
+    cols = values.reshape(len(t), -1)
+    out = np.column_stack([np.interp(grid, t, c) for c in cols.T])  # NaN next to a NaN row: gaps stay gaps
+    if matrix is not None:
+        out = out @ matrix.T
+    return replace(series, t=grid, values=(out * gain).reshape((len(grid),) + values.shape[1:]))
+
+
+def augment(labelled, copies=1, seed=0, rotate=True, gain=AUGMENT_GAIN, clock=AUGMENT_CLOCK, rates=AUGMENT_RATES):
+    """``copies`` augmented copies of every labelled trace (seeded), as a phone absent from the data
+    would record the same motion: its axes turned by a random rotation (``rotate``), the accelerometer and
+    gyroscope gains drawn in 1 ± ``gain``, the clock stretched by 1 ± ``clock`` (the label times with it)
+    and the inertial sensors resampled at a rate drawn from ``rates``.  The pressure keeps its samples
+    (clock stretched).  A copy keeps the labels, the data set and the grouping keys of its original
+    (``recording`` names the original, so cross-validation never splits them) and is marked
+    ``keys["augmented"]`` (trained on, never tested).  The inputs are not modified."""
+    rng = np.random.default_rng(seed)
+    out = []
+    for lt in labelled:
+        for k in range(copies):
+            stretch = 1.0 + rng.uniform(-clock, clock)
+            rate = float(rng.choice(rates))
+            matrix = Rotation.random(random_state=rng).as_matrix() if rotate else None
+            gains = 1.0 + rng.uniform(-gain, gain, size=2)
+            tr = lt.trace
+            name = f"{tr.name}~aug{k + 1}"
+            sensors = {}
+            for s, g in (("acc", gains[0]), ("gyro", gains[1]), ("mag", 1.0)):
+                if getattr(tr, s) is not None and len(getattr(tr, s)):
+                    sensors[s] = _resampled(getattr(tr, s), stretch, rate, matrix, g)
+            if tr.pressure is not None and len(tr.pressure):
+                sensors["pressure"] = replace(tr.pressure, t=np.asarray(tr.pressure.t, dtype=float) * stretch)
+            copy = replace(tr, name=name, reference=None, gnss=None, meta=dict(tr.meta, augmented_from=tr.name),
+                           **sensors)
+            segments = [replace(seg, trace_id=name, t_start=seg.t_start * stretch, t_end=seg.t_end * stretch)
+                        for seg in lt.segments]
+            keys = dict(lt.keys, recording=lt.keys.get("recording") or tr.name, augmented=True)
+            out.append(replace(lt, trace=copy, segments=segments, keys=keys))
+    return out
+
+
 def train_model(train, validation=None, selector="MI", classifier="RF", channels=None, selectors=None,
-                classifiers=None, windows=None, hop=None, seed=0, n_trees=500, n_splits=5, progress=None,
-                pressure_offset_hpa=0.0, online_lengths=False):
+                classifiers=None, windows=None, hop=None, seed=0, n_trees=500, n_splits=10, progress=None,
+                pressure_offset_hpa=0.0, online_lengths=False, grouping="auto"):
     """Fit the ``selector``-``classifier`` model on ``train`` (LabelledTrace list) and evaluate
     every combination of ``selectors`` × ``classifiers`` (default: all 3 × 3).
     ``pressure_offset_hpa`` > 0 shifts each training trace's pressure (see :func:`shift_pressure`);
     ``online_lengths`` adds every class cut at the other online segmentation lengths (see
     :func:`_with_online_lengths`).  t_moy (E. 76) is always the mean of the class's own windows.
+    The cross-validation holds out whole groups at ``grouping`` (auto: the coarsest the data supports,
+    see :func:`~pednav.core.motion.evaluation.cv_groups`), leave-one-group-out up to ``n_splits`` groups.
 
     Returns (MotionModel, evaluations, samples_train, samples_validation, html report)."""
     if selector not in SELECTORS or classifier not in CLASSIFIERS:
@@ -72,20 +129,19 @@ def train_model(train, validation=None, selector="MI", classifier="RF", channels
         selectors.append(selector)
     if classifier not in classifiers:
         classifiers.append(classifier)
-    evaluations, fitted = evaluate(S, V, selectors, classifiers, seed, n_trees, n_splits, progress)
+    groups, used, grouping_note = cv_groups(S, grouping)
+    evaluations, fitted = evaluate(S, V, selectors, classifiers, seed, n_trees, n_splits, progress, grouping)
     meta = {"selector": selector, "classifier": classifier, "n_trees": n_trees, "seed": seed,
             "training": {k: {c: [n, round(sec, 1)] for c, (n, sec) in v.items()}
                          for k, v in class_counts(train).items()},
             "simulated_windows": int(S.simulated.sum()), "windows_total": len(S),
             "pressure_offset_hpa": float(pressure_offset_hpa), "online_lengths": bool(online_lengths),
-            "groups": sorted(set(S.groups))}
+            "groups": sorted(set(S.groups)), "cv_grouping": used, "cv_groups": len(set(groups))}
     chosen = next(ev for ev in evaluations if ev.selector == selector and ev.classifier == classifier)
     meta["selected_features"] = chosen.selected
     model = MotionModel(fitted[(selector, classifier)], S.definition, S.classes(), durations, windows, meta)
     notes = list(S.notes) + ([f"validation: {n}" for n in V.notes] if V is not None else [])
-    block_note = cv_groups(S)[1]
-    if block_note:
-        notes.append(block_note)
+    notes.append(grouping_note)
     report = html_report(evaluations, S, V, notes)
     return model, evaluations, S, V, report
 
@@ -125,4 +181,5 @@ def _with_online_lengths(S, train, windows, durations, hop):
     cols = [np.concatenate([getattr(p, k) for p in parts]) for k in
             ("X", "y", "groups", "trace_ids", "simulated", "t_start", "t_end")]
     return Samples(*cols, S.definition, S.notes + [f"online lengths {lengths} s: {len(cols[1]) - len(S)} more "
-                                                   "windows (every class at every segmentation length)"])
+                                                   "windows (every class at every segmentation length)"],
+                   S.trace_groups)

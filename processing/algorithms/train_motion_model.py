@@ -14,7 +14,7 @@ from qgis.core import (
 
 from ...core.errors import InputError
 from ...core.motion.classifiers import CLASSIFIERS
-from ...core.motion.datasets import load_many
+from ...core.motion.datasets import GROUPINGS, load_many
 from ...core.motion.model import save_model
 from ...core.motion.selection import SELECTORS
 from ...core.motion.training import split_unseen, train_model
@@ -22,6 +22,7 @@ from ..base import PedNavAlgorithm, progress_callback
 
 SELECTOR_NAMES = list(SELECTORS)
 CLASSIFIER_NAMES = list(CLASSIFIERS)
+GROUPING_NAMES = ["auto", *GROUPINGS]
 
 
 class TrainMotionModel(PedNavAlgorithm):
@@ -35,6 +36,7 @@ class TrainMotionModel(PedNavAlgorithm):
     TREES = "TREES"
     SEED = "SEED"
     EVALUATE_ALL = "EVALUATE_ALL"
+    GROUPING = "GROUPING"
     PRESSURE_OFFSET_HPA = "PRESSURE_OFFSET_HPA"
     ONLINE_LENGTHS = "ONLINE_LENGTHS"
     OUTPUT_MODEL = "OUTPUT_MODEL"
@@ -61,6 +63,12 @@ class TrainMotionModel(PedNavAlgorithm):
         "barometer or magnetometer removes those channels; nothing is ever filled with zeros).\n"
         "SELECTOR / CLASSIFIER: the model written to OUTPUT_MODEL. EVALUATE_ALL: also cross-validate and "
         "validate every other selector × classifier for the report.\n"
+        "GROUPING: what every cross-validation fold holds out whole (leave-one-group-out up to 10 groups, else "
+        "10 grouped folds): phone, user, day (session) or recording, as the data says them (the iPhone set: "
+        "day; the Galaxy set: user; other traces: their recording day and the phone their header names). A "
+        "trace whose data does not say the chosen key is grouped by its next finer one, so a recording is "
+        "never split. auto (default): the coarsest grouping with 3 groups or more in which every class occurs "
+        "in 2 groups or more. The report names the grouping and gives the OA of every fold (min / max).\n"
         "PRESSURE_OFFSET_HPA (advanced, default 40): each training trace's pressure is shifted by a seeded offset "
         "in ± this many hPa, so that the absolute pressure (site altitude, weather) cannot tell one data set from "
         "another; 0: off.\n"
@@ -95,6 +103,8 @@ class TrainMotionModel(PedNavAlgorithm):
                                                        QgsProcessingParameterNumber.Integer, 0, minValue=0))
         self.addParameter(QgsProcessingParameterBoolean(self.EVALUATE_ALL, self.tr("Evaluate every combination"),
                                                         True))
+        self.addParameter(QgsProcessingParameterEnum(self.GROUPING, self.tr("Cross-validation grouping"),
+                                                     GROUPING_NAMES, defaultValue=0))
         offset = QgsProcessingParameterNumber(self.PRESSURE_OFFSET_HPA, self.tr("Pressure offset per trace (± hPa)"),
                                               QgsProcessingParameterNumber.Double, 40.0, minValue=0.0)
         online = QgsProcessingParameterBoolean(self.ONLINE_LENGTHS, self.tr("Train at every online window length"),
@@ -118,7 +128,8 @@ class TrainMotionModel(PedNavAlgorithm):
             validation, more = load_many(val_text, labels)
             notes += more
         else:
-            train, validation = split_unseen(train, self.parameterAsDouble(parameters, self.HOLDOUT, context), seed)
+            train, validation = split_unseen(train, self.parameterAsDouble(parameters, self.HOLDOUT, context), seed,
+                                             GROUPING_NAMES[self.parameterAsEnum(parameters, self.GROUPING, context)])
             notes.append(f"validation: held out groups {sorted({lt.group for lt in validation})}")
         for n in notes:
             feedback.pushInfo(n)
@@ -132,8 +143,15 @@ class TrainMotionModel(PedNavAlgorithm):
             classifiers=None if every else [classifier], seed=seed,
             n_trees=self.parameterAsInt(parameters, self.TREES, context), progress=progress_callback(feedback, 0, 95),
             pressure_offset_hpa=self.parameterAsDouble(parameters, self.PRESSURE_OFFSET_HPA, context),
-            online_lengths=self.parameterAsBool(parameters, self.ONLINE_LENGTHS, context))
+            online_lengths=self.parameterAsBool(parameters, self.ONLINE_LENGTHS, context),
+            grouping=GROUPING_NAMES[self.parameterAsEnum(parameters, self.GROUPING, context)])
+        feedback.pushInfo(f"cross-validation grouped by {model.meta['cv_grouping']} ({model.meta['cv_groups']} "
+                          "groups)")
         for ev in evaluations:
+            if ev.folds:
+                lo, hi = ev.fold_spread()
+                feedback.pushInfo(f"{ev.selector}-{ev.classifier}: CV OA {100 * ev.cv['classes'].oa:.2f} % over "
+                                  f"{len(ev.folds)} folds (fold OA {100 * lo:.1f}–{100 * hi:.1f} %)")
             if ev.validation:
                 s, m = ev.validation["classes"], ev.validation["merged"]
                 feedback.pushInfo(f"{ev.selector}-{ev.classifier}: validation OA {100 * s.oa:.2f} %, merged "
