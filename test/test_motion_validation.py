@@ -135,3 +135,17 @@ def test_attitude_channels_are_unchanged_by_a_rotated_phone():
     assert X[0][:, col["GyroVert_Moy"]] == pytest.approx([0.2] * 3, abs=0.1)
     # the phone's own axes are not (the z axis of the turned phone is not the vertical)
     assert not np.allclose(walk("w", 2.0, 2.0, tilt=tilt).acc.values[:, 2].mean(), 9.81, atol=1.0)
+
+
+def test_train_model_reports_the_grouping_and_the_fold_spread():
+    from pednav.core.motion.training import train_model
+
+    model, evs, S, _, report = train_model(users_and_days(), None, "FS", "RF", selectors=["FS"],
+                                           classifiers=["RF"], n_trees=20)
+    assert model.meta["cv_grouping"] == "user" and model.meta["cv_groups"] == 3
+    ev = evs[0]
+    assert ev.grouping == "user" and len(ev.folds) == 3
+    lo, hi = ev.fold_spread()
+    assert lo == min(f.oa for f in ev.folds) and lo <= ev.cv["classes"].oa <= hi
+    assert "cross-validation grouped by user: 3 groups" in report and "min fold OA" in report
+    assert "user=u0" in report

@@ -68,11 +68,10 @@ def group_at(labels, grouping):
 
 def trace_keys(trace, **known):
     """Grouping keys of a trace: ``known`` values, else its recording day (UTC, from ``t0_unix``) and the
-    phone its header names (``Model:``); a simulated trace has only ``phone='simulated'``."""
+    phone its header names (``Model:``); a simulated trace only its recording (the simulator is no phone,
+    user or day: each walk is its own group)."""
     keys = {"recording": trace.name}
-    if trace.simulated:
-        keys["phone"] = "simulated"
-    else:
+    if not trace.simulated:
         t0 = trace.meta.get("t0_unix")
         if t0 is not None and np.isfinite(t0) and t0 > 0:
             keys["day"] = datetime.fromtimestamp(float(t0), tz=timezone.utc).strftime("%Y-%m-%d")
