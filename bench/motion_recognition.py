@@ -16,8 +16,13 @@ left out).  OA on real windows; per-class sensitivity of US/DS/EU/ED over the LO
 ``--augment N`` adds N augmented copies per trace (training side only, never tested); ``--attitude``
 adds AccVert, AccHor, GyroVert.
 
+``--splits``: the earlier fixed splits instead (iPhone sessions from 2022-09-28 on held out, Galaxy users 5
+and 6 held out; models iphone, galaxy and both mixed; ``--only`` one of them), every pair's grouped CV on the
+training part and its OA on the held-out part; HTML reports in ``--out``.
+
     nice -n 10 .venv/bin/python bench/motion_recognition.py [--trees 100] [--pool baro|all] [--walks 4]
-        [--pairs MI-SVM,PCA-RF,...] [--augment 0] [--attitude] [--seed 0]
+        [--pairs MI-SVM,PCA-RF,...] [--augment 0] [--attitude] [--channels Gyro,Pres,...] [--grouping auto] [--seed 0]
+    nice -n 10 .venv/bin/python bench/motion_recognition.py --splits [--trees 500] [--only iphone] [--out DIR]
 """
 
 import argparse
@@ -82,7 +87,7 @@ def datasets_of(S):
     return np.array([per_trace[t] for t in S.trace_ids], dtype=object)
 
 
-def run_pair(pair, S, dataset, augmented, seed, trees):
+def run_pair(pair, S, dataset, augmented, seed, trees, grouping="auto"):
     """Grouped CV and LODO scores of one selector-classifier pair."""
     from sklearn.base import clone
 
@@ -91,7 +96,7 @@ def run_pair(pair, S, dataset, augmented, seed, trees):
 
     sel, clf = pair.split("-")
     pipe = make_pipeline(sel, clf, seed, trees)
-    cv = cross_validate(pipe, S)
+    cv = cross_validate(pipe, S, grouping=grouping)
     real = cv.tested & ~S.simulated
     out = {"cv": score(S.y[real], cv.pred[real]), "grouping": cv.grouping, "folds": cv.folds, "lodo": {}}
     pred = np.full(len(S), None, dtype=object)
@@ -105,6 +110,39 @@ def run_pair(pair, S, dataset, augmented, seed, trees):
     return out
 
 
+def held_out(lt):
+    """The unseen validation groups of ``--splits``, fixed in advance."""
+    if lt.group.startswith("iphone:"):
+        return lt.group >= "iphone:2022-09-28"
+    return lt.group in ("galaxy:user05", "galaxy:user06")
+
+
+def fixed_splits(args):
+    from pednav.core.motion.datasets import read_galaxy_har, read_iphone_coremotion
+    from pednav.core.motion.training import train_model
+
+    args.out.mkdir(parents=True, exist_ok=True)
+    iphone = read_iphone_coremotion(DATA / "iphone-coremotion-change-floor")
+    galaxy = read_galaxy_har(DATA / "galaxy-s8-har-walk-stairs")
+    for name, sets in {"iphone": iphone, "galaxy": galaxy, "mixed": iphone + galaxy}.items():
+        if args.only and name != args.only:
+            continue
+        t0 = time.time()
+        train = [lt for lt in sets if not held_out(lt)]
+        val = [lt for lt in sets if held_out(lt)]
+        _, evs, S, V, report = train_model(train, val, "MI", "RF", n_trees=args.trees, seed=args.seed)
+        (args.out / f"{name}.html").write_text(report, encoding="utf-8")
+        print(f"\n== {name}: channels {', '.join(S.definition.channels)}; train {len(S)} windows, CV grouped by "
+              f"{evs[0].grouping} ({len(evs[0].folds)} folds); validation {len(V)} windows "
+              f"({len(set(V.groups))} groups); {time.time() - t0:.0f} s; report {args.out / (name + '.html')}")
+        print("model     |  CV OA (fold min–max)  merged | VAL OA  merged  MAvGs  MAvGp")
+        for ev in evs:
+            c, cm, v, vm = ev.cv["classes"], ev.cv["merged"], ev.validation["classes"], ev.validation["merged"]
+            lo, hi = ev.fold_spread()
+            print(f"{ev.selector:>3}-{ev.classifier:<5} | {pct(c.oa)} ({pct(lo)}–{pct(hi)})  {pct(cm.oa)} | "
+                  f"{pct(v.oa)}  {pct(vm.oa)}  {pct(v.mavg_sensitivity)}  {pct(v.mavg_precision)}")
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--trees", type=int, default=100)
@@ -113,9 +151,16 @@ def main():
     ap.add_argument("--pairs", default=",".join(ALL_PAIRS))
     ap.add_argument("--augment", type=int, default=0, help="augmented copies per trace (training only)")
     ap.add_argument("--attitude", action="store_true", help="add the AccVert, AccHor, GyroVert channels")
+    ap.add_argument("--channels", default="", help="comma-separated channels instead of the pool's")
     ap.add_argument("--seed", type=int, default=0)
+    ap.add_argument("--grouping", default="auto", help="the CV grouping: auto, phone, user, day or recording")
+    ap.add_argument("--splits", action="store_true", help="the fixed unseen-day / unseen-user splits instead")
+    ap.add_argument("--only", default="", help="with --splits: iphone, galaxy or mixed")
+    ap.add_argument("--out", type=Path, default=Path(tempfile.gettempdir()) / "pednav-motion")
     args = ap.parse_args()
     import_pednav()
+    if args.splits:
+        return fixed_splits(args)
     from pednav.core.motion.datasets import class_counts
     from pednav.core.motion.features import ATTITUDE_CHANNELS
     from pednav.core.motion.samples import build_samples
@@ -125,7 +170,8 @@ def main():
     labelled = shift_pressure(load_sets(args.pool, args.walks), 40.0, args.seed)
     if args.augment:
         labelled = labelled + augment(labelled, args.augment, seed=args.seed)
-    channels = (BARO if args.pool == "baro" else NO_BARO) + (ATTITUDE_CHANNELS if args.attitude else ())
+    channels = tuple(c.strip() for c in args.channels.split(",") if c.strip()) or (
+        BARO if args.pool == "baro" else NO_BARO) + (ATTITUDE_CHANNELS if args.attitude else ())
     S = build_samples(labelled, channels)
     dataset = datasets_of(S)
     augmented = np.array([S.trace_groups[t]["augmented"] for t in S.trace_ids])
@@ -137,7 +183,7 @@ def main():
         sorted(set(dataset[~S.simulated]))) + " | all  | sens. " + " ".join(VERTICAL))
     for pair in args.pairs.split(","):
         t1 = time.time()
-        r = run_pair(pair, S, dataset, augmented, args.seed, args.trees)
+        r = run_pair(pair, S, dataset, augmented, args.seed, args.trees, args.grouping)
         oas = [f.oa for f in r["folds"]]
         sens = r["lodo_all"].sensitivity
         print(f"{pair:<8} | {r['grouping']:<9} {len(oas):>4}  {pct(r['cv'].oa)} ({pct(min(oas))}–{pct(max(oas))}) | "
