@@ -133,6 +133,8 @@ def test_attitude_channels_are_unchanged_by_a_rotated_phone():
     assert X[0][:, col["AccVert_Var"]] == pytest.approx(2.0, rel=0.1)
     assert np.all(X[0][:, col["AccHor_Moy"]] < 0.5)
     assert X[0][:, col["GyroVert_Moy"]] == pytest.approx([0.2] * 3, abs=0.1)
+    S = build_samples(users_and_days()[:3], ["Acc", "AccVert", "GyroVert"])  # asked for by name
+    assert S.columns[10:12] == ["AccVert_RMS", "AccVert_Var"] and len(S.columns) == 30 and np.isfinite(S.X).all()
     # the phone's own axes are not (the z axis of the turned phone is not the vertical)
     assert not np.allclose(walk("w", 2.0, 2.0, tilt=tilt).acc.values[:, 2].mean(), 9.81, atol=1.0)
 

@@ -11,6 +11,7 @@ import numpy as np
 from ..errors import InputError
 from . import CLASSES
 from .features import (
+    ALL_CHANNELS,
     DEFAULT_WINDOWS,
     FeatureDefinition,
     available_channels,
@@ -62,7 +63,7 @@ def choose_channels(labelled, channels=None):
         wanted = FeatureDefinition().for_channels(channels).channels
         kept, notes = [], []
         for lt in labelled:
-            lacking = [c for c in wanted if c not in available_channels(lt.trace)]
+            lacking = [c for c in wanted if c not in available_channels(lt.trace, ALL_CHANNELS)]
             if lacking:
                 notes.append(f"{lt.trace.name}: left out, it cannot give channel(s) {', '.join(lacking)}")
             else:
