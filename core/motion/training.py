@@ -101,7 +101,7 @@ def augment(labelled, copies=1, seed=0, rotate=True, gain=AUGMENT_GAIN, clock=AU
     return out
 
 
-def train_model(train, validation=None, selector="MI", classifier="RF", channels=None, selectors=None,
+def train_model(train, validation=None, selector="FS", classifier="RF", channels=None, selectors=None,
                 classifiers=None, windows=None, hop=None, seed=0, n_trees=500, n_splits=10, progress=None,
                 pressure_offset_hpa=0.0, online_lengths=False, grouping="auto"):
     """Fit the ``selector``-``classifier`` model on ``train`` (LabelledTrace list) and evaluate

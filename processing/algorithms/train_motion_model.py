@@ -61,7 +61,9 @@ class TrainMotionModel(PedNavAlgorithm):
         "CHANNELS (optional): comma-separated channels (Acc, Mag, Grad_Mag, Gyro, Pres, Grad_Pres, AccUpEnv, "
         "Grad_AccUpEnv); a trace lacking one is left out. Empty: the channels every trace can give (a set without "
         "barometer or magnetometer removes those channels; nothing is ever filled with zeros).\n"
-        "SELECTOR / CLASSIFIER: the model written to OUTPUT_MODEL. EVALUATE_ALL: also cross-validate and "
+        "SELECTOR / CLASSIFIER: the model written to OUTPUT_MODEL; default FS-RF, the pair that wins both "
+        "leave-one-phone-out cross-validation and leave-one-dataset-out on the real labelled sets "
+        "(docs/motion.md, Validation). EVALUATE_ALL: also cross-validate and "
         "validate every other selector × classifier for the report.\n"
         "GROUPING: what every cross-validation fold holds out whole (leave-one-group-out up to 10 groups, else "
         "10 grouped folds): phone, user, day (session) or recording, as the data says them (the iPhone set: "
@@ -93,7 +95,7 @@ class TrainMotionModel(PedNavAlgorithm):
                                                        QgsProcessingParameterNumber.Double, 0.3, minValue=0.05,
                                                        maxValue=0.8))
         self.addParameter(QgsProcessingParameterEnum(self.SELECTOR, self.tr("Feature selection"), SELECTOR_NAMES,
-                                                     defaultValue=SELECTOR_NAMES.index("MI")))
+                                                     defaultValue=SELECTOR_NAMES.index("FS")))
         self.addParameter(QgsProcessingParameterEnum(self.CLASSIFIER, self.tr("Classifier"), CLASSIFIER_NAMES,
                                                      defaultValue=CLASSIFIER_NAMES.index("RF")))
         self.addParameter(QgsProcessingParameterString(self.CHANNELS, self.tr("Channels"), optional=True))
