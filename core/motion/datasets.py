@@ -239,9 +239,9 @@ def read_galaxy_har(folder, rate=GALAXY_RATE):
                                "dataset:galaxy-har")
             check_segment(seg, f"{labels_path}: line {line}")
             segs.append(seg)
-        # the phone is "a Galaxy S8 (or S7)" for every user (SOURCE.md): not a key that tells users apart
+        # the set's phone: "a Samsung Galaxy S8 (or S7)" in the trouser pocket for every user (SOURCE.md)
         out.append(LabelledTrace(trace, segs, f"galaxy:user{user:02d}", "galaxy-har",
-                                 {"recording": trace.name, "user": f"user{user:02d}"}))
+                                 {"recording": trace.name, "user": f"user{user:02d}", "phone": "Galaxy S8/S7"}))
     return out
 
 
