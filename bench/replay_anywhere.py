@@ -102,11 +102,19 @@ class Walk:
 
 
 # ---------------------------------------------------------------- maps (graphs cached)
+# core modules the graphs and walkable polygons are not built by (the filters, the replay): left out of the
+# cache key so that a change of the filter does not rebuild the graphs
+NOT_MAP_SOURCES = ("filter/", "replay.py", "replay_tables.py", "start.py")
+
+
 def source_hash():
-    """Hash of what the graphs are built by: core/**.py, the profile table, bench/replay_realdata.py."""
+    """Hash of what the graphs are built by: core/**.py but NOT_MAP_SOURCES, the profile table,
+    bench/replay_realdata.py."""
     h = hashlib.sha1()
     root = HERE.parent
-    for p in [*sorted((root / "core").rglob("*.py")), root / "resources" / "profiles.csv", HERE / "replay_realdata.py"]:
+    core = [p for p in sorted((root / "core").rglob("*.py"))
+            if not p.relative_to(root / "core").as_posix().startswith(NOT_MAP_SOURCES)]
+    for p in [*core, root / "resources" / "profiles.csv", HERE / "replay_realdata.py"]:
         h.update(p.read_bytes())
     return h.hexdigest()[:12]
 
@@ -281,7 +289,7 @@ def replay_from(walk, i, seed, args, overrides=None, only_default=False):
     if walk.site is None:
         return {"pdr": pdr_only(walk, steps, start)}
     site, out = walk.site, {}
-    config = ReplayConfig(particles=args.particles, seed=seed, **(overrides or {}))
+    config = ReplayConfig(particles=args.particles, seed=seed, model="graph", **(overrides or {}))
     kinds = [] if only_default else [k for k in KINDS if site.graphs.get(k) is not None]
     for kind in kinds:
         try:
@@ -295,15 +303,12 @@ def replay_from(walk, i, seed, args, overrides=None, only_default=False):
         out[f"graph-{kind}"] = r.stats["graph"]
     if site.default_kind is not None:
         default = ReplayConfig(seed=seed, **(overrides or {}))
-        if default == config and not only_default:
-            out["default"] = out[f"graph-{site.default_kind}"]
-        else:
-            try:
-                out["default"] = run_replay(walk.trace, site.graphs[site.default_kind], default, steps=steps,
-                                            start=start).stats["graph"]
-            except InputError as exc:
-                log(f"{walk.name}, start {i}, seed {seed}, default: {exc}")
-                out["default"] = FAILED
+        try:  # what pednav:replay does with the map's EDGES and WALKABLE and no filter option
+            out["default"] = run_replay(walk.trace, site.graphs[site.default_kind], default, steps=steps,
+                                        start=start, walkable=site.walkable).stats["graph"]
+        except InputError as exc:
+            log(f"{walk.name}, start {i}, seed {seed}, default: {exc}")
+            out["default"] = FAILED
     return out
 
 

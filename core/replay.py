@@ -27,13 +27,14 @@ from .filter.common import GnssObservations, barometric_levels
 from .filter.graph_arrays import GraphArrays
 from .filter.graph_filter import GraphParticleFilter
 from .filter.params import FilterParams
-from .filter.surface_filter import SurfaceParticleFilter, walkable_by_level
+from .filter.surface_filter import GraphPrior, SurfaceParticleFilter, walkable_by_level
 from .log import get_logger
 from .progress import no_progress, sub_progress
 from .start import Start, check_start_level, choose_start, fix_accuracy, start_level_on_map, start_time_of, steps_from
 from .trace import dead_reckon
 
 LOG = get_logger("replay")
+MODELS = ("auto", "graph", "map")  # ReplayConfig.model
 
 PER_STEP_FIELDS = ("x", "y", "spread", "best_x", "best_y", "edge", "level", "k", "beta", "alpha",
                    "heading_offset", "neff", "likelihood", "resampled", "recovered", "observations", "gnss_fix",
@@ -49,10 +50,22 @@ class ReplayConfig(FilterParams):
     height: float = 1.75  # m: the walker's height h of the step-length model s = h·(a·f + b) + c (E. 15)
     pdr_params: Optional[dict] = None  # PdrParams fields passed to ``run_pdr`` (None: its defaults)
     cloud_size: int = 200  # particles kept per step for drawing the cloud (a fixed subsample)
+    # filtered run: "graph" (the graph filter), "map" (surface particles in the walkable polygons with the graph as
+    # a prior, GraphPrior), "auto": "map" when walkable polygons are given, else "graph" (docs/filter.md)
+    model: str = "auto"
 
     def filter_params(self):
         """The :class:`FilterParams` part."""
         return FilterParams(**{f.name: getattr(self, f.name) for f in fields(FilterParams)})
+
+    def filter_model(self, has_walkable):
+        """The filtered run's model: "graph" or "map" (``model`` "auto": "map" when walkable polygons are given)."""
+        if self.model not in MODELS:
+            raise InputError(f"unknown filter model {self.model!r}: expected one of {', '.join(MODELS)}",
+                             field="model")
+        if self.model == "map" and not has_walkable:
+            raise InputError("the map model needs walkable polygons (WALKABLE)", field="WALKABLE")
+        return ("map" if has_walkable else "graph") if self.model == "auto" else self.model
 
 
 @dataclass
@@ -225,13 +238,20 @@ def run_replay(trace, graph, config=None, reference=None, start=None, observer=N
     sx, sy = begin.x, begin.y
     has_surface = walkable is not None
     rec, cloud_xy, cloud_w, levels = None, None, None, np.zeros(0)
+    surfaces = walkable_by_level(walkable, crs) if has_surface else None
     if graph is not None:
         arrays = GraphArrays.of(graph)
         levels = arrays.levels
-        flt = GraphParticleFilter(arrays, params, config.particles, np.random.default_rng(config.seed))
-        rec = flt.run(steps, (sx, sy), slevel, gnss=gnss, observer=observer, cloud_size=config.cloud_size,
-                      progress=sub_progress(progress, 0.0, 0.8 if has_surface else 0.95),
-                      start_sigma=begin.sigma if np.isfinite(begin.sigma) else None)
+        part = sub_progress(progress, 0.0, 0.8 if has_surface else 0.95)
+        if config.filter_model(has_surface) == "map":
+            flt = SurfaceParticleFilter(surfaces, params, config.particles, np.random.default_rng(config.seed),
+                                        prior=GraphPrior(arrays, params.graph_prior_sigma, params.graph_prior_floor))
+            rec = flt.run(steps, (sx, sy), slevel, gnss=gnss, observer=observer, records=True,
+                          cloud_size=config.cloud_size, progress=part)
+        else:
+            flt = GraphParticleFilter(arrays, params, config.particles, np.random.default_rng(config.seed))
+            rec = flt.run(steps, (sx, sy), slevel, gnss=gnss, observer=observer, cloud_size=config.cloud_size,
+                          progress=part, start_sigma=begin.sigma if np.isfinite(begin.sigma) else None)
         if not np.isfinite(slevel):
             slevel, level_source = float(rec["level"][0]), "the filter's first step"
         cloud_xy, cloud_w = rec.pop("cloud_xy"), rec.pop("cloud_w")
@@ -244,8 +264,7 @@ def run_replay(trace, graph, config=None, reference=None, start=None, observer=N
                           start_level=slevel, start_source=begin.source, gnss=gnss, config=config,
                           start=begin, level_source=level_source)
     if has_surface:
-        surf = SurfaceParticleFilter(walkable_by_level(walkable, crs), params, config.particles,
-                                     np.random.default_rng(config.seed))
+        surf = SurfaceParticleFilter(surfaces, params, config.particles, np.random.default_rng(config.seed))
         result.surface = surf.run(steps, (sx, sy), slevel, gnss=gnss,
                                   progress=sub_progress(progress, 0.8, 0.95))
     if ref is not None:

@@ -58,6 +58,9 @@ class FilterParams:
     surface_sigma_step: float = 0.10  # m: n_s
     surface_sigma_heading_deg: float = 8.0  # n_θ
     surface_init_sigma: float = 1.5  # m: σ of the initial scatter around the start
+    # --- the replay's "map" model: surface particles with the graph as a prior (docs/filter.md) ---
+    graph_prior_sigma: float = 1.0  # m: σ of the graph prior, floor + (1 − floor)·exp(−½ (d/σ)²), d to the graph
+    graph_prior_floor: float = 0.1  # the prior's floor: the factor a step far off the graph costs at most
 
     def validate(self):
         """Raise ``InputError`` naming the first out-of-range parameter."""
@@ -78,6 +81,7 @@ class FilterParams:
             "recovery_slow": 0 <= self.recovery_slow <= self.recovery_fast,
             "respread_share": 0 <= self.respread_share <= 1, "respread_mass": 0 <= self.respread_mass < 1,
             "respread_every": self.respread_every >= 1,
+            "graph_prior_sigma": self.graph_prior_sigma > 0, "graph_prior_floor": 0 < self.graph_prior_floor <= 1,
             "branch_proposal": self.branch_proposal in ("heading", "uniform"),
             "alpha_probs": len(self.alpha_probs) == 3 and min(self.alpha_probs) >= 0 and sum(self.alpha_probs) > 0,
         }
@@ -147,4 +151,9 @@ PARAMETER_HELP = {
     "surface_sigma_step": ("Surface n_s (m)", "Surface filter baseline: step-length noise n_s (§V.2.4, E. 114)."),
     "surface_sigma_heading_deg": ("Surface n_θ (°)", "Surface filter baseline: heading noise n_θ (E. 114)."),
     "surface_init_sigma": ("Surface init σ (m)", "Surface filter baseline: σ of the initial scatter."),
+    "graph_prior_sigma": ("Graph prior σ (m)", "Map model (walkable polygons and graph): particles move freely "
+                                              "inside the walkable polygons, weighted per step by "
+                                              "floor + (1 − floor)·exp(−½ (d/σ)²), d their distance to the graph."),
+    "graph_prior_floor": ("Graph prior floor", "Map model: the factor a step far off the graph costs at most "
+                                               "(1: the graph is ignored, the surface filter)."),
 }

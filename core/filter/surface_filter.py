@@ -14,6 +14,7 @@ from collections import defaultdict
 import numpy as np
 import shapely
 from pyproj import Transformer
+from scipy.spatial import cKDTree
 from shapely.ops import nearest_points
 
 from ..crs import parse_crs
@@ -22,7 +23,7 @@ from ..features import FeatureSet
 from ..levels import parse_levels
 from ..log import get_logger
 from ..progress import no_progress
-from .common import normalise_log, snap_level_change, systematic_resample
+from .common import StepRecords, count_hypotheses, normalise_log, snap_level_change, systematic_resample
 
 LOG = get_logger("filter")
 
@@ -105,10 +106,51 @@ def walkable_by_level(walkable, crs):
     return {lv: _Level(shapely.union_all(gs)) for lv, gs in parts.items()}
 
 
-class SurfaceParticleFilter:
-    """Free particles in the walkable polygons, killed when they cross a wall."""
+class GraphPrior:
+    """The navigation graph as a prior of where people walk inside the walkable polygons: the step likelihood of a
+    particle at distance d from the graph's nearest place (:attr:`GraphArrays.places`, 1 m cells) on its level is
+    ``floor + (1 − floor)·exp(−½ (d/σ)²)``: a mixture, so that a hall walked metres off its edges costs a particle
+    at most the factor ``floor`` per step against one on the graph, and the walls keep deciding."""
 
-    def __init__(self, levels, params, n_particles, rng):
+    def __init__(self, arrays, sigma, floor):
+        places = arrays.places
+        self.sigma, self.floor = float(sigma), float(floor)
+        self.levels = np.unique(places.level)
+        self.xy = [places.xy[places.level == lv] for lv in self.levels]
+        self.cell = [np.flatnonzero(places.level == lv) for lv in self.levels]
+        self.trees = [cKDTree(xy) for xy in self.xy]
+        first = places.entry_seg[places.entry_ptr[:-1]]  # a segment passing through each cell
+        self.cell_edge = np.asarray(arrays.edge_id)[first]
+
+    def _tree(self, level):
+        j = int(np.argmin(np.abs(self.levels - level))) if self.levels.size else -1
+        return j if j >= 0 and abs(self.levels[j] - level) <= 0.5 else None
+
+    def log_likelihood(self, x, y, level):
+        """log prior of the particles at (x, y) on ``level`` (0 where the graph has no place on that level)."""
+        j = self._tree(level)
+        if j is None or self.sigma <= 0:
+            return np.zeros(len(x))
+        bound = 6.0 * self.sigma
+        d, _ = self.trees[j].query(np.column_stack([x, y]), distance_upper_bound=bound)
+        d = np.minimum(d, bound)  # inf beyond the bound
+        return np.log(self.floor + (1.0 - self.floor) * np.exp(-0.5 * (d / self.sigma) ** 2))
+
+    def nearest(self, x, y, level):
+        """(x, y, edge id) of the graph's place nearest to (x, y) on ``level`` ((x, y, −1) when it has none)."""
+        j = self._tree(level)
+        if j is None:
+            return x, y, -1
+        _, k = self.trees[j].query((x, y))
+        return float(self.xy[j][k, 0]), float(self.xy[j][k, 1]), int(self.cell_edge[self.cell[j][k]])
+
+
+class SurfaceParticleFilter:
+    """Free particles in the walkable polygons, killed when they cross a wall; with a ``prior``
+    (:class:`GraphPrior`) weighted by their distance to the graph too (the replay's "map" model)."""
+
+    def __init__(self, levels, params, n_particles, rng, prior=None):
+        self.prior = prior
         self.levels = levels
         self.level_values = np.array(sorted(levels), dtype=float)
         self.p = params
@@ -142,8 +184,23 @@ class SurfaceParticleFilter:
         self.x[idx], self.y[idx] = xy[:, 0], xy[:, 1]
         self.level[idx] = level
 
-    def run(self, steps, start_xy, start_level=np.nan, gnss=None, progress=None):
-        """Filter every step; returns per-step arrays x, y, spread, level, k, neff, resampled, recovered."""
+    def _step_log_likelihood(self, killed, x1, y1, fix):
+        """Walls (−∞ for a particle that crossed one), the graph prior and the GNSS fix ``fix`` (x, y, σ)."""
+        ll = np.where(killed, -np.inf, 0.0)
+        if self.prior is not None:
+            for lv in np.unique(self.level):
+                on = self.level == lv
+                ll[on] += self.prior.log_likelihood(x1[on], y1[on], lv)
+        if fix is not None:
+            ll -= 0.5 * ((x1 - fix[0]) ** 2 + (y1 - fix[1]) ** 2) / fix[2] ** 2
+        return ll
+
+    def run(self, steps, start_xy, start_level=np.nan, gnss=None, progress=None, observer=None, records=False,
+            cloud_size=200):
+        """Filter every step; returns per-step arrays x, y, spread, level, k, neff, resampled, recovered, or with
+        ``records`` every :class:`~pednav.core.filter.common.StepRecords` field (as the graph filter's run:
+        ``best_x, best_y, edge`` the graph's place nearest to the estimate when a prior is given, ``beta`` 0,
+        ``alpha`` 1, the cloud).  ``observer``: position resets (POIs), re-spread within their radius."""
         progress = progress or no_progress
         p, n, rng = self.p, self.n, self.rng
         n_steps = len(steps)
@@ -159,9 +216,10 @@ class SurfaceParticleFilter:
         k = np.clip(1.0 + p.sigma_k_init * rng.standard_normal(n), p.k_min, p.k_max)
         gamma = np.radians(p.heading_offset_deg) * (2.0 * rng.random(n) - 1.0)
         logw = np.full(n, -np.log(n))
-        out = {name: np.zeros(n_steps) for name in ("x", "y", "spread", "level", "k", "neff")}
-        out["resampled"] = np.zeros(n_steps, bool)
-        out["recovered"] = np.zeros(n_steps, bool)
+        cloud_size = min(cloud_size, n)
+        rec = StepRecords(n_steps, cloud_size if records else 0)
+        cloud = np.random.default_rng(0).choice(n, cloud_size, replace=False)
+        out = rec.fields
         last = (sx, sy, lv0)
         sn = np.radians(p.surface_sigma_heading_deg)
         for i in range(n_steps):
@@ -177,10 +235,17 @@ class SurfaceParticleFilter:
                 on = self.level == lv
                 killed[on] = self.levels[lv].crossing(self.x[on], self.y[on], x1[on], y1[on])  # E. 115
             self.x, self.y = x1, y1
-            ll = np.where(killed, -np.inf, 0.0)
+            n_obs = 0
+            for ob in (observer.observe(i, float(t[i]), last[:2], last[2]) or ()) if observer is not None else ():
+                level = self._level_of(ob.x, ob.y, ob.level)
+                self._spread(ob.x, ob.y, ob.radius / 2.0, level, np.arange(n))
+                killed[:] = False
+                logw = np.full(n, -np.log(n))
+                n_obs += 1
             fi = int(fix_at[i])
-            if fi >= 0:
-                ll -= 0.5 * ((x1 - gnss.x[fi]) ** 2 + (y1 - gnss.y[fi]) ** 2) / gnss.sigma[fi] ** 2
+            fix = (gnss.x[fi], gnss.y[fi], gnss.sigma[fi]) if fi >= 0 else None
+            ll = self._step_log_likelihood(killed, self.x, self.y, fix)
+            w_before, _ = normalise_log(logw)
             logw = logw + ll
             # no particle left with a weight: those alive hit a wall and the ones killed earlier (weight 0, kept
             # until the next resampling) cannot count, even where they now walk without crossing a wall
@@ -189,14 +254,22 @@ class SurfaceParticleFilter:
                 level = float(snap_level_change(np.array([last[2]]), change[i], self.level_values)[0])
                 self._spread(last[0], last[1], p.recovery_radius / 2.0, level, np.arange(n))
                 logw = np.full(n, -np.log(n))
+            evidence = 0.0 if recovered else float(w_before @ np.exp(ll))  # Σω·L: the cloud's step evidence
             w, logw = normalise_log(logw)
             neff = float(1.0 / np.sum(w * w))
             mx, my = float(w @ self.x), float(w @ self.y)
             lvls = self.level_values
             lvl = float(lvls[np.argmax([w[self.level == lv].sum() for lv in lvls])])
-            out["x"][i], out["y"][i], out["level"][i], out["k"][i], out["neff"][i] = mx, my, lvl, float(w @ k), neff
-            out["spread"][i] = float(np.sqrt(max(w @ ((self.x - mx) ** 2 + (self.y - my) ** 2), 0.0)))
-            out["recovered"][i] = recovered
+            spread = float(np.sqrt(max(w @ ((self.x - mx) ** 2 + (self.y - my) ** 2), 0.0)))
+            rec.set(i, x=mx, y=my, level=lvl, k=float(w @ k), neff=neff, spread=spread, recovered=recovered)
+            if records:
+                bx, by, edge = self.prior.nearest(mx, my, lvl) if self.prior is not None else (mx, my, -1)
+                level_index = np.searchsorted(lvls, self.level)
+                rec.set(i, best_x=bx, best_y=by, edge=edge, beta=0.0, alpha=1, heading_offset=float(w @ gamma),
+                        likelihood=evidence, observations=n_obs, gnss_fix=fi, injected=n if recovered else 0,
+                        hypotheses=count_hypotheses(self.x, self.y, level_index, w))
+                out["cloud_xy"][i] = np.column_stack([self.x[cloud], self.y[cloud]])
+                out["cloud_w"][i] = w[cloud] * n
             if neff < p.resample_threshold * n:
                 keep = systematic_resample(w, rng)
                 self.x, self.y, self.level = self.x[keep], self.y[keep], self.level[keep]
@@ -205,4 +278,6 @@ class SurfaceParticleFilter:
                 out["resampled"][i] = True
             last = (mx, my, lvl)
             progress((i + 1) / n_steps)
+        if not records:
+            return {name: out[name] for name in ("x", "y", "spread", "level", "k", "neff", "resampled", "recovered")}
         return out

@@ -1,0 +1,90 @@
+"""The replay's default with walkable polygons: the "map" model (surface particles with the graph as a prior).
+
+Constructed cases: a corridor whose graph was drawn 5 m beside it (the graph filter must follow the edges; the map
+model stays between the walls), the model switch, the prior's likelihood and the outputs of the map model (every
+per-step field, finite)."""
+
+import numpy as np
+import pytest
+from shapely.geometry import LineString
+
+from pednav.core.errors import InputError
+from pednav.core.filter.graph_arrays import GraphArrays
+from pednav.core.filter.surface_filter import GraphPrior
+from pednav.core.filter.synthetic import graph_from_lines, walk
+from pednav.core.replay import PER_STEP_FIELDS, ReplayConfig, run_replay
+from pednav.core.trace import Reference
+
+X0, Y0 = 500000.0, 5930000.0
+UTM = "EPSG:32632"
+
+
+def corridor_case(offset):
+    """An L-shaped corridor 2 m wide (60 m east, then 30 m north) whose graph was drawn ``offset`` m to the side of
+    it (outside its walls); the walker goes along its middle with a heading bias of 6° and a scale of 1.08."""
+    path = [(X0, Y0), (X0 + 60, Y0), (X0 + 60, Y0 + 30)]
+    corridor = LineString(path).buffer(1.0, cap_style="flat", join_style="mitre")
+    g = graph_from_lines([[(X0, Y0 - offset), (X0 + 60 + offset, Y0 - offset)],
+                          [(X0 + 60 + offset, Y0 - offset), (X0 + 60 + offset, Y0 + 30)]], crs=UTM)
+    steps, truth, _ = walk(path, scale=1.08, heading_bias=np.radians(6), heading_noise=np.radians(2),
+                           rng=np.random.default_rng(4))
+    ref = Reference(t=steps.t, x=truth[:, 0], y=truth[:, 1], level=np.zeros(len(truth)), crs=UTM)
+    return g, steps, ref, {0.0: corridor}, path[0]
+
+
+def replay(case, **config):
+    g, steps, ref, walkable, start = case
+    return run_replay(None, g, ReplayConfig(particles=1000, seed=2, **config), reference=ref, start=start,
+                      start_sigma=1.0, steps=steps, walkable=walkable)
+
+
+@pytest.fixture(scope="module")
+def hall():
+    return corridor_case(5.0)
+
+
+def test_a_graph_drawn_off_the_corridor_does_not_pull_the_default_off_it(hall):
+    """The default with WALKABLE stays in the corridor whose graph edges were drawn 5 m beside it (the walls decide
+    where the particles may go; beyond ~2σ of the graph its prior is the same floor for all of them); the graph
+    filter, the default before, can only be on the edges, 5 m off."""
+    default = replay(hall)
+    graph = replay(hall, model="graph")
+    assert graph.stats["graph"]["mean"] > 4.0
+    assert default.stats["graph"]["mean"] < 1.5
+    assert default.stats["graph"]["mean"] <= min(default.stats["surface"]["mean"], default.stats["pdr"]["mean"]) + 0.2
+
+
+def test_the_map_model_gives_every_per_step_field(hall):
+    r = replay(hall)
+    n = len(r.t)
+    for name in PER_STEP_FIELDS:
+        assert r.filtered[name].shape == (n,)
+        assert np.isfinite(r.filtered[name]).all(), name
+    assert r.cloud_xy.shape == (n, 200, 2) and r.cloud_w.shape == (n, 200)
+    assert np.isfinite(r.cloud_xy).all() and np.isfinite(r.cloud_w).all()
+    assert (r.filtered["hypotheses"] >= 1).all()
+    assert set(np.unique(r.filtered["edge"])) <= set(hall[0].edge_id.tolist())  # the edge nearest to the estimate
+    a = replay(hall)
+    np.testing.assert_array_equal(a.filtered["x"], r.filtered["x"])  # same seed, same run
+
+
+def test_graph_prior_likelihood():
+    g = graph_from_lines([[(X0, Y0), (X0 + 20, Y0)]], crs=UTM)
+    prior = GraphPrior(GraphArrays.of(g), sigma=1.0, floor=0.1)
+    ll = prior.log_likelihood(np.array([X0 + 10, X0 + 10, X0 + 10]), np.array([Y0, Y0 + 1.5, Y0 + 50.0]), 0.0)
+    assert ll[0] == pytest.approx(0.0, abs=0.3)  # the nearest cell centre is ≤ 0.71 m from the point
+    assert ll[2] == pytest.approx(np.log(0.1), abs=1e-6)  # far off: the floor
+    assert ll[0] > ll[1] > ll[2]
+    assert (prior.log_likelihood(np.array([X0]), np.array([Y0]), 3.0) == 0).all()  # no graph on level 3: flat
+
+
+def test_model_choice_and_its_errors(hall):
+    g, steps, ref, walkable, start = hall
+    assert ReplayConfig().filter_model(True) == "map" and ReplayConfig().filter_model(False) == "graph"
+    assert ReplayConfig(model="graph").filter_model(True) == "graph"
+    with pytest.raises(InputError, match="walkable"):
+        run_replay(None, g, ReplayConfig(particles=100, model="map"), start=start, steps=steps)
+    with pytest.raises(InputError, match="unknown filter model"):
+        ReplayConfig(model="surface").filter_model(True)
+    no_walkable = run_replay(None, g, ReplayConfig(particles=300, seed=1), reference=ref, start=start, steps=steps)
+    assert no_walkable.surface is None and np.isfinite(no_walkable.stats["graph"]["mean"])
