@@ -107,3 +107,23 @@ def test_toolbox_outputs_load_styled_and_temporal(provider, tmp_path):
         assert isinstance(lines.renderer(), QgsCategorizedSymbolRenderer)  # tracks.qml: one colour per kind
     finally:
         QgsProject.instance().clear()
+
+
+def test_replay_with_walkable_runs_the_map_model_by_default(provider, tmp_path):
+    """With WALKABLE and no FILTER_MODEL the filtered run is the map model (particles inside the walkable
+    polygons, the graph as a prior); FILTER_MODEL=graph gives the graph filter on the same inputs."""
+    import processing
+    from qgis.core import QgsProcessingContext, QgsProcessingFeedback
+
+    lines = {}
+    for name, extra in (("auto", {}), ("graph", {"FILTER_MODEL": 1})):
+        params = {"TRACE": str(WALK), "EDGES": EDGES, "WALKABLE": f"{SAMPLE / 'campus.gpkg'}|layername=scenes",
+                  "PARTICLES": 500, "SEED": 4, "OUTPUT_TRAJECTORY": str(tmp_path / f"{name}.gpkg"),
+                  "OUTPUT_LINES": str(tmp_path / f"{name}_lines.gpkg"), **extra}
+        res = processing.run("pednav:replay", params, context=QgsProcessingContext(),
+                             feedback=QgsProcessingFeedback())
+        lines[name] = {f["kind"]: f for f in layer(res["OUTPUT_LINES"]).getFeatures()}
+    assert set(lines["auto"]) == {"filtered", "pdr", "surface", "reference"}
+    assert lines["auto"]["filtered"]["mean"] < lines["auto"]["pdr"]["mean"]
+    assert lines["auto"]["surface"]["mean"] == lines["graph"]["surface"]["mean"]  # the same baseline
+    assert lines["auto"]["filtered"]["mean"] != lines["graph"]["filtered"]["mean"]

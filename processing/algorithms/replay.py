@@ -20,7 +20,7 @@ from ...core.crs import parse_crs
 from ...core.errors import InputError
 from ...core.filter.params import PARAMETER_HELP, FilterParams
 from ...core.navgraph import NavGraph
-from ...core.replay import ReplayConfig, metric_graph, replay_crs, replay_steps, run_replay, transform_point
+from ...core.replay import MODELS, ReplayConfig, metric_graph, replay_crs, replay_steps, run_replay, transform_point
 from ...core.replay_tables import replay_tables
 from ...core.report import from_replay, write_report
 from ..base import PedNavAlgorithm, check_cancelled, crs_to_wkt, feature_set, progress_callback, write_table
@@ -86,7 +86,9 @@ class Replay(TraceInputs, PedNavAlgorithm):
         "Advanced: every filter parameter (U-turn probability, βmax, σk, graph noise, heading drift, "
         "GNSS thresholds...), defaults as in docs/filter.md; BRANCH_PROPOSAL: the branch a particle takes "
         "at a node, 'heading' (in proportion to how well it fits the PDR heading, default) or 'uniform' "
-        "(the thesis' Figure 80).\n\n"
+        "(the thesis' Figure 80); FILTER_MODEL: 'auto' (default): with WALKABLE the 'map' model (particles move "
+        "freely inside the walkable polygons, killed at walls, weighted by their distance to the graph: the graph "
+        "as a prior), else 'graph' (particles on the graph edges); 'graph' or 'map' to choose.\n\n"
         "Outputs: OUTPUT_TRAJECTORY, one point per step with time (s, trace clock), weighted position and "
         "spread, best-edge position and edge, level, k, β, α, heading offset, Neff, resampled / recovered "
         "flags, GNSS use and the indicators of its quality test, PDR and reference positions and the "
@@ -126,6 +128,10 @@ class Replay(TraceInputs, PedNavAlgorithm):
                                             options=list(BRANCH_MODELS), defaultValue=0)
         branch.setFlags(branch.flags() | QgsProcessingParameterDefinition.FlagAdvanced)
         self.addParameter(branch)
+        model = QgsProcessingParameterEnum("FILTER_MODEL", self.tr("Filter model"), options=list(MODELS),
+                                           defaultValue=0)
+        model.setFlags(model.flags() | QgsProcessingParameterDefinition.FlagAdvanced)
+        self.addParameter(model)
         self.add_extra_inputs()
         self.addParameter(QgsProcessingParameterFeatureSink(
             self.OUTPUT_TRAJECTORY, self.tr("Filtered trajectory"), QgsProcessing.TypeVectorPoint))
@@ -200,7 +206,7 @@ class Replay(TraceInputs, PedNavAlgorithm):
                             seed=self.parameterAsInt(parameters, self.SEED, context),
                             height=self.parameterAsDouble(parameters, self.HEIGHT, context),
                             branch_proposal=BRANCH_MODELS[self.parameterAsEnum(parameters, "BRANCH_PROPOSAL", context)],
-                            **values)
+                            model=MODELS[self.parameterAsEnum(parameters, "FILTER_MODEL", context)], **values)
 
     def process(self, parameters, context, feedback):
         trace = self.read_trace(parameters, context, feedback, need_reference_crs=True)
