@@ -40,7 +40,8 @@ def test_hcu_graph_filter_beats_pdr_and_follows_the_floors(hcu, realdata):
     from pednav.core.replay import ReplayConfig, run_replay
 
     graph, scenes, trace, steps = hcu
-    r = run_replay(trace, graph, ReplayConfig(seed=1), steps=steps, walkable=realdata.walkable_of(scenes))
+    r = run_replay(trace, graph, ReplayConfig(seed=1, model="graph"), steps=steps,
+                   walkable=realdata.walkable_of(scenes))
     g, pdr = r.stats["graph"], r.stats["pdr"]
     assert g["n"] > 170
     # one seed's mean ranges from 3.1 to 5.1 m (seeds 1-10, mean 3.84 m, PDR 7.51 m): judged on three seeds
@@ -117,7 +118,7 @@ def test_microsoft_site1_mall(realdata):
     for path in sorted((realdata.MS / "path_data_files").glob("*.txt")):
         trace = load_trace(path)
         steps = run_pdr(trace, 1.75, None)
-        r = run_replay(trace, graph, ReplayConfig(seed=2), steps=steps, walkable={0.0: walk})
+        r = run_replay(trace, graph, ReplayConfig(seed=2, model="graph"), steps=steps, walkable={0.0: walk})
         assert r.stats["graph"]["n"] >= 7 and r.stats["graph"]["wrong_floor"] == 0
         assert np.isfinite(r.surface["x"]).all() and np.isfinite(r.x).all()
         assert r.stats["graph"]["mean"] < 6.0 and r.stats["surface"]["mean"] < 2 * r.stats["pdr"]["mean"]
