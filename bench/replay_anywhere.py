@@ -9,8 +9,9 @@ those of the whole trace from i on (the PDR runs once per trace), its stated sta
 position at t_i plus N(0, σ²) per axis (σ = ``--start-sigma``, drawn from (seed, i)), its start level
 the reference level there.  Runs per start and seed: PDR only, the surface filter (walkable polygons as
 bench/replay_realdata.py builds them), the graph filter on the portal / centerline / mesh graphs (same
-builders), and the default replay: ``run_replay`` with ``ReplayConfig(seed=seed)`` (what
-``pednav:replay`` does with no option set) on the map's first graph of DEFAULT_GRAPHS.  A cell is
+builders; ``model="graph"``), and the default replay: ``run_replay`` with ``ReplayConfig(seed=seed)`` and the
+map's walkable polygons (what ``pednav:replay`` does with EDGES and WALKABLE and no filter option: the map model)
+on the map's first graph of DEFAULT_GRAPHS.  A cell is
 "mean / p75 / worst" of the runs' mean planimetric errors (m): the mean over starts × seeds, the 75th
 percentile over starts × seeds, and the worst start (largest mean over the seeds).
 
@@ -478,9 +479,10 @@ def main():
         print("**Table 1 — start anywhere.** Cell: mean / p75 / worst start of the runs' mean planimetric error (m) "
               "over starts × seeds (worst start: the largest mean over the seeds).  Reference: HCU per-step ground "
               "truth, MS and IPIN landmarks, simulated walks their exact track.  IPIN: no map, PDR only with floors "
-              "from the barometer.  'default' = `run_replay` with `ReplayConfig(seed=…)` on the map's "
-              f"{' / '.join(DEFAULT_GRAPHS)} graph (the first it has).  Wrong floor: share of evaluated points on a "
-              "wrong floor.  '(k failed)': k runs refused their stated start (InputError), left out of the figures.\n")
+              "from the barometer.  'default' = `run_replay` with `ReplayConfig(seed=…)` and the walkable polygons "
+              f"(the map model) on the map's {' / '.join(DEFAULT_GRAPHS)} graph (the first it has).  Wrong floor: "
+              "share of evaluated points on a wrong floor.  '(k failed)': k runs refused their stated start "
+              "(InputError), left out of the figures.\n")
         print(main_table(walks))
         print()
         sims = [w for w in walks if w.group.startswith("sim")]
