@@ -16,7 +16,10 @@ The loop runs in a forked child process, so that its garbage does not slow the n
 graph built (its builder leaves this process's heap fragmented, which slowed the filter runs by ~8 %).
 The graph is the HCU portal graph built from its floor plans
 (../shared/data/ipin21data-hcu-hamburg); without that data the HCU bench is
-skipped (it says so); ``--graph synthetic`` runs on a square mesh instead.
+skipped (it says so); ``--graph synthetic`` runs on a square mesh instead.  On the HCU graph it also times the
+real Zero2four walk, and at 2 000 particles the three models of ``pednav:replay``: the graph filter (EDGES
+alone), the surface filter (the baseline) and the map model (EDGES + WALKABLE, the walkable polygons of
+bench/replay_realdata.py), with the CPU cost per step and for a 10-minute walk.
 """
 
 import argparse
@@ -41,6 +44,7 @@ from pednav.core.filter.common import systematic_resample  # noqa: E402
 from pednav.core.filter.graph_arrays import GraphArrays  # noqa: E402
 from pednav.core.filter.graph_filter import GraphParticleFilter  # noqa: E402
 from pednav.core.filter.params import FilterParams  # noqa: E402
+from pednav.core.filter.surface_filter import GraphPrior, SurfaceParticleFilter, walkable_by_level  # noqa: E402
 from pednav.core.filter.synthetic import grid_graph, walk  # noqa: E402
 
 DATA = HERE.parent.parent / "shared" / "data" / "ipin21data-hcu-hamburg"
@@ -57,6 +61,40 @@ def hcu_graph():
         return hcu_portal_graph(), ""
     except Exception as exc:  # noqa: BLE001 - any failure there: say why and skip
         return None, f"HCU graph unavailable: {exc}"
+
+
+def hcu_walkable():
+    """The HCU walkable polygons (level → geometry, as bench/replay_realdata.py builds them), or None (with why)."""
+    try:
+        sys.path.insert(0, str(HERE))
+        from replay_realdata import hcu_scenes, walkable_of
+
+        return walkable_of(hcu_scenes()), ""
+    except Exception as exc:  # noqa: BLE001 - any failure there: say why and skip
+        return None, f"HCU walkable polygons unavailable: {exc}"
+
+
+def bench_models(ga, graph, steps, start, params, repeat, n=2_000):
+    """CPU seconds (best of ``repeat``) of the graph filter, the surface filter and the map model (the default
+    replay with WALKABLE) on the real walk ``steps`` with ``n`` particles, printed with the cost per step."""
+    walkable, why = isolated(hcu_walkable)
+    if walkable is None:
+        print(f"(map model skipped: {why})")
+        return
+    levels = walkable_by_level(walkable, graph.crs)
+    prior = GraphPrior(ga, params.graph_prior_sigma, params.graph_prior_floor)
+    runs = {"graph filter (EDGES alone: the default)": lambda: GraphParticleFilter(
+                ga, params, n, np.random.default_rng(1)).run(steps, start, 0.0),
+            "surface filter (the baseline)": lambda: SurfaceParticleFilter(
+                levels, params, n, np.random.default_rng(1)).run(steps, start, 0.0),
+            "map model (EDGES + WALKABLE: the default)": lambda: SurfaceParticleFilter(
+                levels, params, n, np.random.default_rng(1), prior=prior).run(steps, start, 0.0, records=True)}
+    print(f"\nmodels on the real HCU Zero2four walk, {n} particles (CPU s, best of {repeat}; a 10-minute walk is "
+          "about 1 100 steps)")
+    for name, fn in runs.items():
+        _, cpu = timed(fn, repeat)
+        print(f"{name:>44}: {cpu:6.2f} s, {cpu / len(steps) * 1e3:5.1f} ms/step, 10 min ≈ "
+              f"{cpu / len(steps) * 1100:5.1f} s")
 
 
 class LoopFilter:
@@ -320,6 +358,7 @@ def main():
 
                 wall, cpu = timed(one, args.repeat if n < 100_000 else 2)
                 print(f"{n:>10} {len(real) * n / wall:>22.3g} p-steps/s wall, {len(real) * n / cpu:.3g} CPU")
+            bench_models(ga, graph, real, start, params, args.repeat)
     print(f"load average after the runs: {load()}")
 
 
