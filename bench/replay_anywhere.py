@@ -9,8 +9,9 @@ those of the whole trace from i on (the PDR runs once per trace), its stated sta
 position at t_i plus N(0, σ²) per axis (σ = ``--start-sigma``, drawn from (seed, i)), its start level
 the reference level there.  Runs per start and seed: PDR only, the surface filter (walkable polygons as
 bench/replay_realdata.py builds them), the graph filter on the portal / centerline / mesh graphs (same
-builders), and the default replay: ``run_replay`` with ``ReplayConfig(seed=seed)`` (what
-``pednav:replay`` does with no option set) on the map's first graph of DEFAULT_GRAPHS.  A cell is
+builders; ``model="graph"``), and the default replay: ``run_replay`` with ``ReplayConfig(seed=seed)`` and the
+map's walkable polygons (what ``pednav:replay`` does with EDGES and WALKABLE and no filter option: the map model)
+on the map's first graph of DEFAULT_GRAPHS.  A cell is
 "mean / p75 / worst" of the runs' mean planimetric errors (m): the mean over starts × seeds, the 75th
 percentile over starts × seeds, and the worst start (largest mean over the seeds).
 
@@ -102,11 +103,19 @@ class Walk:
 
 
 # ---------------------------------------------------------------- maps (graphs cached)
+# core modules the graphs and walkable polygons are not built by (the filters, the replay): left out of the
+# cache key so that a change of the filter does not rebuild the graphs
+NOT_MAP_SOURCES = ("filter/", "replay.py", "replay_tables.py", "start.py")
+
+
 def source_hash():
-    """Hash of what the graphs are built by: core/**.py, the profile table, bench/replay_realdata.py."""
+    """Hash of what the graphs are built by: core/**.py but NOT_MAP_SOURCES, the profile table,
+    bench/replay_realdata.py."""
     h = hashlib.sha1()
     root = HERE.parent
-    for p in [*sorted((root / "core").rglob("*.py")), root / "resources" / "profiles.csv", HERE / "replay_realdata.py"]:
+    core = [p for p in sorted((root / "core").rglob("*.py"))
+            if not p.relative_to(root / "core").as_posix().startswith(NOT_MAP_SOURCES)]
+    for p in [*core, root / "resources" / "profiles.csv", HERE / "replay_realdata.py"]:
         h.update(p.read_bytes())
     return h.hexdigest()[:12]
 
@@ -281,7 +290,7 @@ def replay_from(walk, i, seed, args, overrides=None, only_default=False):
     if walk.site is None:
         return {"pdr": pdr_only(walk, steps, start)}
     site, out = walk.site, {}
-    config = ReplayConfig.of(particles=args.particles, seed=seed, **(overrides or {}))
+    config = ReplayConfig.of(particles=args.particles, seed=seed, model="graph", **(overrides or {}))
     kinds = [] if only_default else [k for k in KINDS if site.graphs.get(k) is not None]
     for kind in kinds:
         try:
@@ -295,15 +304,12 @@ def replay_from(walk, i, seed, args, overrides=None, only_default=False):
         out[f"graph-{kind}"] = r.stats["graph"]
     if site.default_kind is not None:
         default = ReplayConfig.of(seed=seed, **(overrides or {}))
-        if default == config and not only_default:
-            out["default"] = out[f"graph-{site.default_kind}"]
-        else:
-            try:
-                out["default"] = run_replay(walk.trace, site.graphs[site.default_kind], default, steps=steps,
-                                            start=start).stats["graph"]
-            except InputError as exc:
-                log(f"{walk.name}, start {i}, seed {seed}, default: {exc}")
-                out["default"] = FAILED
+        try:  # what pednav:replay does with the map's EDGES and WALKABLE and no filter option
+            out["default"] = run_replay(walk.trace, site.graphs[site.default_kind], default, steps=steps,
+                                        start=start, walkable=site.walkable).stats["graph"]
+        except InputError as exc:
+            log(f"{walk.name}, start {i}, seed {seed}, default: {exc}")
+            out["default"] = FAILED
     return out
 
 
@@ -473,9 +479,10 @@ def main():
         print("**Table 1 — start anywhere.** Cell: mean / p75 / worst start of the runs' mean planimetric error (m) "
               "over starts × seeds (worst start: the largest mean over the seeds).  Reference: HCU per-step ground "
               "truth, MS and IPIN landmarks, simulated walks their exact track.  IPIN: no map, PDR only with floors "
-              "from the barometer.  'default' = `run_replay` with `ReplayConfig(seed=…)` on the map's "
-              f"{' / '.join(DEFAULT_GRAPHS)} graph (the first it has).  Wrong floor: share of evaluated points on a "
-              "wrong floor.  '(k failed)': k runs refused their stated start (InputError), left out of the figures.\n")
+              "from the barometer.  'default' = `run_replay` with `ReplayConfig(seed=…)` and the walkable polygons "
+              f"(the map model) on the map's {' / '.join(DEFAULT_GRAPHS)} graph (the first it has).  Wrong floor: "
+              "share of evaluated points on a wrong floor.  '(k failed)': k runs refused their stated start "
+              "(InputError), left out of the figures.\n")
         print(main_table(walks))
         print()
         sims = [w for w in walks if w.group.startswith("sim")]

@@ -115,6 +115,14 @@ class FilterParams:
                                              help="Surface filter baseline: heading noise n_θ (E. 114).")
     surface_init_sigma: float = param(1.5, "Surface init σ", unit="m",
                                       help="Surface filter baseline: σ of the initial scatter.")
+    # --- the replay's "map" model: surface particles with the graph as a prior (docs/filter.md) ---
+    graph_prior_sigma: float = param(1.0, "Graph prior σ", unit="m", check=POSITIVE,
+                                     help=("Map model (walkable polygons and graph): particles move freely inside the"
+                                           " walkable polygons, weighted per step by floor + (1 − floor)·exp(−½ "
+                                           "(d/σ)²), d their distance to the graph."))
+    graph_prior_floor: float = param(0.1, "Graph prior floor", check=Range(0, 1, lo_open=True),
+                                     help=("Map model: the factor a step far off the graph costs at most (1: the "
+                                           "graph is ignored, the surface filter)."))
 
     def extra_checks(self):
         """The checks that relate two fields (see :func:`~pednav.core.parameters.settings`)."""

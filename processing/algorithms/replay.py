@@ -20,7 +20,7 @@ from ...core.crs import parse_crs
 from ...core.errors import InputError
 from ...core.filter.params import PARAMETER_HELP, FilterParams
 from ...core.navgraph import NavGraph
-from ...core.replay import ReplayConfig, metric_graph, replay_crs, replay_steps, run_replay, transform_point
+from ...core.replay import MODELS, ReplayConfig, metric_graph, replay_crs, replay_steps, run_replay, transform_point
 from ...core.replay_tables import replay_tables
 from ...core.report import from_replay, level_map, write_report
 from ...core.vocabulary import BRANCH_PROPOSALS
@@ -97,7 +97,9 @@ class Replay(TraceInputs, PedNavAlgorithm):
         "Advanced: every filter parameter (U-turn probability, βmax, σk, graph noise, heading drift, "
         "GNSS thresholds...), defaults as in docs/filter.md; BRANCH_PROPOSAL: the branch a particle takes "
         "at a node, 'heading' (in proportion to how well it fits the PDR heading, default) or 'uniform' "
-        "(the thesis' Figure 80).\n\n"
+        "(the thesis' Figure 80); FILTER_MODEL: 'auto' (default): with WALKABLE the 'map' model (particles move "
+        "freely inside the walkable polygons, killed at walls, weighted by their distance to the graph: the graph "
+        "as a prior), else 'graph' (particles on the graph edges); 'graph' or 'map' to choose.\n\n"
         "POI resets (§V.3.5, optional): POIS, a POI layer from pednav:extractpois, with MODEL, a motion model "
         "from pednav:trainmotionmodel; the filter is re-initialised at the POI a detection names within "
         "POI_RADIUS (R, m) of its estimate. CORNERS: where corner (Co) events come from: classifier "
@@ -144,6 +146,10 @@ class Replay(TraceInputs, PedNavAlgorithm):
                                             options=list(BRANCH_PROPOSALS), defaultValue=0)
         branch.setFlags(branch.flags() | QgsProcessingParameterDefinition.FlagAdvanced)
         self.addParameter(branch)
+        model = QgsProcessingParameterEnum("FILTER_MODEL", self.tr("Filter model"), options=list(MODELS),
+                                           defaultValue=0)
+        model.setFlags(model.flags() | QgsProcessingParameterDefinition.FlagAdvanced)
+        self.addParameter(model)
         self.add_extra_inputs()
         self.addParameter(QgsProcessingParameterFeatureSink(
             self.OUTPUT_TRAJECTORY, self.tr("Filtered trajectory"), QgsProcessing.TypeVectorPoint))
@@ -227,6 +233,7 @@ class Replay(TraceInputs, PedNavAlgorithm):
         return ReplayConfig(particles=self.parameterAsInt(parameters, self.PARTICLES, context),
                             seed=self.parameterAsInt(parameters, self.SEED, context),
                             height=self.parameterAsDouble(parameters, self.HEIGHT, context),
+                            model=MODELS[self.parameterAsEnum(parameters, "FILTER_MODEL", context)],
                             filter=FilterParams(branch_proposal=branch, **values))
 
     def process(self, parameters, context, feedback):
