@@ -84,7 +84,7 @@ def test_model_choice_and_its_errors(hall):
     assert ReplayConfig(model="graph").filter_model(True) == "graph"
     with pytest.raises(InputError, match="walkable"):
         run_replay(None, g, ReplayConfig(particles=100, model="map"), start=start, steps=steps)
-    with pytest.raises(InputError, match="unknown filter model"):
-        ReplayConfig(model="surface").filter_model(True)
+    with pytest.raises(InputError, match=r"model='surface' is out of range \(expected one of auto, graph, map\)"):
+        ReplayConfig(model="surface")
     no_walkable = run_replay(None, g, ReplayConfig(particles=300, seed=1), reference=ref, start=start, steps=steps)
     assert no_walkable.surface is None and np.isfinite(no_walkable.stats["graph"]["mean"])

@@ -74,7 +74,7 @@ def test_the_replay_config_composes_pdr_and_filter_parameters():
     assert (config.seed, config.filter.p_uturn, config.pdr.a) == (4, 0.05, 0.3)
     assert config.filter == FilterParams(p_uturn=0.05) and config.pdr == PdrParams(a=0.3)
     assert config.setting("p_uturn") == 0.05 and config.setting("pdr_params") == {"a": 0.3}
-    assert ReplayConfig.setting_names()[:5] == ["particles", "seed", "height", "cloud_size", "pdr_params"]
+    assert ReplayConfig.setting_names()[:6] == ["particles", "seed", "height", "cloud_size", "model", "pdr_params"]
     with pytest.raises(InputError, match="unknown replay setting"):
         ReplayConfig.of(p_utrun=0.05)
     with pytest.raises(InputError, match="unknown PDR parameter"):
