@@ -11,13 +11,9 @@ import io
 import textwrap
 from dataclasses import dataclass, field
 
-import matplotlib
+import numpy as np
 
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
-
-from .evaluate import STAT_KEYS  # noqa: E402
+from .evaluate import STAT_KEYS
 
 COLOURS = {"graph": "#d62728", "pdr": "#17becf", "surface": "#9467bd", "reference": "#2ca02c"}
 
@@ -59,11 +55,22 @@ def from_replay(name, result):
     return TraceReport(name, result.runs(), errors, dict(result.stats), series, ref, notes)
 
 
+def pyplot():
+    """matplotlib.pyplot with the Agg backend, imported on first use (not with this module, which every
+    Processing start imports: pyplot takes most of a second)."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    return plt
+
+
 def figure_html(fig):
     """``fig`` as an inline PNG <img> tag (the figure is closed)."""
     buf = io.BytesIO()
     fig.savefig(buf, format="png", dpi=90, bbox_inches="tight")
-    plt.close(fig)
+    pyplot().close(fig)
     return f'<img alt="plot" src="data:image/png;base64,{base64.b64encode(buf.getvalue()).decode()}"/>'
 
 
@@ -81,7 +88,7 @@ def _stats_table(rows):
 
 
 def _map(tr, edges):
-    fig, ax = plt.subplots(figsize=(7, 6))
+    fig, ax = pyplot().subplots(figsize=(7, 6))
     for line in edges or ():
         xy = np.asarray(line.coords)
         ax.plot(xy[:, 0], xy[:, 1], color="#bbbbbb", lw=0.6, zorder=1)
@@ -99,7 +106,7 @@ def _histograms(tr):
     runs = [r for r in tr.errors if np.isfinite(tr.errors[r][1]).any()]
     if not runs:
         return ""
-    fig, axes = plt.subplots(1, len(runs), figsize=(4 * len(runs), 3), squeeze=False)
+    fig, axes = pyplot().subplots(1, len(runs), figsize=(4 * len(runs), 3), squeeze=False)
     for ax, run in zip(axes[0], runs):
         e = tr.errors[run][1]
         ax.hist(e[np.isfinite(e)], bins=20, color=COLOURS.get(run, "grey"))
@@ -111,7 +118,7 @@ def _histograms(tr):
 def _error_time(tr):
     if not tr.errors:
         return ""
-    fig, ax = plt.subplots(figsize=(8, 3))
+    fig, ax = pyplot().subplots(figsize=(8, 3))
     for run, (t, e) in tr.errors.items():
         ax.plot(np.asarray(t) - t[0], e, color=COLOURS.get(run), lw=1, label=run)
     ax.set_xlabel("time (s)")
@@ -124,7 +131,7 @@ def _error_time(tr):
 def _series(tr):
     if not tr.series:
         return ""
-    fig, axes = plt.subplots(len(tr.series), 1, figsize=(8, 2.2 * len(tr.series)), squeeze=False, sharex=True)
+    fig, axes = pyplot().subplots(len(tr.series), 1, figsize=(8, 2.2 * len(tr.series)), squeeze=False, sharex=True)
     for ax, (name, (t, v)) in zip(axes[:, 0], tr.series.items()):
         ax.plot(np.asarray(t) - t[0], v, lw=1)
         ax.axhline(float(np.mean(v)), color="red", lw=0.8)  # the mean, as in Figure 99
@@ -144,12 +151,12 @@ def _boxplots(traces):
                 labels.append(run if len(traces) == 1 else f"{textwrap.fill(tr.name, 18)}\n{run}")
     if not data:
         return ""
-    fig, ax = plt.subplots(figsize=(max(5, 1.8 * len(data)), 4.4))
+    fig, ax = pyplot().subplots(figsize=(max(5, 1.8 * len(data)), 4.4))
     ax.boxplot(data, labels=labels, sym="r+")
     ax.set_ylabel("planimetric error (m)")
     ax.set_title(f"error per run (Figure 104): {traces[0].name}" if len(traces) == 1
                  else "error per run and trace (Figure 104)", fontsize=9)
-    plt.setp(ax.get_xticklabels(), fontsize=7)
+    pyplot().setp(ax.get_xticklabels(), fontsize=7)
     return figure_html(fig)
 
 

@@ -2,6 +2,7 @@
 Python, which does not see a venv)."""
 
 import importlib
+import importlib.util
 
 # module name -> pip requirement
 REQUIRED = {
@@ -15,18 +16,21 @@ REQUIRED = {
 OPTIONAL = {"ezdxf": "ezdxf", "skops": "skops"}
 
 
+def _installed(module):
+    """Whether ``module`` can be imported; only shapely is imported (for its version, 2 needed): the others are
+    looked up without importing them (importing scikit-learn alone would add a fraction of a second to every
+    QGIS and qgis_process start)."""
+    try:
+        if module != "shapely":
+            return importlib.util.find_spec(module) is not None
+        return str(getattr(importlib.import_module(module), "__version__", "0")).startswith("2")
+    except (ImportError, ValueError):
+        return False
+
+
 def missing(modules=None):
-    """Pip requirements of the modules that cannot be imported (shapely < 2 counts as missing)."""
-    absent = []
-    for module, requirement in (modules or REQUIRED).items():
-        try:
-            mod = importlib.import_module(module)
-        except ImportError:
-            absent.append(requirement)
-            continue
-        if module == "shapely" and not str(getattr(mod, "__version__", "0")).startswith("2"):
-            absent.append(requirement)
-    return absent
+    """Pip requirements of the modules that are not installed (shapely < 2 counts as missing)."""
+    return [requirement for module, requirement in (modules or REQUIRED).items() if not _installed(module)]
 
 
 def install_hint(requirements):

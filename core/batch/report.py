@@ -25,7 +25,9 @@ def _table(head, body):
 
 def html_batch_report(rows, title="PedNav batch replay", worst=5):
     """The report of summary rows (dicts with the ``summary`` fields)."""
-    from ..report import figure_html, plt
+    from ..report import figure_html, pyplot
+
+    plt = pyplot()
 
     groups = _groups(rows)
     ranking = sorted(groups.items(), key=lambda kv: (float(np.median([v for *_, v in kv[1]])), kv[0]))

@@ -7,6 +7,11 @@ CLASSES = ("Co", "US", "DS", "NW", "Static", "EU", "ED", "Do_Entry", "Do_Exit")
 #: Classes merged for the second line of each thesis table (they name the same POI type).
 MERGED = {"Do_Entry": "Do", "Do_Exit": "Do", "EU": "E", "ED": "E"}
 
+#: Feature selectors and classifiers of a motion model (§IV.3.2), named here so that listing them imports no
+#: scikit-learn (core.motion.selection and core.motion.classifiers implement them).
+SELECTOR_NAMES = ("PCA", "FS", "MI")
+CLASSIFIER_NAMES = ("RF", "NN", "SVM")
+
 #: POI types of Table 5.
 POI_TYPES = ("Co", "US", "DS", "E", "Do")
 

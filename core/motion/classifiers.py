@@ -8,9 +8,8 @@ from sklearn.preprocessing import StandardScaler
 from sklearn.svm import SVC
 
 from ..errors import InputError
+from . import CLASSIFIER_NAMES as CLASSIFIERS
 from .selection import SELECTORS, DropConstantDuplicates, make_selector
-
-CLASSIFIERS = ("RF", "NN", "SVM")
 
 
 def make_classifier(name, seed=0, n_trees=500):

@@ -12,12 +12,13 @@ from io import BytesIO
 from pathlib import Path
 
 import numpy as np
-import skops.io as sio
 
 from ..errors import InputError
 from . import CLASSES
 from .features import DEFAULT_WINDOWS, FeatureDefinition
-from .model_file import MAX_ARCHIVE_BYTES, audit_schema, read_archive
+
+# skops and the allow-list (core.motion.model_file, which imports scikit-learn) are imported by the functions
+# that use them: importing skops.io alone takes seconds, and every Processing start imports this module.
 
 FORMAT = "pednav-motion-model"
 FORMAT_VERSION = 1
@@ -56,6 +57,8 @@ class MotionModel:
 
 def save_model(model, path):
     """Write ``model`` to ``path`` (skops format; the metadata as JSON inside)."""
+    import skops.io as sio
+
     header = {"format": FORMAT, "version": FORMAT_VERSION, "definition": model.definition.to_dict(),
               "classes": list(model.classes), "mean_durations": model.mean_durations,
               "windows": model.windows, "meta": model.meta}
@@ -65,6 +68,8 @@ def save_model(model, path):
 def load_model(path, definition=None):
     """Read a model file, refusing anything outside the allow-list and a feature definition or classes
     that differ from the code's (``definition``: the code's, default FeatureDefinition())."""
+    from .model_file import MAX_ARCHIVE_BYTES, audit_schema, read_archive
+
     path = Path(path)
     if not path.is_file():
         raise InputError(f"{path}: model file not found")
@@ -131,6 +136,8 @@ def _checked_definition(header, definition, path):
 
 def _construct(entries, trusted, path):
     """skops builds the audited objects from an archive re-packed from the entries read (stored, nothing else)."""
+    import skops.io as sio
+
     buffer = BytesIO()
     with zipfile.ZipFile(buffer, "w") as archive:
         for name, data in entries.items():

@@ -6,6 +6,8 @@ from sklearn.base import BaseEstimator
 from sklearn.feature_selection import SelectorMixin, mutual_info_classif
 from sklearn.utils.validation import check_is_fitted
 
+from . import SELECTOR_NAMES
+
 
 class DropConstantDuplicates(SelectorMixin, BaseEstimator):
     """Drop constant columns and exact duplicates of an earlier column (§VI.1.1), e.g.
@@ -119,7 +121,7 @@ class MutualInfoSelector(SelectorMixin, BaseEstimator):
         return self.support_
 
 
-SELECTORS = {"PCA": PCASelector, "FS": FisherSelector, "MI": MutualInfoSelector}
+SELECTORS = dict(zip(SELECTOR_NAMES, (PCASelector, FisherSelector, MutualInfoSelector)))
 
 
 def make_selector(name, seed=0):

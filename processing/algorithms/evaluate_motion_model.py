@@ -14,7 +14,6 @@ from qgis.core import (
 from ...core.errors import InputError
 from ...core.features import Feature
 from ...core.motion.datasets import load_many
-from ...core.motion.evaluation import evaluate_model, html_report
 from ...core.motion.model import load_model
 from ...core.motion.samples import build_samples
 from ..base import PedNavAlgorithm, write_features
@@ -57,6 +56,8 @@ class EvaluateMotionModel(PedNavAlgorithm):
                                                                 self.tr("HTML files (*.html)"), optional=True))
 
     def process(self, parameters, context, feedback):
+        from ...core.motion.evaluation import evaluate_model, html_report  # scikit-learn: imported when used
+
         model = load_model(self.parameterAsFile(parameters, self.MODEL, context))
         labelled, notes = load_many(self.parameterAsString(parameters, self.INPUT, context),
                                     self.parameterAsFile(parameters, self.LABELS, context) or None)

@@ -13,15 +13,9 @@ from qgis.core import (
 )
 
 from ...core.errors import InputError
-from ...core.motion.classifiers import CLASSIFIERS
+from ...core.motion import CLASSIFIER_NAMES, SELECTOR_NAMES
 from ...core.motion.datasets import load_many
-from ...core.motion.model import save_model
-from ...core.motion.selection import SELECTORS
-from ...core.motion.training import split_unseen, train_model
 from ..base import PedNavAlgorithm, progress_callback
-
-SELECTOR_NAMES = list(SELECTORS)
-CLASSIFIER_NAMES = list(CLASSIFIERS)
 
 
 class TrainMotionModel(PedNavAlgorithm):
@@ -108,6 +102,9 @@ class TrainMotionModel(PedNavAlgorithm):
                                                                 self.tr("HTML files (*.html)")))
 
     def process(self, parameters, context, feedback):
+        from ...core.motion.model import save_model  # scikit-learn and skops: imported when a model is trained
+        from ...core.motion.training import split_unseen, train_model
+
         labels = self.parameterAsFile(parameters, self.LABELS, context) or None
         train, notes = load_many(self.parameterAsString(parameters, self.TRAINING, context), labels)
         if not train:
