@@ -221,3 +221,22 @@ def test_processing_algorithm_matches_pednav_replay(dataset, two_workers, run_al
     single_x = [f["x"] for f in QgsVectorLayer(single["OUTPUT_TRAJECTORY"], "r", "ogr").getFeatures()]
     assert len(batch_x) > 20 and batch_x == single_x  # the same replay as pednav:replay, bit for bit
     assert "data:image/png;base64," in Path(res["OUTPUT_REPORT"]).read_text(encoding="utf-8")
+
+
+def test_processing_algorithm_takes_a_list_of_trace_files(dataset, two_workers, run_alg, tmp_path):
+    from qgis.core import QgsVectorLayer
+
+    files = [str(dataset / "walks" / "walk0"), str(dataset / "walks" / "broken.txt")]  # a trace folder and a file
+    res = run_alg("batchreplay", {"TRACE_FILES": files, "EDGES": [str(dataset / "edges.geojson")], "PARTICLES": 150,
+                                  "SEEDS": "3", "WORKERS": 1, "OUTPUT_SUMMARY": str(tmp_path / "summary.gpkg")})
+    rows = {(f["trace"], f["method"] or None): f  # a failed replay has no method (NULL)
+            for f in QgsVectorLayer(res["OUTPUT_SUMMARY"], "s", "ogr").getFeatures()}
+    assert {trace for trace, _ in rows} == {"walk0", "broken.txt"}  # named relative to their common folder
+    broken = rows[("broken.txt", None)]["error"]  # listed explicitly: a failed replay, not a skipped file
+    assert "broken.txt" in broken and "unknown trace format" in broken
+    expected = {r["method"]: r for r in two_workers[1].summary if r["trace"] == "walk0" and r["run"] == "default"
+                and r["seed"] == 3}
+    assert {m for t, m in rows if t == "walk0"} == set(expected) == {"graph", "pdr"}
+    for method, row in expected.items():
+        assert [rows[("walk0", method)][k] for k in ("mean", "p75", "ipin_score")] == \
+            [row[k] for k in ("mean", "p75", "ipin_score")]

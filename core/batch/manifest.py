@@ -21,6 +21,7 @@ import csv
 import itertools
 import json
 import math
+import os
 from dataclasses import dataclass, field, fields
 from pathlib import Path
 from typing import Optional
@@ -156,15 +157,22 @@ def find_traces(folder):
 
 
 def entries_for_traces(paths, base=None, edges=None, walkable=None, height=DEFAULT_HEIGHT):
-    """Manifest entries for trace paths (names relative to ``base`` when they are under it)."""
-    out = []
+    """Manifest entries for trace paths (files or trace folders), named by their path relative to ``base``
+    (default: the folder holding them all); a path given twice is an error."""
+    paths = [Path(p).resolve() for p in paths]
+    if not paths:
+        raise InputError("no trace given")
+    base = Path(base).resolve() if base else Path(os.path.commonpath([p.parent for p in paths]))
+    out, seen = [], set()
     for p in paths:
-        p = Path(p).resolve()
+        if p in seen:
+            raise InputError("trace given twice", source=p)
+        seen.add(p)
         try:
-            name = str(p.relative_to(Path(base).resolve())) if base else p.name
+            name = str(p.relative_to(base)) if p != base else p.name
         except ValueError:
             name = str(p)
-        out.append(ManifestEntry(name=name or p.name, trace=str(p), edges=edges, walkable=walkable, height=height))
+        out.append(ManifestEntry(name=name, trace=str(p), edges=edges, walkable=walkable, height=height))
     return out
 
 

@@ -102,6 +102,7 @@ class _StreamingSink:
 
 class BatchReplay(PedNavAlgorithm):
     TRACES = "TRACES"
+    TRACE_FILES = "TRACE_FILES"
     MANIFEST = "MANIFEST"
     EDGES = "EDGES"
     WALKABLE = "WALKABLE"
@@ -125,6 +126,7 @@ class BatchReplay(PedNavAlgorithm):
         "them: the same replay as pednav:replay (graph particle filter, PDR only and, with walkable polygons, "
         "the surface filter), in worker processes that need no QGIS.\n\n"
         "TRACES: a folder searched recursively for traces (formats recognised from their content), or "
+        "TRACE_FILES: a list of trace files or folders (names relative to the folder holding them all), or "
         "MANIFEST: a CSV with one trace per line (columns trace, edges, reference, walkable, start_x, start_y, "
         "start_level, height, name; see docs/batch.md).\n"
         "EDGES: one or more graph edge layers saved in files (GeoPackage, GeoJSON): the graph of the traces "
@@ -146,6 +148,8 @@ class BatchReplay(PedNavAlgorithm):
     def initAlgorithm(self, config=None):
         self.addParameter(QgsProcessingParameterFile(self.TRACES, self.tr("Trace folder (searched recursively)"),
                                                      behavior=QgsProcessingParameterFile.Folder, optional=True))
+        self.addParameter(QgsProcessingParameterMultipleLayers(self.TRACE_FILES, self.tr("Trace files"),
+                                                               QgsProcessing.TypeFile, optional=True))
         self.addParameter(QgsProcessingParameterFile(self.MANIFEST, self.tr("Manifest (CSV)"), extension="csv",
                                                      optional=True))
         self.addParameter(QgsProcessingParameterMultipleLayers(self.EDGES, self.tr("Graph edges"),
@@ -158,7 +162,7 @@ class BatchReplay(PedNavAlgorithm):
             self.PARTICLES, self.tr("Particles"), QgsProcessingParameterNumber.Integer, 2000, minValue=1,
             maxValue=1_000_000))
         self.addParameter(QgsProcessingParameterString(self.SEEDS, self.tr("Seeds"), "0"))
-        height = QgsProcessingParameterNumber(self.HEIGHT, self.tr("Walker height (m), traces of a folder"),
+        height = QgsProcessingParameterNumber(self.HEIGHT, self.tr("Walker height (m), traces of a folder or list"),
                                               QgsProcessingParameterNumber.Double, 1.75, minValue=0.5, maxValue=2.5)
         height.setFlags(height.flags() | QgsProcessingParameterDefinition.FlagAdvanced)
         self.addParameter(height)
@@ -176,17 +180,21 @@ class BatchReplay(PedNavAlgorithm):
 
     def entries(self, parameters, context, feedback, edges, walkable):
         folder = self.parameterAsFile(parameters, self.TRACES, context)
+        files = self.parameterAsFileList(parameters, self.TRACE_FILES, context)
         manifest = self.parameterAsFile(parameters, self.MANIFEST, context)
-        if bool(folder) == bool(manifest):
-            raise InputError("give either a trace folder (TRACES) or a manifest (MANIFEST)", field=self.TRACES)
+        if sum(map(bool, (folder, files, manifest))) != 1:
+            raise InputError("give one of a trace folder (TRACES), a list of trace files (TRACE_FILES) or a manifest "
+                             "(MANIFEST)", field=self.TRACES)
+        height = self.parameterAsDouble(parameters, self.HEIGHT, context)
         if manifest:
             return read_manifest(manifest, default_edges=edges)
+        if files:
+            return entries_for_traces(files, None, edges, walkable, height)
         paths, skipped = find_traces(folder)
         for path, _reason in skipped:
             feedback.pushInfo(f"not a trace, skipped: {path}")
         if not paths:
             raise InputError("no trace found in the folder", source=folder)
-        height = self.parameterAsDouble(parameters, self.HEIGHT, context)
         return entries_for_traces(paths, folder, edges, walkable, height)
 
     def runs(self, parameters, context, graphs):
