@@ -180,7 +180,7 @@ class BatchReplay(PedNavAlgorithm):
 
     def entries(self, parameters, context, feedback, edges, walkable):
         folder = self.parameterAsFile(parameters, self.TRACES, context)
-        files = self.parameterAsFileList(parameters, self.TRACE_FILES, context)
+        files = [f for f in self.parameterAsFileList(parameters, self.TRACE_FILES, context) if f]  # 3.22: [''] if none
         manifest = self.parameterAsFile(parameters, self.MANIFEST, context)
         if sum(map(bool, (folder, files, manifest))) != 1:
             raise InputError("give one of a trace folder (TRACES), a list of trace files (TRACE_FILES) or a manifest "
