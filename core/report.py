@@ -14,15 +14,11 @@ import textwrap
 from dataclasses import dataclass, field
 from datetime import datetime, timezone
 
-import matplotlib
+import numpy as np
+import shapely
 
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
-import shapely  # noqa: E402
-
-from .evaluate import STAT_KEYS  # noqa: E402
-from .palette import palette, run_colour  # noqa: E402
+from .evaluate import STAT_KEYS
+from .palette import palette, run_colour
 
 DETECTION_COLUMNS = (("t", "time (s)"), ("cls", "class"), ("poi_type", "POI type"), ("rho", "ρ"),
                      ("poi_id", "POI found"), ("distance", "distance (m)"), ("accepted", "accepted"),
@@ -93,11 +89,22 @@ def from_replay(name, result, detections=()):
     return TraceReport(name, result.runs(), errors, dict(result.stats), series, ref, notes, list(detections))
 
 
+def pyplot():
+    """matplotlib.pyplot with the Agg backend, imported on first use (not with this module, which every
+    Processing start imports: pyplot takes most of a second)."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    return plt
+
+
 def figure_html(fig):
     """``fig`` as an inline PNG <img> tag (the figure is closed)."""
     buf = io.BytesIO()
     fig.savefig(buf, format="png", dpi=90, bbox_inches="tight")
-    plt.close(fig)
+    pyplot().close(fig)
     return f'<img alt="plot" src="data:image/png;base64,{base64.b64encode(buf.getvalue()).decode()}"/>'
 
 
@@ -162,7 +169,7 @@ def _map_figure(tr, layers):
     """The runs level by level over the walkable scenes and the graph edges of that level (a figure)."""
     layers = layers or {}
     levels = _levels_shown(tr, layers)
-    fig, axes = plt.subplots(1, len(levels), figsize=(min(6.5 * len(levels), 16), 6), squeeze=False)
+    fig, axes = pyplot().subplots(1, len(levels), figsize=(min(6.5 * len(levels), 16), 6), squeeze=False)
     for ax, level in zip(axes[0], levels):
         shown = layers.get(level, {}) if level is not None else {}
         if shown.get("scenes") is not None:
@@ -220,7 +227,7 @@ def _histograms(tr):
     runs = [r for r in tr.errors if np.isfinite(tr.errors[r][1]).any()]
     if not runs:
         return ""
-    fig, axes = plt.subplots(1, len(runs), figsize=(4 * len(runs), 3), squeeze=False)
+    fig, axes = pyplot().subplots(1, len(runs), figsize=(4 * len(runs), 3), squeeze=False)
     for ax, run in zip(axes[0], runs):
         e = tr.errors[run][1]
         ax.hist(e[np.isfinite(e)], bins=20, color=run_colour(run))
@@ -232,7 +239,7 @@ def _histograms(tr):
 def _error_time(tr):
     if not tr.errors:
         return ""
-    fig, ax = plt.subplots(figsize=(8, 3))
+    fig, ax = pyplot().subplots(figsize=(8, 3))
     for run, (t, e) in tr.errors.items():
         ax.plot(np.asarray(t) - t[0], e, color=run_colour(run), lw=1, label=run)
     ax.set_xlabel("time (s)")
@@ -245,7 +252,7 @@ def _error_time(tr):
 def _series(tr):
     if not tr.series:
         return ""
-    fig, axes = plt.subplots(len(tr.series), 1, figsize=(8, 2.2 * len(tr.series)), squeeze=False, sharex=True)
+    fig, axes = pyplot().subplots(len(tr.series), 1, figsize=(8, 2.2 * len(tr.series)), squeeze=False, sharex=True)
     colours = palette()["series"]
     for ax, (name, (t, v)) in zip(axes[:, 0], tr.series.items()):
         ax.plot(np.asarray(t) - t[0], v, lw=1, color=colours.get(name, colours["neff"]))
@@ -266,12 +273,12 @@ def _boxplots(traces):
                 labels.append(run if len(traces) == 1 else f"{textwrap.fill(tr.name, 18)}\n{run}")
     if not data:
         return ""
-    fig, ax = plt.subplots(figsize=(max(5, 1.8 * len(data)), 4.4))
+    fig, ax = pyplot().subplots(figsize=(max(5, 1.8 * len(data)), 4.4))
     ax.boxplot(data, labels=labels, sym="r+")
     ax.set_ylabel("planimetric error (m)")
     ax.set_title(f"error per run (Figure 104): {traces[0].name}" if len(traces) == 1
                  else "error per run and trace (Figure 104)", fontsize=9)
-    plt.setp(ax.get_xticklabels(), fontsize=7)
+    pyplot().setp(ax.get_xticklabels(), fontsize=7)
     return figure_html(fig)
 
 
