@@ -61,3 +61,34 @@ def test_the_prior_changes_nothing_without_one_way_edges():
     # the escalator's top (level 1) and its inner vertex refuse the way down; its foot does not
     refusing = sorted(np.round(up.node_xy[up.node_oneway, 0] - X0).tolist())
     assert refusing == [15.0, 20.0]
+
+
+def test_a_lift_transfer_never_goes_against_an_escalator():
+    """The barometer's level-change transfer (meant for lifts) follows an escalator's direction too."""
+    def reach(graph):
+        arrays = GraphArrays.from_navgraph(graph)
+        conn = arrays.connectors
+        x = np.round(arrays.node_xy[conn.node, 0] - X0).tolist()
+        return {(xi, float(lv)): int(r) for xi, row in zip(x, conn.reach) for lv, r in zip(arrays.levels, row)}, \
+            arrays
+
+    two_way, arrays = reach(station(0))
+    top = int(np.flatnonzero(np.round(arrays.node_xy[:, 0] - X0) == 20)[0])
+    foot = int(np.flatnonzero(np.round(arrays.node_xy[:, 0] - X0) == 10)[0])
+    assert two_way[(20.0, 0.0)] == foot and two_way[(10.0, 1.0)] == top
+    up, _ = reach(station(1))
+    assert up[(10.0, 1.0)] == top  # up the escalator: yes
+    assert up[(20.0, 0.0)] == -1 and up[(15.0, 0.0)] == -1  # down it: no node to go to
+
+    flt = GraphParticleFilter(arrays := GraphArrays.from_navgraph(station(1)), FilterParams(), 500,
+                              np.random.default_rng(1))
+    flt.initialise(X0 + 22.0, Y0, start_sigma=0.5)  # on the upper hall, beside the escalator's top
+    x, y, lv, _ = flt._positions()
+    flt.target = np.zeros(len(lv))  # the barometer says: level 0
+    assert flt.transfer_vertically(x, y, lv) == 0
+
+    flt = GraphParticleFilter(GraphArrays.from_navgraph(station(0)), FilterParams(), 500, np.random.default_rng(1))
+    flt.initialise(X0 + 22.0, Y0, start_sigma=0.5)
+    x, y, lv, _ = flt._positions()
+    flt.target = np.zeros(len(lv))
+    assert flt.transfer_vertically(x, y, lv) > 0  # a two-way flight: they go down

@@ -30,7 +30,8 @@ class Connectors:
     node: np.ndarray  # (m,) node indices
     xy: np.ndarray  # (m, 2) relative to the graph arrays' origin
     level: np.ndarray  # (m,)
-    reach: np.ndarray  # (m, n_levels): node of the same stairs/lift on each level, −1 where it does not go
+    reach: np.ndarray  # (m, n_levels): node of the same stairs/lift on each level, −1 where it does not go (or only
+    # against an escalator's direction)
     tree: cKDTree = None  # over ``xy`` (None when there is no connector)
 
 
@@ -265,18 +266,20 @@ class GraphArrays:
         if vert.size == 0:
             return Connectors(np.zeros(0, np.int64), np.zeros((0, 2)), np.zeros(0),
                               np.zeros((0, len(self.levels)), np.int64))
-        vg = nx.Graph()
-        vg.add_edges_from(zip(self.seg_a[vert].tolist(), self.seg_b[vert].tolist()))
+        # the ways a stairs/lift/escalator segment can be taken: both, or only its one-way direction
+        a, b, oneway = self.seg_a[vert], self.seg_b[vert], self.seg_oneway[vert]
+        vg = nx.DiGraph()
+        vg.add_edges_from(zip(a[oneway >= 0].tolist(), b[oneway >= 0].tolist()))
+        vg.add_edges_from(zip(b[oneway <= 0].tolist(), a[oneway <= 0].tolist()))
         nodes = np.array(sorted(vg.nodes), dtype=np.int64)
         reach = np.full((len(nodes), len(self.levels)), -1, dtype=np.int64)
-        row = np.searchsorted(nodes, np.arange(len(self.node_xy))).clip(0, len(nodes) - 1)
-        for comp in nx.connected_components(vg):  # few stairs/lifts: a Python loop once per graph
-            comp = np.array(sorted(comp), dtype=np.int64)
+        for i, node in enumerate(nodes.tolist()):  # few stairs/lifts: a Python loop once per graph
+            ahead = np.array(sorted(nx.descendants(vg, node) | {node}), dtype=np.int64)
             for li, level in enumerate(self.levels):
-                on = comp[np.abs(self.node_level[comp] - level) < 0.25]
-                if on.size:  # each node of the flight reaches the nearest of its nodes on that level
-                    d = np.hypot(*(self.node_xy[comp][:, None, :] - self.node_xy[on][None, :, :]).transpose(2, 0, 1))
-                    reach[row[comp], li] = on[np.argmin(d, axis=1)]
+                on = ahead[np.abs(self.node_level[ahead] - level) < 0.25]
+                if on.size:  # each node reaches the nearest node on that level it can get to (never against
+                    # an escalator's direction)
+                    reach[i, li] = on[np.argmin(np.hypot(*(self.node_xy[on] - self.node_xy[node]).T))]
         xy = self.node_xy[nodes] - self.origin
         return Connectors(nodes, xy, self.node_level[nodes], reach, cKDTree(xy))
 
