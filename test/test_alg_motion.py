@@ -157,9 +157,11 @@ def test_detectpois_corners_from_turns_without_a_model(run_alg):
 
 def test_replay_corner_resets_from_turns_without_a_model(run_alg):
     """CORNERS=turns (index 0): POIS alone give corner resets; the default (the classifier's corners) needs MODEL."""
-    from qgis.core import QgsProcessingException, QgsVectorLayer
+    from qgis.core import QgsProcessingException
 
-    edges = QgsVectorLayer(f"{CAMPUS}|layername=edges", "edges", "ogr")
+    # EDGES by path: a refused run given a layer object that no project owns crashes the process at its exit
+    # (SIGSEGV in QGIS 3.22's teardown, after every test passed)
+    edges = f"{CAMPUS}|layername=edges"
     trace = str(WALKS / "campus_tour_back" / "trace.json")
     with pytest.raises(QgsProcessingException, match="need a MODEL"):
         run_alg("replay", {"TRACE": trace, "EDGES": edges, "PARTICLES": 50, "POIS": poi_layer(),
