@@ -28,7 +28,6 @@ from .crs import reproject_features
 from .errors import InputError
 from .features import Feature, FeatureSet
 from .log import get_logger
-from .vocabulary import VERTICAL_KINDS  # noqa: F401 (imported from here by filter/graph_arrays)
 
 EDGE_KINDS = ("corridor", "room", "hall", "footway", "sidewalk", "crossing", "square",
               "stairs", "elevator", "open_area")

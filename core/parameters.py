@@ -99,13 +99,8 @@ def settings(what):
                 raise InputError(f"unknown {what}(s): {', '.join(sorted(unknown))}")
             return replace(self, **changes)
 
-        def validate(self):
-            """Self: an instance is checked when it is made (kept for the callers that still ask)."""
-            return self
-
         cls.__post_init__ = check_fields
         cls.with_ = with_
-        cls.validate = validate
         return dataclass(frozen=True)(cls)
 
     return decorate

@@ -171,7 +171,7 @@ def test_offline_detection_of_turns_without_a_model():
     with pytest.raises(InputError, match="needs a motion model"):
         candidates_for(None, None, DetectionParams(corners="both"), steps)
     with pytest.raises(InputError, match="corners"):
-        DetectionParams(corners="gyro").validate()
+        DetectionParams(corners="gyro")
 
 
 def test_turns_on_stairs_or_across_a_level_change_give_no_corner_reset():

@@ -17,7 +17,7 @@ from scipy.spatial import cKDTree
 
 from ..angles import azimuth
 from ..errors import InputError
-from ..navgraph import VERTICAL_KINDS
+from ..vocabulary import VERTICAL_KINDS
 
 _EPS = 1e-9
 PLACE_CELL = 1.0  # m: side of the cells that make overlapping segments one place (see GraphArrays.places)

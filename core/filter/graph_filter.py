@@ -48,7 +48,7 @@ class GraphParticleFilter:
         if n_particles < 1:
             raise InputError(f"the number of particles must be ≥ 1 (got {n_particles})", field="PARTICLES")
         self.g = arrays
-        self.p = params.validate()
+        self.p = params
         self.n = int(n_particles)
         # SFC64, seeded from ``rng``: same seed, same run; its raw bits come twice as fast as PCG64's
         self.rng = np.random.Generator(np.random.SFC64(rng.integers(0, 2 ** 63)))
