@@ -260,6 +260,7 @@ def run_replay(trace, graph, config=None, reference=None, start=None, observer=N
         check_start_level(graph, begin.x, begin.y, slevel, params.init_radius, level_source)
         steps = levels_on_map(steps, graph, slevel)
     sx, sy = begin.x, begin.y
+    stated_sigma = begin.sigma if np.isfinite(begin.sigma) else None  # START_SIGMA or the GNSS fix's accuracy
     has_surface = walkable is not None
     rec, cloud_xy, cloud_w, levels = None, None, None, np.zeros(0)
     surfaces = walkable_by_level(walkable, crs) if has_surface else None
@@ -271,11 +272,11 @@ def run_replay(trace, graph, config=None, reference=None, start=None, observer=N
             flt = SurfaceParticleFilter(surfaces, params, config.particles, np.random.default_rng(config.seed),
                                         prior=GraphPrior(arrays, params.graph_prior_sigma, params.graph_prior_floor))
             rec = flt.run(steps, (sx, sy), slevel, gnss=gnss, observer=observer, records=True,
-                          cloud_size=config.cloud_size, progress=part)
+                          cloud_size=config.cloud_size, progress=part, start_sigma=stated_sigma)
         else:
             flt = GraphParticleFilter(arrays, params, config.particles, np.random.default_rng(config.seed))
             rec = flt.run(steps, (sx, sy), slevel, gnss=gnss, observer=observer, cloud_size=config.cloud_size,
-                          progress=part, start_sigma=begin.sigma if np.isfinite(begin.sigma) else None)
+                          progress=part, start_sigma=stated_sigma)
         if not np.isfinite(slevel):
             slevel, level_source = float(rec["level"][0]), "the filter's first step"
         cloud_xy, cloud_w = rec.pop("cloud_xy"), rec.pop("cloud_w")
@@ -289,7 +290,7 @@ def run_replay(trace, graph, config=None, reference=None, start=None, observer=N
                           start=begin, level_source=level_source)
     if has_surface:
         surf = SurfaceParticleFilter(surfaces, params, config.particles, np.random.default_rng(config.seed))
-        result.surface = surf.run(steps, (sx, sy), slevel, gnss=gnss,
+        result.surface = surf.run(steps, (sx, sy), slevel, gnss=gnss, start_sigma=stated_sigma,
                                   progress=sub_progress(progress, 0.8, 0.95))
     if ref is not None:
         result.reference = ref

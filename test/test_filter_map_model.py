@@ -35,7 +35,7 @@ def corridor_case(offset):
 def replay(case, **config):
     g, steps, ref, walkable, start = case
     return run_replay(None, g, ReplayConfig(particles=1000, seed=2, **config), reference=ref, start=start,
-                      start_sigma=1.0, steps=steps, walkable=walkable)
+                      start_sigma=1.5, steps=steps, walkable=walkable)
 
 
 @pytest.fixture(scope="module")
@@ -88,3 +88,16 @@ def test_model_choice_and_its_errors(hall):
         ReplayConfig(model="surface")
     no_walkable = run_replay(None, g, ReplayConfig(particles=300, seed=1), reference=ref, start=start, steps=steps)
     assert no_walkable.surface is None and np.isfinite(no_walkable.stats["graph"]["mean"])
+
+
+def test_the_map_model_starts_with_the_stated_start_uncertainty(hall):
+    """START_SIGMA (or a GNSS fix's accuracy) sets the map model's start scatter, as it does the graph filter's."""
+    g, steps, ref, walkable, start = hall
+
+    def first_spread(sigma):
+        r = run_replay(None, g, ReplayConfig(particles=1000, seed=2), start=start, start_sigma=sigma, steps=steps,
+                       walkable=walkable)
+        return float(r.filtered["spread"][0]), float(r.surface["spread"][0])
+
+    narrow, wide = first_spread(0.5), first_spread(6.0)
+    assert wide[0] > 2.5 * narrow[0] and wide[1] > 2.5 * narrow[1]

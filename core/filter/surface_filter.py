@@ -196,11 +196,12 @@ class SurfaceParticleFilter:
         return ll
 
     def run(self, steps, start_xy, start_level=np.nan, gnss=None, progress=None, observer=None, records=False,
-            cloud_size=200):
+            cloud_size=200, start_sigma=None):
         """Filter every step; returns per-step arrays x, y, spread, level, k, neff, resampled, recovered, or with
         ``records`` every :class:`~pednav.core.filter.common.StepRecords` field (as the graph filter's run:
         ``best_x, best_y, edge`` the graph's place nearest to the estimate when a prior is given, ``beta`` 0,
-        ``alpha`` 1, the cloud).  ``observer``: position resets (POIs), re-spread within their radius."""
+        ``alpha`` 1, the cloud).  ``observer``: position resets (POIs), re-spread within their radius.
+        ``start_sigma``: the start's stated uncertainty (m; None: ``surface_init_sigma``)."""
         progress = progress or no_progress
         p, n, rng = self.p, self.n, self.rng
         n_steps = len(steps)
@@ -212,7 +213,7 @@ class SurfaceParticleFilter:
         sx, sy = float(start_xy[0]), float(start_xy[1])
         lv0 = self._level_of(sx, sy, start_level)
         self.x, self.y, self.level = np.zeros(n), np.zeros(n), np.zeros(n)
-        self._spread(sx, sy, p.surface_init_sigma, lv0, np.arange(n))
+        self._spread(sx, sy, p.surface_init_sigma if start_sigma is None else float(start_sigma), lv0, np.arange(n))
         k = np.clip(1.0 + p.sigma_k_init * rng.standard_normal(n), p.k_min, p.k_max)
         gamma = np.radians(p.heading_offset_deg) * (2.0 * rng.random(n) - 1.0)
         logw = np.full(n, -np.log(n))
