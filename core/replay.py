@@ -54,9 +54,10 @@ class ReplayConfig:
                           "s = h·(a·f + b) + c (E. 15).", unit="m", check=POSITIVE)
     cloud_size: int = param(200, "Cloud size", "Particles kept per step for drawing the cloud (a fixed subsample).",
                             check=NON_NEGATIVE)
-    model: str = param("auto", "Filter model", "The filtered run: graph (the graph filter), map (surface particles "
-                       "in the walkable polygons with the graph as a prior), auto (map when walkable polygons are "
-                       "given, else graph); docs/filter.md.", check=OneOf(MODELS))
+    model: str = param("graph", "Filter model", "The filtered run: graph (the graph filter, the default: the map model "
+                       "lost to it on the HCU walk and the sample campus), map (surface particles in the walkable "
+                       "polygons with the graph as a prior), auto (map when walkable polygons are given, else graph); "
+                       "docs/filter.md.", check=OneOf(MODELS))
     pdr: PdrParams = field(default_factory=PdrParams)
     filter: FilterParams = field(default_factory=FilterParams)
 

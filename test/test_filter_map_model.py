@@ -34,6 +34,7 @@ def corridor_case(offset):
 
 def replay(case, **config):
     g, steps, ref, walkable, start = case
+    config = {"model": "auto", **config}
     return run_replay(None, g, ReplayConfig(particles=1000, seed=2, **config), reference=ref, start=start,
                       start_sigma=1.5, steps=steps, walkable=walkable)
 
@@ -43,10 +44,10 @@ def hall():
     return corridor_case(5.0)
 
 
-def test_a_graph_drawn_off_the_corridor_does_not_pull_the_default_off_it(hall):
-    """The default with WALKABLE stays in the corridor whose graph edges were drawn 5 m beside it (the walls decide
-    where the particles may go; beyond ~2σ of the graph its prior is the same floor for all of them); the graph
-    filter, the default before, can only be on the edges, 5 m off."""
+def test_a_graph_drawn_off_the_corridor_does_not_pull_the_map_model_off_it(hall):
+    """The map model ("auto" with WALKABLE) stays in the corridor whose graph edges were drawn 5 m beside it (the
+    walls decide where the particles may go; beyond ~2σ of the graph its prior is the same floor for all of them);
+    the graph filter can only be on the edges, 5 m off."""
     default = replay(hall)
     graph = replay(hall, model="graph")
     assert graph.stats["graph"]["mean"] > 4.0
@@ -80,8 +81,9 @@ def test_graph_prior_likelihood():
 
 def test_model_choice_and_its_errors(hall):
     g, steps, ref, walkable, start = hall
-    assert ReplayConfig().filter_model(True) == "map" and ReplayConfig().filter_model(False) == "graph"
-    assert ReplayConfig(model="graph").filter_model(True) == "graph"
+    assert ReplayConfig().filter_model(True) == "graph"  # the default: the graph filter, WALKABLE or not
+    auto = ReplayConfig(model="auto")
+    assert auto.filter_model(True) == "map" and auto.filter_model(False) == "graph"
     with pytest.raises(InputError, match="walkable"):
         run_replay(None, g, ReplayConfig(particles=100, model="map"), start=start, steps=steps)
     with pytest.raises(InputError, match=r"model='surface' is out of range \(expected one of auto, graph, map\)"):
@@ -95,8 +97,8 @@ def test_the_map_model_starts_with_the_stated_start_uncertainty(hall):
     g, steps, ref, walkable, start = hall
 
     def first_spread(sigma):
-        r = run_replay(None, g, ReplayConfig(particles=1000, seed=2), start=start, start_sigma=sigma, steps=steps,
-                       walkable=walkable)
+        r = run_replay(None, g, ReplayConfig(particles=1000, seed=2, model="map"), start=start, start_sigma=sigma,
+                       steps=steps, walkable=walkable)
         return float(r.filtered["spread"][0]), float(r.surface["spread"][0])
 
     narrow, wide = first_spread(0.5), first_spread(6.0)

@@ -97,9 +97,10 @@ class Replay(TraceInputs, PedNavAlgorithm):
         "Advanced: every filter parameter (U-turn probability, βmax, σk, graph noise, heading drift, "
         "GNSS thresholds...), defaults as in docs/filter.md; BRANCH_PROPOSAL: the branch a particle takes "
         "at a node, 'heading' (in proportion to how well it fits the PDR heading, default) or 'uniform' "
-        "(the thesis' Figure 80); FILTER_MODEL: 'auto' (default): with WALKABLE the 'map' model (particles move "
-        "freely inside the walkable polygons, killed at walls, weighted by their distance to the graph: the graph "
-        "as a prior), else 'graph' (particles on the graph edges); 'graph' or 'map' to choose.\n\n"
+        "(the thesis' Figure 80); FILTER_MODEL: 'graph' (default: particles on the graph edges), 'map' (with WALKABLE: "
+        "particles move freely inside the walkable polygons, killed at walls, weighted by their distance to the "
+        "graph, the graph as a prior; better on the simulated walks on real maps and the Microsoft mall, worse on "
+        "the HCU walk and the sample campus: docs/filter.md), 'auto' (map with WALKABLE, else graph).\n\n"
         "POI resets (§V.3.5, optional): POIS, a POI layer from pednav:extractpois, with MODEL, a motion model "
         "from pednav:trainmotionmodel; the filter is re-initialised at the POI a detection names within "
         "POI_RADIUS (R, m) of its estimate. CORNERS: where corner (Co) events come from: classifier "
@@ -147,7 +148,7 @@ class Replay(TraceInputs, PedNavAlgorithm):
         branch.setFlags(branch.flags() | QgsProcessingParameterDefinition.FlagAdvanced)
         self.addParameter(branch)
         model = QgsProcessingParameterEnum("FILTER_MODEL", self.tr("Filter model"), options=list(MODELS),
-                                           defaultValue=0)
+                                           defaultValue=MODELS.index(ReplayConfig().model))
         model.setFlags(model.flags() | QgsProcessingParameterDefinition.FlagAdvanced)
         self.addParameter(model)
         self.add_extra_inputs()
