@@ -262,7 +262,7 @@ class GraphParticleFilter:
 
     def _choose_weighted(self, node, end, idx, guided, vertical):
         """:meth:`_choose` with per-candidate weights, over the ragged list of the nodes' *bundles* of alike
-        leaving segments (:meth:`GraphArrays._bundle`; flat arrays: cost ∝ the bundles, not particles × max
+        leaving segments (:class:`~.graph_arrays.Bundles`; flat arrays: cost ∝ the bundles, not particles × max
         degree).  A bundle is drawn ∝ its weight × its members (less the arrival segment) by the Gumbel-max
         trick (argmax of log weight + Gumbel noise: exact, in the log domain, so a heading fitting no way on
         still draws among the least bad ones; no cumulated sum, no search), then a member uniformly.
@@ -333,7 +333,7 @@ class GraphParticleFilter:
 
     def _transitions(self, du):
         """Carry every particle whose DU left its segment along its chain of through nodes and over the
-        branching nodes at the chain ends (remainder carried, repeated; see :meth:`GraphArrays._chain`)."""
+        branching nodes at the chain ends (remainder carried, repeated; see :class:`~.graph_arrays.Chains`)."""
         g = self.g
         idx = ((du < 0.0) | (du > g.length32.take(self.seg))).nonzero()[0]
         if idx.size == 0:
