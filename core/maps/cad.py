@@ -159,58 +159,9 @@ def scenes_from_cad(entities, layer_roles=None, scale=None, level=0.0, gcps=None
     or the cut of the drawing, counted in a ``facade_gaps`` issue)."""
     progress = progress or no_progress
     roles = layer_roles or list(DEFAULT_LAYER_ROLES)
-    if not len(entities):
-        raise InputError("the DXF has no entity", source=entities.name)
-    by_role, names = {}, {}
-    for f in entities:
-        layer = str(f.attributes.get("Layer") or "")
-        names[layer] = names.get(layer, 0) + 1
-        role = layer_role(layer, roles)
-        if f.geometry is None or f.geometry.is_empty:
-            continue
-        if role and role != "ignore":
-            by_role.setdefault(role, []).append(f)
-        elif role is None and f.geometry.geom_type in ("LineString", "MultiLineString"):
-            by_role.setdefault("unmapped", []).append(f)  # may hold columns and wall pieces (_wall_fragments)
-    if not any(r in by_role for r in ("walls", "rooms")):
-        found = ", ".join(f"{n} ({c})" for n, c in sorted(names.items()))
-        raise InputError(f"no CAD layer matches the walls or rooms role; layers found: {found}. "
-                         "Map them with LAYER_ROLES, e.g. 'MyWalls*=walls;MyDoors*=doors'", source=entities.name)
-    issues = [MapIssue("unused_layer_role", f"LAYER_ROLES pattern '{pattern}={role}' matches no layer of the DXF "
-                       f"(layers: {', '.join(sorted(names)[:20])})")
-              for pattern, role in roles if (pattern, role) not in DEFAULT_LAYER_ROLES
-              if not any(fnmatch.fnmatchcase(n.casefold(), pattern.casefold()) for n in names)]
-    if gcps:
-        if gcp_crs is None:
-            raise InputError("GCP_CRS is needed with ground control points", field="GCP_CRS")
-        to_target, rms = fit_gcps(gcps)
-        target_crs = parse_crs(gcp_crs, "GCP_CRS")
-        issues.append(MapIssue("georeferenced", f"{len(gcps)} control points, RMS residual {rms:.3g} "
-                               f"({target_crs.name})"))
-    else:
-        if scale is None:
-            raise InputError("drawing units unknown ($INSUNITS unset): give UNITS", field="UNITS")
-        if crs is None:
-            raise InputError("the drawing has no CRS: give ground control points (GCPS) or the CRS of the "
-                             "drawing coordinates", field="CRS")
-        target_crs = parse_crs(crs, "CRS")
-        if not target_crs.is_projected:
-            raise InputError(f"CRS {target_crs.name} is geographic: CAD coordinates need a projected CRS, or "
-                             "ground control points", field="CRS")
-
-        def to_target(xy):
-            return xy * scale
-    swings = [f for r in ("walls", "doors") for f in by_role.get(r, [])
-              if "AcDbArc" in str(f.attributes.get("SubClasses"))]  # door swings are arcs
-    geoms = {r: [shapely.transform(shapely.force_2d(f.geometry), to_target) for f in fs] for r, fs in by_role.items()}
-    geoms["swings"] = [shapely.transform(shapely.force_2d(f.geometry), to_target) for f in swings]
-    frame = LocalFrame.for_geometries(target_crs.to_wkt(), [g for gs in geoms.values() for g in gs], what="DXF")
-    metric = {r: [frame.geometry_to_metric(g) for g in gs] for r, gs in geoms.items()}
-    for role, gs in metric.items():
-        if role != "labels":  # linework only: hatches and solids become their outlines, texts are dropped
-            metric[role] = [_linework(g) for g in gs if g.geom_type not in ("Point", "MultiPoint")]
-    labels = [(g, f.attributes.get("Text")) for g, f in zip(metric.get("labels", []), by_role.get("labels", []))
-              if f.attributes.get("Text")]
+    by_role, issues = _entities_by_role(entities, roles)
+    to_target, target_crs = _drawing_transform(scale, gcps, gcp_crs, crs, issues)
+    frame, metric, labels = _metric_linework(by_role, to_target, target_crs)
     progress(0.3, "walkable space")
     out = SceneSet(frame, issues=issues)
     if "rooms" in metric:
@@ -242,6 +193,74 @@ def scenes_from_cad(entities, layer_roles=None, scale=None, level=0.0, gcps=None
         raise InputError("no walkable region found between the walls (check LAYER_ROLES and UNITS)")
     progress(1.0, f"{len(out.scenes)} scenes, {len(out.portals)} portals")
     return out
+
+
+def _entities_by_role(entities, roles):
+    """(role → features, issues): the DXF entities by the role of their CAD layer (lines of unmapped layers as
+    ``unmapped``); an error when no layer has the walls or rooms role, an issue per LAYER_ROLES pattern given
+    that matches no layer."""
+    if not len(entities):
+        raise InputError("the DXF has no entity", source=entities.name)
+    by_role, names = {}, {}
+    for f in entities:
+        layer = str(f.attributes.get("Layer") or "")
+        names[layer] = names.get(layer, 0) + 1
+        role = layer_role(layer, roles)
+        if f.geometry is None or f.geometry.is_empty:
+            continue
+        if role and role != "ignore":
+            by_role.setdefault(role, []).append(f)
+        elif role is None and f.geometry.geom_type in ("LineString", "MultiLineString"):
+            by_role.setdefault("unmapped", []).append(f)  # may hold columns and wall pieces (_wall_fragments)
+    if not any(r in by_role for r in ("walls", "rooms")):
+        found = ", ".join(f"{n} ({c})" for n, c in sorted(names.items()))
+        raise InputError(f"no CAD layer matches the walls or rooms role; layers found: {found}. "
+                         "Map them with LAYER_ROLES, e.g. 'MyWalls*=walls;MyDoors*=doors'", source=entities.name)
+    issues = [MapIssue("unused_layer_role", f"LAYER_ROLES pattern '{pattern}={role}' matches no layer of the DXF "
+                       f"(layers: {', '.join(sorted(names)[:20])})")
+              for pattern, role in roles if (pattern, role) not in DEFAULT_LAYER_ROLES
+              if not any(fnmatch.fnmatchcase(n.casefold(), pattern.casefold()) for n in names)]
+    return by_role, issues
+
+
+def _drawing_transform(scale, gcps, gcp_crs, crs, issues):
+    """(drawing xy → target xy, target CRS): fitted to the control points (their RMS residual in ``issues``), else
+    the drawing scaled to metres in ``crs``, which must be projected."""
+    if gcps:
+        if gcp_crs is None:
+            raise InputError("GCP_CRS is needed with ground control points", field="GCP_CRS")
+        to_target, rms = fit_gcps(gcps)
+        target_crs = parse_crs(gcp_crs, "GCP_CRS")
+        issues.append(MapIssue("georeferenced", f"{len(gcps)} control points, RMS residual {rms:.3g} "
+                               f"({target_crs.name})"))
+        return to_target, target_crs
+    if scale is None:
+        raise InputError("drawing units unknown ($INSUNITS unset): give UNITS", field="UNITS")
+    if crs is None:
+        raise InputError("the drawing has no CRS: give ground control points (GCPS) or the CRS of the "
+                         "drawing coordinates", field="CRS")
+    target_crs = parse_crs(crs, "CRS")
+    if not target_crs.is_projected:
+        raise InputError(f"CRS {target_crs.name} is geographic: CAD coordinates need a projected CRS, or "
+                         "ground control points", field="CRS")
+    return (lambda xy: xy * scale), target_crs
+
+
+def _metric_linework(by_role, to_target, target_crs):
+    """(frame, role → metric linework, [(point, text)] labels): the entities in the local metric frame, the
+    door swings (arcs on the walls and doors layers) as role ``swings``."""
+    swings = [f for r in ("walls", "doors") for f in by_role.get(r, [])
+              if "AcDbArc" in str(f.attributes.get("SubClasses"))]  # door swings are arcs
+    geoms = {r: [shapely.transform(shapely.force_2d(f.geometry), to_target) for f in fs] for r, fs in by_role.items()}
+    geoms["swings"] = [shapely.transform(shapely.force_2d(f.geometry), to_target) for f in swings]
+    frame = LocalFrame.for_geometries(target_crs.to_wkt(), [g for gs in geoms.values() for g in gs], what="DXF")
+    metric = {r: [frame.geometry_to_metric(g) for g in gs] for r, gs in geoms.items()}
+    for role, gs in metric.items():
+        if role != "labels":  # linework only: hatches and solids become their outlines, texts are dropped
+            metric[role] = [_linework(g) for g in gs if g.geom_type not in ("Point", "MultiPoint")]
+    labels = [(g, f.attributes.get("Text")) for g, f in zip(metric.get("labels", []), by_role.get("labels", []))
+              if f.attributes.get("Text")]
+    return frame, metric, labels
 
 
 def _linework(geometry):

@@ -166,58 +166,14 @@ def scenes_from_osm(layers, levels=None, way_widths=None, progress=None, infer_o
     widths = dict(WAY_WIDTHS, **(way_widths or {}))
     wanted = None if levels is None else frozenset(float(v) for v in levels)
     points, lines, polys = (layers.get(k) for k in ("points", "lines", "multipolygons"))
-    all_geoms = [f.geometry for fs in (points, lines, polys) if fs is not None for f in fs]
-    if not any(g is not None and not g.is_empty for g in all_geoms):
-        raise InputError("the OSM data has no feature with a geometry (empty file or area outside the data?)")
-    crs = next(fs.crs for fs in (points, lines, polys) if fs is not None)
-    frame = LocalFrame.for_geometries(crs, all_geoms, what="OSM data")
+    frame = _osm_frame(points, lines, polys)
     out = SceneSet(frame)
-    buildings = []
-    skipped = {}
-    flights = []
-    walls = {}
+    skipped, flights, walls = {}, [], {}
 
     progress(0.05, "indoor and area polygons")
+    buildings = []
     for f in [*(polys or []), *_closed_shafts(lines)]:
-        a = f.attributes
-        ref = _osm_ref(f, "multipolygons")
-        indoor = _tag(a, "indoor")
-        highway = _tag(a, "highway")
-        kind = _polygon_kind(a, indoor, highway)
-        if kind is None:
-            if _tag(a, "building") and not indoor:
-                geom = repair_polygon(frame.geometry_to_metric(f.geometry), ref, out.issues)
-                if geom is not None:
-                    buildings.append(geom)
-            elif indoor == "wall" or _barrier(a):
-                geom = repair_polygon(frame.geometry_to_metric(f.geometry), ref, out.issues)
-                if geom is not None:  # a wall area (pillar) is solid; a barrier area is fenced round
-                    _add_obstacle(out, walls, a, ref, wanted,
-                                  geom if indoor == "wall" else geom.boundary.buffer(WALL_THICKNESS / 2))
-            elif indoor in ("pathway", "yes"):
-                skipped[f"indoor={indoor} (closed way, not a walkable area)"] = \
-                    skipped.get(f"indoor={indoor} (closed way, not a walkable area)", 0) + 1
-            continue
-        geom = repair_polygon(frame.geometry_to_metric(f.geometry), ref, out.issues)
-        if geom is None:
-            continue
-        is_indoor = (indoor is not None and indoor != "no") or kind == "elevator"
-        untagged = _tag(a, "level") is None and _tag(a, "repeat_on") is None
-        if kind == "elevator" and untagged:  # a shaft takes the levels of the elevator node inside it (_nodes)
-            out.scenes.append(Scene(_short(ref), kind, frozenset(), True, geom, _tag(a, "name") or _tag(a, "ref"),
-                                    ref, parse_width(_tag(a, "width"))))
-            continue
-        if is_indoor and untagged:
-            out.issues.append(MapIssue("no_level", f"indoor={indoor} has no level tag; level 0 used", ref))
-        lv = _filter_levels(levels_of(_tag(a, "level"), _tag(a, "repeat_on"), ref, out.issues), wanted)
-        if not lv:
-            continue
-        obstacles = _surface_obstacles(a) + _flight_obstacles(a, kind)
-        n_before = len(out.scenes)
-        _add_scene(out, kind, lv, is_indoor, geom, _tag(a, "name") or _tag(a, "ref"), ref,
-                   parse_width(_tag(a, "width")), obstacles)
-        if kind == "stairs" and len(lv) == 2 and indoor != "room":  # a stairwell room opens by its doors
-            flights.append(Flight(out.scenes[n_before], _short_sides(geom), None, _tag(a, "conveying")))
+        _polygon(out, f, wanted, buildings, skipped, flights, walls)
 
     progress(0.25, "pedestrian ways")
     building_union = shapely.union_all(buildings) if buildings else None
@@ -227,6 +183,84 @@ def scenes_from_osm(layers, levels=None, way_widths=None, progress=None, infer_o
     _nodes(out, points, frame, wanted)
 
     progress(0.75, "openings between touching scenes")
+    _join_scenes(out, flights, walls, way_scenes, infer_openings)
+    for what, n in sorted(skipped.items()):
+        out.issues.append(MapIssue("not_modelled", f"{n} × {what}"))
+    if not out.scenes:
+        raise InputError("no walkable scene found: expected indoor=room|corridor|area polygons or pedestrian ways "
+                         "(highway=footway|path|pedestrian|steps...)"
+                         + (f" on level(s) {', '.join(f'{v:g}' for v in sorted(wanted))}" if wanted else ""))
+    progress(1.0, f"{len(out.scenes)} scenes, {len(out.portals)} portals")
+    return out
+
+
+def _osm_frame(points, lines, polys):
+    """The local metric frame of the OSM layers (an error when no feature has a geometry)."""
+    all_geoms = [f.geometry for fs in (points, lines, polys) if fs is not None for f in fs]
+    if not any(g is not None and not g.is_empty for g in all_geoms):
+        raise InputError("the OSM data has no feature with a geometry (empty file or area outside the data?)")
+    crs = next(fs.crs for fs in (points, lines, polys) if fs is not None)
+    return LocalFrame.for_geometries(crs, all_geoms, what="OSM data")
+
+
+def _count(skipped, what):
+    skipped[what] = skipped.get(what, 0) + 1
+
+
+def _polygon(out, f, wanted, buildings, skipped, flights, walls):
+    """One polygon feature: a scene (and a flight for stairs between two levels), or a building footprint, a
+    wall or barrier area, or a closed way counted as not modelled."""
+    a = f.attributes
+    ref = _osm_ref(f, "multipolygons")
+    indoor, highway = _tag(a, "indoor"), _tag(a, "highway")
+    kind = _polygon_kind(a, indoor, highway)
+    if kind is None:
+        _other_polygon(out, f, wanted, buildings, skipped, walls)
+        return
+    geom = repair_polygon(out.frame.geometry_to_metric(f.geometry), ref, out.issues)
+    if geom is None:
+        return
+    is_indoor = (indoor is not None and indoor != "no") or kind == "elevator"
+    untagged = _tag(a, "level") is None and _tag(a, "repeat_on") is None
+    if kind == "elevator" and untagged:  # a shaft takes the levels of the elevator node inside it (_nodes)
+        out.scenes.append(Scene(_short(ref), kind, frozenset(), True, geom, _tag(a, "name") or _tag(a, "ref"),
+                                ref, parse_width(_tag(a, "width"))))
+        return
+    if is_indoor and untagged:
+        out.issues.append(MapIssue("no_level", f"indoor={indoor} has no level tag; level 0 used", ref))
+    lv = _filter_levels(levels_of(_tag(a, "level"), _tag(a, "repeat_on"), ref, out.issues), wanted)
+    if not lv:
+        return
+    obstacles = _surface_obstacles(a) + _flight_obstacles(a, kind)
+    n_before = len(out.scenes)
+    _add_scene(out, kind, lv, is_indoor, geom, _tag(a, "name") or _tag(a, "ref"), ref,
+               parse_width(_tag(a, "width")), obstacles)
+    if kind == "stairs" and len(lv) == 2 and indoor != "room":  # a stairwell room opens by its doors
+        flights.append(Flight(out.scenes[n_before], _short_sides(geom), None, _tag(a, "conveying")))
+
+
+def _other_polygon(out, f, wanted, buildings, skipped, walls):
+    """A polygon that is no scene: a building footprint, a wall area (solid), a barrier area (fenced round), or
+    an indoor pathway drawn closed (counted as not modelled)."""
+    a = f.attributes
+    ref = _osm_ref(f, "multipolygons")
+    indoor = _tag(a, "indoor")
+    if _tag(a, "building") and not indoor:
+        geom = repair_polygon(out.frame.geometry_to_metric(f.geometry), ref, out.issues)
+        if geom is not None:
+            buildings.append(geom)
+    elif indoor == "wall" or _barrier(a):
+        geom = repair_polygon(out.frame.geometry_to_metric(f.geometry), ref, out.issues)
+        if geom is not None:
+            _add_obstacle(out, walls, a, ref, wanted,
+                          geom if indoor == "wall" else geom.boundary.buffer(WALL_THICKNESS / 2))
+    elif indoor in ("pathway", "yes"):
+        _count(skipped, f"indoor={indoor} (closed way, not a walkable area)")
+
+
+def _join_scenes(out, flights, walls, way_scenes, infer_openings):
+    """Open touching scenes onto each other (and doorless rooms, with ``infer_openings``), orient the flights,
+    cut the walls (less the doors) and the flights' footprints out of the scenes, glue the portals."""
     connect_open_scenes(out)
     if infer_openings:
         n = infer_room_openings(out)
@@ -238,14 +272,6 @@ def scenes_from_osm(layers, levels=None, way_widths=None, progress=None, infer_o
                         for lv in {lv for fl in flights for lv in fl.scene.levels}}, skip=way_scenes, walls=False)
     glue_portals(out)
     out.report_portal_counts()
-    for what, n in sorted(skipped.items()):
-        out.issues.append(MapIssue("not_modelled", f"{n} × {what}"))
-    if not out.scenes:
-        raise InputError("no walkable scene found: expected indoor=room|corridor|area polygons or pedestrian ways "
-                         "(highway=footway|path|pedestrian|steps...)"
-                         + (f" on level(s) {', '.join(f'{v:g}' for v in sorted(wanted))}" if wanted else ""))
-    progress(1.0, f"{len(out.scenes)} scenes, {len(out.portals)} portals")
-    return out
 
 
 def _is_shaft(a, indoor, highway):
@@ -365,57 +391,77 @@ def _ways(out, lines, frame, widths, wanted, buildings, skipped, flights, walls)
     for f in lines or []:
         a = f.attributes
         kind, wtype = _way_kind(a)
-        if kind is None and (_tag(a, "indoor") == "wall" or _barrier(a)) and f.geometry is not None:
-            _add_obstacle(out, walls, a, _osm_ref(f, "lines"), wanted, frame.geometry_to_metric(
-                shapely.force_2d(f.geometry)).buffer(WALL_THICKNESS / 2, cap_style="flat"))
-            continue
-        if kind is None and _closed_shaft(f):
-            continue  # read as a polygon (_closed_shafts)
         if kind is None:
-            key = next((f"{k}={_tag(a, k)}" for k in ("indoor", "highway") if _tag(a, k)), None)
-            if key:
-                skipped[f"{key} line (not a pedestrian way)"] = skipped.get(f"{key} line (not a pedestrian way)",
-                                                                              0) + 1
+            _other_line(out, f, frame, wanted, skipped, walls)
             continue
-        ref = _osm_ref(f, "lines")
-        line = frame.geometry_to_metric(shapely.force_2d(f.geometry)) if f.geometry is not None else None
-        if line is None or line.is_empty or line.length <= 0:
-            out.issues.append(MapIssue("no_geometry", "way has no length; skipped", ref))
+        way = _way(out, f, kind, frame, widths.get(wtype, widths["footway"]), wanted, buildings)
+        if way is None:
             continue
-        indoor = _tag(a, "indoor") not in (None, "no")
-        lv = _filter_levels(levels_of(_tag(a, "level"), _tag(a, "repeat_on"), ref, out.issues), wanted)
-        if not lv:
-            continue
-        width = parse_width(_tag(a, "width")) or parse_width(_tag(a, "est_width"))
-        if width is None:
-            width = widths.get(wtype, widths["footway"])
-        geom = line.buffer(width / 2.0, cap_style="flat", join_style="round")
-        on_a_floor = _tag(a, "level") is not None or _tag(a, "repeat_on") is not None  # mapped inside, on a level
-        if buildings is not None and not (indoor or on_a_floor) and _tag(a, "covered") is None \
-                and _tag(a, "tunnel") is None:
-            cut = as_polygon(geom.difference(buildings), min_area=MIN_PART)
-            if cut is None:
-                out.issues.append(MapIssue("inside_building", "pedestrian way lies inside a building footprint "
-                                           "(no covered/indoor tag); skipped", ref))
-                continue
-            geom = cut
-        obstacles = _surface_obstacles(a) + _flight_obstacles(a, kind)
-        n_before = len(out.scenes)
-        _add_scene(out, kind, lv, indoor, geom, _tag(a, "name"), ref, width, obstacles)
-        made = out.scenes[n_before:]
-        ways.append((line, made, kind, _tag(a, "incline")))
+        ways.append(way)
+        line, made, _, incline = way
         conveying = _tag(a, "conveying")
-        if made[0].is_vertical and len(lv) == 2:
+        if made[0].is_vertical and len(made[0].levels) == 2:
             ends = shapely.get_point(line, 0), shapely.get_point(line, -1)
-            flights.append(Flight(made[0], ends, _way_direction(_tag(a, "incline")), conveying))
+            flights.append(Flight(made[0], ends, _way_direction(incline), conveying))
         elif conveying in ("forward", "backward"):  # a moving walkway: motion along (or against) the way
             (x0, y0), (x1, y1) = line.coords[0][:2], line.coords[-1][:2]
             sign = 1.0 if conveying == "forward" else -1.0
             for s in made:
                 s.conveying = f"az={azimuth_deg(sign * (x1 - x0), sign * (y1 - y0)):.1f}"
-    if not ways:
-        return set()
-    # vertex topology by position (1 cm): OGR gives no node ids on the lines layer
+    _way_node_portals(out, ways)
+    return {s.scene_id for _, made, _, _ in ways for s in made}
+
+
+def _other_line(out, f, frame, wanted, skipped, walls):
+    """A line that is no pedestrian way: a wall or barrier (to ``walls``), a closed lift shaft (read as a
+    polygon, :func:`_closed_shafts`), or an indoor/highway line counted as not modelled."""
+    a = f.attributes
+    if (_tag(a, "indoor") == "wall" or _barrier(a)) and f.geometry is not None:
+        _add_obstacle(out, walls, a, _osm_ref(f, "lines"), wanted, frame.geometry_to_metric(
+            shapely.force_2d(f.geometry)).buffer(WALL_THICKNESS / 2, cap_style="flat"))
+        return
+    if _closed_shaft(f):
+        return
+    key = next((f"{k}={_tag(a, k)}" for k in ("indoor", "highway") if _tag(a, k)), None)
+    if key:
+        _count(skipped, f"{key} line (not a pedestrian way)")
+
+
+def _way(out, f, kind, frame, default_width, wanted, buildings):
+    """The scenes of one pedestrian way, as (line, scenes, kind, incline), or None when it has no length, no
+    wanted level, or lies inside a building footprint without a covered/indoor tag."""
+    a = f.attributes
+    ref = _osm_ref(f, "lines")
+    line = frame.geometry_to_metric(shapely.force_2d(f.geometry)) if f.geometry is not None else None
+    if line is None or line.is_empty or line.length <= 0:
+        out.issues.append(MapIssue("no_geometry", "way has no length; skipped", ref))
+        return None
+    indoor = _tag(a, "indoor") not in (None, "no")
+    lv = _filter_levels(levels_of(_tag(a, "level"), _tag(a, "repeat_on"), ref, out.issues), wanted)
+    if not lv:
+        return None
+    width = parse_width(_tag(a, "width")) or parse_width(_tag(a, "est_width"))
+    if width is None:
+        width = default_width
+    geom = line.buffer(width / 2.0, cap_style="flat", join_style="round")
+    on_a_floor = _tag(a, "level") is not None or _tag(a, "repeat_on") is not None  # mapped inside, on a level
+    if buildings is not None and not (indoor or on_a_floor) and _tag(a, "covered") is None \
+            and _tag(a, "tunnel") is None:
+        cut = as_polygon(geom.difference(buildings), min_area=MIN_PART)
+        if cut is None:
+            out.issues.append(MapIssue("inside_building", "pedestrian way lies inside a building footprint "
+                                       "(no covered/indoor tag); skipped", ref))
+            return None
+        geom = cut
+    obstacles = _surface_obstacles(a) + _flight_obstacles(a, kind)
+    n_before = len(out.scenes)
+    _add_scene(out, kind, lv, indoor, geom, _tag(a, "name"), ref, width, obstacles)
+    return line, out.scenes[n_before:], kind, _tag(a, "incline")
+
+
+def _way_node_portals(out, ways):
+    """A portal per level at every way end and every vertex shared by two ways (vertex topology by position,
+    to 1 cm: OGR gives no node ids on the lines layer)."""
     owners = {}
     for w, (line, _, _, _) in enumerate(ways):
         coords = np.round(np.asarray(line.coords)[:, :2], 2)
@@ -448,7 +494,6 @@ def _ways(out, lines, frame, widths, wanted, buildings, skipped, flights, walls)
                                       [s.scene_id for s in scenes if s.on_level(level)],
                                       min((s.width for s in scenes if s.width), default=None),
                                       source="way node", stairs_end=stairs_end))
-    return {s.scene_id for _, made, _, _ in ways for s in made}
 
 
 def _nodes(out, points, frame, wanted):
@@ -472,27 +517,42 @@ def _nodes(out, points, frame, wanted):
         levels = _filter_levels(levels_of(_tag(a, "level"), _tag(a, "repeat_on"), ref, out.issues), wanted)
         if highway == "elevator" and not (door or entrance):
             elevators.append((ref, pt, levels, a))
-            continue
-        if kerb and not (door or entrance or crossing):
+        elif kerb and not (door or entrance or crossing):
             kerbs.append((pt, levels, KERB_OBSTACLES.get(kerb)))
+        else:
+            _door_node(out, by_pos, "building_entrance" if entrance else "door" if door else "crossing", ref, pt,
+                       levels, a)
+    _elevator_nodes(out, elevators, wanted)
+    _open_portals_onto_scenes(out)
+    open_lift_doors(out)
+    _place_kerbs(out, kerbs)
+
+
+def _door_node(out, by_pos, kind, ref, pt, levels, a):
+    """A door, entrance or crossing node: a portal per level, or an upgrade of the way node already there."""
+    kerb = _tag(a, "kerb")
+    obstacles = (KERB_OBSTACLES[kerb],) if kerb in KERB_OBSTACLES else ()
+    for lv in sorted(levels):
+        key = (round(pt.x, 2), round(pt.y, 2), lv)
+        known = by_pos.get(key)
+        if known is not None:  # a way node: upgrade it
+            if _PORTAL_RANK.index(kind) < _PORTAL_RANK.index(known.kind):
+                known.kind = kind
+            known.portal_id = _short(ref) + _level_name(levels, lv)
+            known.source = ref
+            known.width = parse_width(_tag(a, "width")) or known.width
+            known.obstacles = tuple(sorted(set(known.obstacles) | set(obstacles)))
             continue
-        kind = "building_entrance" if entrance else "door" if door else "crossing"
-        obstacles = (KERB_OBSTACLES[kerb],) if kerb in KERB_OBSTACLES else ()
-        for lv in sorted(levels):
-            key = (round(pt.x, 2), round(pt.y, 2), lv)
-            known = by_pos.get(key)
-            if known is not None:  # a way node: upgrade it
-                if _PORTAL_RANK.index(kind) < _PORTAL_RANK.index(known.kind):
-                    known.kind = kind
-                known.portal_id = _short(ref) + _level_name(levels, lv)
-                known.source = ref
-                known.width = parse_width(_tag(a, "width")) or known.width
-                known.obstacles = tuple(sorted(set(known.obstacles) | set(obstacles)))
-                continue
-            portal = Portal(_short(ref) + _level_name(levels, lv), kind, float(lv), pt, [],
-                            parse_width(_tag(a, "width")), ref, obstacles)
-            out.portals.append(portal)
-            by_pos[key] = portal
+        portal = Portal(_short(ref) + _level_name(levels, lv), kind, float(lv), pt, [],
+                        parse_width(_tag(a, "width")), ref, obstacles)
+        out.portals.append(portal)
+        by_pos[key] = portal
+
+
+def _elevator_nodes(out, elevators, wanted):
+    """An elevator node inside a mapped shaft gives it its stops; one elsewhere makes a shaft of
+    ``ELEVATOR_SIZE`` around it with a door per level.  Shafts left with no level are put on level 0; scenes
+    with no wanted level are dropped."""
     shafts = [s for s in out.scenes if s.kind == "elevator"]
     tree = shapely.STRtree([s.geometry for s in shafts]) if shafts else None
     for ref, pt, levels, a in elevators:
@@ -517,9 +577,6 @@ def _nodes(out, points, frame, wanted):
                                    "level 0 used", shaft.source))
         shaft.levels = _filter_levels(frozenset({0.0}), wanted)
     out.scenes = [s for s in out.scenes if s.levels]
-    _open_portals_onto_scenes(out)
-    open_lift_doors(out)
-    _place_kerbs(out, kerbs)
 
 
 def _open_portals_onto_scenes(out):
@@ -643,46 +700,17 @@ def orient_flights(out, flights, end_zone=2.0):
     changed = set()
     made = 0
     for fl in flights:
-        scene, sid = fl.scene, fl.scene.scene_id
+        scene = fl.scene
         lo, hi = min(scene.levels), max(scene.levels)
         touching = [[_touching(tree, flat, end, lv) for lv in (lo, hi)] for end in fl.ends]
-        bottom_first = fl.first_is_bottom
-        if bottom_first is None:
-            up = bool(touching[0][0]) + bool(touching[1][1])
-            down = bool(touching[1][0]) + bool(touching[0][1])
-            bottom_first = True if up > down else False if down > up else None
+        bottom_first = _flight_bottom_first(fl, touching)
         if bottom_first is None:
             out.issues.append(MapIssue("flight_direction_unknown", "no incline and both ends touch scenes of the "
                                        f"same levels: its ends are left on levels {lo:g} and {hi:g}", scene.source))
             continue
         want = {lo: 0 if bottom_first else 1, hi: 1 if bottom_first else 0}
-        zone = max(PORTAL_TOLERANCE, min(0.25 * fl.length, end_zone))
-        served = set()
-        for p in out.portals:
-            if sid not in p.scenes:
-                continue
-            dist = [p.point.distance(e) for e in fl.ends]
-            end = int(np.argmin(dist))
-            level = next((lv for lv in want if abs(p.level - lv) < 1e-6), None)
-            if level is not None and dist[end] <= zone and end == want[level]:
-                p.stairs_end = "bottom" if level == lo else "top"
-                served.add(level)
-            else:
-                p.scenes = [x for x in p.scenes if x != sid]
-                changed.add(id(p))
-        for level, end in want.items():
-            if level in served:
-                continue
-            others = touching[end][0 if level == lo else 1]
-            if not others:
-                out.issues.append(MapIssue("flight_dangling_end", f"the {'bottom' if level == lo else 'top'} end "
-                                           f"touches no scene of level {level:g}", scene.source))
-                continue
-            made += 1
-            point = fl.ends[end].interpolate(0.5, normalized=True) if fl.ends[end].geom_type != "Point" \
-                else fl.ends[end]
-            out.portals.append(Portal(f"f{made}", "stairs_end", float(level), point, [sid, *others],
-                                      scene.width, "flight end", stairs_end="bottom" if level == lo else "top"))
+        served = _keep_end_portals(out, fl, want, max(PORTAL_TOLERANCE, min(0.25 * fl.length, end_zone)), changed)
+        made = _add_end_portals(out, fl, want, served, touching, made)
         if fl.conveying in ("forward", "backward") and fl.ends[0].geom_type == "Point":
             scene.conveying = "up" if (fl.conveying == "forward") == bottom_first else "down"
         elif fl.conveying not in (None, "no", "reversible"):
@@ -691,6 +719,58 @@ def orient_flights(out, flights, end_zone=2.0):
                                        scene.source))
     out.portals = [p for p in out.portals if id(p) not in changed or len(p.scenes) >= 2 or
                    (p.scenes and p.kind in ("door", "building_entrance"))]
+
+
+def _flight_bottom_first(fl, touching):
+    """True when the flight's first end is its bottom (its incline, else the ends' touching scenes: ``touching``
+    [end][lower, upper level]), False when its last end is, None when neither says."""
+    if fl.first_is_bottom is not None:
+        return fl.first_is_bottom
+    up = bool(touching[0][0]) + bool(touching[1][1])
+    down = bool(touching[1][0]) + bool(touching[0][1])
+    return True if up > down else False if down > up else None
+
+
+def _keep_end_portals(out, fl, want, zone, changed):
+    """Mark the flight's portals at its wanted end of each level (``want``: level → end, within ``zone``) as its
+    bottom / top; take the flight out of its other portals (their ids into ``changed``).  Returns the levels
+    served."""
+    sid, lo = fl.scene.scene_id, min(fl.scene.levels)
+    served = set()
+    for p in out.portals:
+        if sid not in p.scenes:
+            continue
+        dist = [p.point.distance(e) for e in fl.ends]
+        end = int(np.argmin(dist))
+        level = next((lv for lv in want if abs(p.level - lv) < 1e-6), None)
+        if level is not None and dist[end] <= zone and end == want[level]:
+            p.stairs_end = "bottom" if level == lo else "top"
+            served.add(level)
+        else:
+            p.scenes = [x for x in p.scenes if x != sid]
+            changed.add(id(p))
+    return served
+
+
+def _add_end_portals(out, fl, want, served, touching, made):
+    """A ``stairs_end`` portal at each end not ``served`` joining the scenes it touches (else an issue); returns
+    the count of such portals made so far (their ids ``f<count>``)."""
+    scene = fl.scene
+    lo = min(scene.levels)
+    for level, end in want.items():
+        if level in served:
+            continue
+        others = touching[end][0 if level == lo else 1]
+        if not others:
+            out.issues.append(MapIssue("flight_dangling_end", f"the {'bottom' if level == lo else 'top'} end "
+                                       f"touches no scene of level {level:g}", scene.source))
+            continue
+        made += 1
+        point = fl.ends[end].interpolate(0.5, normalized=True) if fl.ends[end].geom_type != "Point" \
+            else fl.ends[end]
+        out.portals.append(Portal(f"f{made}", "stairs_end", float(level), point, [scene.scene_id, *others],
+                                  scene.width, "flight end", stairs_end="bottom" if level == lo else "top"))
+    return made
 
 
 def _touching(tree, flat, end, level):

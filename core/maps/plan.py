@@ -12,6 +12,7 @@ features without geometry are reported, never silently dropped.
 """
 
 import re
+from dataclasses import dataclass, field
 
 import numpy as np
 import shapely
@@ -97,67 +98,22 @@ def scenes_from_plan(units, type_field, roles=None, level=None, level_field=None
     progress = progress or no_progress
     table = dict(DEFAULT_ROLES, **(roles or {}))
     layers = [fs for fs in (units, openings) if fs is not None]
-    for fs in layers:
-        if not len(fs):
-            raise InputError("layer has no feature", source=fs.name)
-    if type_field not in units.features[0].attributes:
-        raise InputError(f"no field '{type_field}'; fields: {', '.join(units.features[0].attributes)}",
-                         source=units.name, field=type_field)
-    if level is None and level_field is None:
-        raise InputError("give LEVEL (one level for the whole plan) or LEVEL_FIELD", source=units.name)
-    geoms = [f.geometry for fs in layers for f in fs]
-    frame = LocalFrame.for_geometries(units.crs, geoms, what=f"layer '{units.name}'")
+    _check_plan_layers(layers, units, type_field, level, level_field)
+    frame = LocalFrame.for_geometries(units.crs, [f.geometry for fs in layers for f in fs],
+                                      what=f"layer '{units.name}'")
     out = SceneSet(frame)
-    unknown, no_geom = {}, 0
+    tally = _PlanTally()
     doors, obstacles = [], {}
-    values_seen = {_normalise(f.attributes.get(type_field)) for f in units if f.attributes.get(type_field) is not None}
     for fs, forced in ((units, None), (openings, "door")):
-        if fs is None:
-            continue
-        for f in fs:
-            ref = f"{fs.name} feature {f.fid}"
-            value = f.attributes.get(type_field) if forced is None else f.attributes.get(type_field, "door")
-            role = forced or role_of(value, table)
-            if role == "door" and forced and role_of(value, table) == "building_entrance":
-                role = "building_entrance"
-            if f.geometry is None or f.geometry.is_empty:
-                no_geom += 1
-                continue
-            if role is None:
-                unknown[str(value)] = unknown.get(str(value), 0) + 1
-                continue
-            if role == "ignore":
-                continue
-            lv = _level_of(f, level, level_field, level_map, fs.name)
-            geom = frame.geometry_to_metric(shapely.force_2d(f.geometry))
-            if role in ("door", "building_entrance"):
-                doors.append((f"{'d' if forced is None else 'o'}{f.fid}@{lv:g}", ref, role, lv, geom))
-                continue
-            geom = repair_polygon(geom, ref, out.issues)
-            if geom is None:
-                continue
-            if role == "obstacle":
-                obstacles.setdefault(lv, []).append(geom)
-                continue
-            name = f.attributes.get("name")
-            if isinstance(name, dict):
-                name = name.get("en") or next(iter(name.values()), None)
-            obs = ("stairs",) if role == "stairs" else ()
-            out.scenes.append(Scene(f"u{f.fid}@{lv:g}" if forced is None else f"o{f.fid}@{lv:g}", role,
-                                    frozenset({lv}), True, geom, None if name is None else str(name), ref,
-                                    None, obs))
+        for f in fs or []:
+            _plan_feature(out, f, fs.name, forced, type_field, table, (level, level_field, level_map), tally,
+                          doors, obstacles)
     progress(0.4, "obstacles and doors")
-    if no_geom:
-        out.issues.append(MapIssue("no_geometry", f"{no_geom} feature(s) without geometry skipped"))
-    for value in sorted(set(roles or {}) - values_seen - {v.split(".")[0] for v in values_seen}):
-        out.issues.append(MapIssue("unused_role", f"ROLE_MAP entry '{value}' matches no feature's {type_field} "
-                                   f"(values: {', '.join(sorted(values_seen)[:20]) or 'none'})"))
-    for value, n in sorted(unknown.items()):
-        out.issues.append(MapIssue("unknown_type", f"{n} feature(s) with {type_field}='{value}' have no role "
-                                   "(skipped; map it with ROLE_MAP)"))
+    values_seen = {_normalise(f.attributes.get(type_field)) for f in units if f.attributes.get(type_field) is not None}
+    _report_plan_tally(out, tally, roles, values_seen, type_field)
     if not out.scenes:
         raise InputError(f"no walkable polygon: no value of '{type_field}' maps to a scene role "
-                         f"(values seen: {', '.join(sorted(unknown)) or 'none'})", source=units.name)
+                         f"(values seen: {', '.join(sorted(tally.unknown)) or 'none'})", source=units.name)
     cut_obstacles(out, obstacles)
     _add_doors(out, doors)
     progress(0.7, "openings between touching scenes")
@@ -168,6 +124,74 @@ def scenes_from_plan(units, type_field, roles=None, level=None, level_field=None
     out.report_portal_counts()
     progress(1.0, f"{len(out.scenes)} scenes, {len(out.portals)} portals")
     return out
+
+
+def _check_plan_layers(layers, units, type_field, level, level_field):
+    """Errors for an empty layer, a missing type field, or neither LEVEL nor LEVEL_FIELD."""
+    for fs in layers:
+        if not len(fs):
+            raise InputError("layer has no feature", source=fs.name)
+    if type_field not in units.features[0].attributes:
+        raise InputError(f"no field '{type_field}'; fields: {', '.join(units.features[0].attributes)}",
+                         source=units.name, field=type_field)
+    if level is None and level_field is None:
+        raise InputError("give LEVEL (one level for the whole plan) or LEVEL_FIELD", source=units.name)
+
+
+@dataclass
+class _PlanTally:
+    """What a plan's features left out: values with no role (value → count), features with no geometry."""
+
+    unknown: dict = field(default_factory=dict)
+    no_geometry: int = 0
+
+
+def _plan_feature(out, f, layer, forced, type_field, table, level_rule, tally, doors, obstacles):
+    """One feature of a plan layer (``forced``: "door" on the openings layer): a scene, a door (to ``doors``), an
+    obstacle (to ``obstacles`` by level), or counted in ``tally``; ``level_rule``: (level, field, map)."""
+    ref = f"{layer} feature {f.fid}"
+    value = f.attributes.get(type_field) if forced is None else f.attributes.get(type_field, "door")
+    role = forced or role_of(value, table)
+    if role == "door" and forced and role_of(value, table) == "building_entrance":
+        role = "building_entrance"
+    if f.geometry is None or f.geometry.is_empty:
+        tally.no_geometry += 1
+        return
+    if role is None:
+        tally.unknown[str(value)] = tally.unknown.get(str(value), 0) + 1
+        return
+    if role == "ignore":
+        return
+    lv = _level_of(f, *level_rule, layer)
+    geom = out.frame.geometry_to_metric(shapely.force_2d(f.geometry))
+    if role in ("door", "building_entrance"):
+        doors.append((f"{'d' if forced is None else 'o'}{f.fid}@{lv:g}", ref, role, lv, geom))
+        return
+    geom = repair_polygon(geom, ref, out.issues)
+    if geom is None:
+        return
+    if role == "obstacle":
+        obstacles.setdefault(lv, []).append(geom)
+        return
+    name = f.attributes.get("name")
+    if isinstance(name, dict):
+        name = name.get("en") or next(iter(name.values()), None)
+    obs = ("stairs",) if role == "stairs" else ()
+    out.scenes.append(Scene(f"u{f.fid}@{lv:g}" if forced is None else f"o{f.fid}@{lv:g}", role,
+                            frozenset({lv}), True, geom, None if name is None else str(name), ref, None, obs))
+
+
+def _report_plan_tally(out, tally, roles, values_seen, type_field):
+    """Issues for the features without geometry, the ROLE_MAP entries matching no feature and the values with
+    no role."""
+    if tally.no_geometry:
+        out.issues.append(MapIssue("no_geometry", f"{tally.no_geometry} feature(s) without geometry skipped"))
+    for value in sorted(set(roles or {}) - values_seen - {v.split(".")[0] for v in values_seen}):
+        out.issues.append(MapIssue("unused_role", f"ROLE_MAP entry '{value}' matches no feature's {type_field} "
+                                   f"(values: {', '.join(sorted(values_seen)[:20]) or 'none'})"))
+    for value, n in sorted(tally.unknown.items()):
+        out.issues.append(MapIssue("unknown_type", f"{n} feature(s) with {type_field}='{value}' have no role "
+                                   "(skipped; map it with ROLE_MAP)"))
 
 
 def _level_of(f, level, level_field, level_map, name):

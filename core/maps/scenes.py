@@ -357,6 +357,20 @@ def scene_set_from_features(scenes_fs, portals_fs):
         out.issues.append(MapIssue("reprojected", f"{moved} portal(s) reprojected from "
                                    f"{parse_crs(source_crs).name} to the scenes' CRS {frame.source.name}",
                                    portals_fs.name))
+    seen = _read_scenes(out, scenes_fs)
+    for f in portals_fs:
+        portal = _read_portal(out, f, portals_fs.name, seen)
+        if portal is not None:
+            out.portals.append(portal)
+    if not out.scenes:
+        raise InputError("no usable scene polygon", source=scenes_fs.name)
+    attach_portals(out)
+    return out
+
+
+def _read_scenes(out, scenes_fs):
+    """Append the scenes of a scene layer to ``out``; returns the scene ids read (also those whose polygon could
+    not be repaired)."""
     seen = set()
     for f in scenes_fs:
         a = f.attributes
@@ -366,7 +380,7 @@ def scene_set_from_features(scenes_fs, portals_fs):
             raise InputError(f"scene_id '{sid}' is used twice", source=scenes_fs.name, feature=f.fid,
                              field="scene_id")
         seen.add(sid)
-        geom = repair_polygon(frame.geometry_to_metric(f.geometry), ref, out.issues)
+        geom = repair_polygon(out.frame.geometry_to_metric(f.geometry), ref, out.issues)
         if geom is None:
             continue
         kind = str(a.get("kind") or "open_area")
@@ -380,32 +394,29 @@ def scene_set_from_features(scenes_fs, portals_fs):
         out.scenes.append(Scene(sid, kind, levels or frozenset({0.0}), bool(a.get("indoor")), geom,
                                 a.get("name"), str(a.get("source") or ""), _float(a.get("width")),
                                 tuple(_split(a.get("obstacles"))), a.get("conveying") or None))
-    for f in portals_fs:
-        a = f.attributes
-        g = f.geometry
-        if g is None or g.is_empty:
-            out.issues.append(MapIssue("no_geometry", "portal has no geometry; skipped",
-                                       f"{portals_fs.name} feature {f.fid}"))
-            continue
-        if g.geom_type == "MultiPoint":
-            g = g.geoms[0]
-        if g.geom_type != "Point":
-            raise InputError(f"portal geometry is a {g.geom_type}, expected a point", source=portals_fs.name,
-                             feature=f.fid)
-        level = _float(a.get("level"))
-        if level is None and a.get("level") not in (None, ""):
-            raise InputError(f"level {a.get('level')!r} is not a number", source=portals_fs.name, feature=f.fid,
-                             field="level")
-        point = Point(frame.geometry_to_metric(shapely.force_2d(g)).coords[0])
-        out.portals.append(Portal(str(a.get("portal_id") or f"p{f.fid}"), str(a.get("kind") or "door"),
-                                  0.0 if level is None else level, point,
-                                  [s for s in _split(a.get("scenes")) if s in seen], _float(a.get("width")),
-                                  str(a.get("source") or ""), tuple(_split(a.get("obstacles"))),
-                                  a.get("stairs_end")))
-    if not out.scenes:
-        raise InputError("no usable scene polygon", source=scenes_fs.name)
-    attach_portals(out)
-    return out
+    return seen
+
+
+def _read_portal(out, f, layer, scene_ids):
+    """The :class:`Portal` of one portal feature (joined to the scenes of ``scene_ids`` it names), or None (an
+    issue) when it has no geometry."""
+    a = f.attributes
+    g = f.geometry
+    if g is None or g.is_empty:
+        out.issues.append(MapIssue("no_geometry", "portal has no geometry; skipped", f"{layer} feature {f.fid}"))
+        return None
+    if g.geom_type == "MultiPoint":
+        g = g.geoms[0]
+    if g.geom_type != "Point":
+        raise InputError(f"portal geometry is a {g.geom_type}, expected a point", source=layer, feature=f.fid)
+    level = _float(a.get("level"))
+    if level is None and a.get("level") not in (None, ""):
+        raise InputError(f"level {a.get('level')!r} is not a number", source=layer, feature=f.fid, field="level")
+    point = Point(out.frame.geometry_to_metric(shapely.force_2d(g)).coords[0])
+    return Portal(str(a.get("portal_id") or f"p{f.fid}"), str(a.get("kind") or "door"),
+                  0.0 if level is None else level, point, [s for s in _split(a.get("scenes")) if s in scene_ids],
+                  _float(a.get("width")), str(a.get("source") or ""), tuple(_split(a.get("obstacles"))),
+                  a.get("stairs_end"))
 
 
 def _float(value):

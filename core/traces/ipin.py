@@ -32,6 +32,45 @@ def read_ipin(path, skip_bad_lines=False):
     """Read a GetSensorData logfile into a :class:`Trace` (POSI = reference landmarks)."""
     path = Path(path)
     errors = BadLines(skip_bad_lines)
+    rows, line_numbers, unknown, header = _records(path, errors)
+    issues = []
+    need = {**{k: n for k, (_, n) in _SENSORS.items()}, **_OTHER_MIN_FIELDS}
+    arrays = {k: np.asarray(v, dtype=float).reshape(-1, need[k]) for k, v in rows.items()}
+    for kind in ("GNSS", "POSI"):
+        a = arrays[kind]
+        bad = ~np.isfinite(a).all(axis=1) | (np.abs(np.nan_to_num(a[:, 2:4])) > 180).any(axis=1)
+        for i in np.flatnonzero(bad):
+            errors.bad(path, line_numbers[kind][i], f"{kind} line has a non-finite value or a position beyond "
+                       "±180°")
+        arrays[kind] = a[~bad]
+    # one offset for the shared sensor clock (SensorTs − AppTs), from the inertial lines
+    offsets = [a[:, 1] - a[:, 0] for k, a in arrays.items() if k in _SENSORS and len(a)]
+    offset = float(np.median(np.concatenate(offsets))) if offsets else 0.0
+    trace = Trace(name=path.stem, source=str(path))
+    for kind, (name, _) in _SENSORS.items():
+        a = arrays[kind]
+        if len(a):
+            t = a[:, 1] - offset
+            values = a[:, 2:5] if name != "pressure" else a[:, 2]
+            setattr(trace, name, make_series(name, t, values, issues, path, line_numbers[kind], errors))
+    check_clocks(trace, {name: (path, f"{kind} SensorTimestamp") for kind, (name, _) in _SENSORS.items()})
+    _set_gnss(trace, arrays["GNSS"], issues)
+    _set_landmarks(trace, arrays["POSI"])
+    a = arrays["AHRS"]
+    if len(a):
+        trace.meta["ahrs"] = {"t": a[:, 1] - offset, "pitch_roll_yaw_deg": a[:, 2:5]}
+    for kind, n in unknown.items():
+        issues.append(TraceIssue("unknown_record", kind, f"{n} line(s) of unknown record type {kind!r} ignored", n))
+    trace.meta["header"] = header
+    trace.meta["format"] = "ipin"
+    trace.issues = issues + errors.issues()
+    report_missing(trace)
+    return trace
+
+
+def _records(path, errors):
+    """(kind → rows of numbers, kind → their line numbers, unknown kind → count, header lines) of a logfile;
+    short or non-numeric lines go to ``errors``."""
     rows = {k: [] for k in list(_SENSORS) + ["GNSS", "POSI", "AHRS"]}
     line_numbers = {k: [] for k in rows}
     unknown = {}
@@ -56,60 +95,34 @@ def read_ipin(path, skip_bad_lines=False):
                 line_numbers[kind].append(lineno)
             except ValueError:
                 errors.bad(path, lineno, f"{kind} line has a non-numeric value: {line[:60]!r}")
-        elif kind in KNOWN:
-            continue
-        else:
+        elif kind not in KNOWN:
             unknown[kind] = unknown.get(kind, 0) + 1
             if not kind.isalnum() or len(kind) != 4:
                 errors.bad(path, lineno, f"not a GetSensorData record: {line[:60]!r}")
-    issues = []
-    need = {**{k: n for k, (_, n) in _SENSORS.items()}, **_OTHER_MIN_FIELDS}
-    arrays = {k: np.asarray(v, dtype=float).reshape(-1, need[k]) for k, v in rows.items()}
-    for kind in ("GNSS", "POSI"):
-        a = arrays[kind]
-        bad = ~np.isfinite(a).all(axis=1) | (np.abs(np.nan_to_num(a[:, 2:4])) > 180).any(axis=1)
-        for i in np.flatnonzero(bad):
-            errors.bad(path, line_numbers[kind][i], f"{kind} line has a non-finite value or a position beyond "
-                       "±180°")
-        arrays[kind] = a[~bad]
-    # one offset for the shared sensor clock (SensorTs − AppTs), from the inertial lines
-    offsets = [a[:, 1] - a[:, 0] for k, a in arrays.items() if k in _SENSORS and len(a)]
-    offset = float(np.median(np.concatenate(offsets))) if offsets else 0.0
-    trace = Trace(name=path.stem, source=str(path))
-    for kind, (name, _) in _SENSORS.items():
-        a = arrays[kind]
-        if len(a):
-            t = a[:, 1] - offset
-            values = a[:, 2:5] if name != "pressure" else a[:, 2]
-            setattr(trace, name, make_series(name, t, values, issues, path, line_numbers[kind], errors))
-    check_clocks(trace, {name: (path, f"{kind} SensorTimestamp") for kind, (name, _) in _SENSORS.items()})
-    g = arrays["GNSS"]
-    if len(g):
-        # AppTs; SensorTs(unix); lat; lon; alt; bearing; accuracy; speed; sat in view; sat in use
-        repeated = np.concatenate([[False], np.diff(g[:, 1]) == 0])
-        if repeated.any():
-            issues.append(TraceIssue("duplicate", "gnss", f"{int(repeated.sum())} GNSS line(s) repeat the previous "
-                                     "fix (same receiver time); dropped", int(repeated.sum())))
-            g = g[~repeated]
-        trace.gnss = make_gnss(g[:, 0], g[:, 2], g[:, 3], g[:, 4], g[:, 6], None, None, g[:, 9], issues)
-        trace.meta["t0_unix"] = float(np.median(g[:, 1] - g[:, 0]))
-    p = arrays["POSI"]
-    if len(p):
-        # AppTs; counter; lat; lon; floor; building
-        trace.reference = Reference(t=p[:, 0], x=p[:, 3], y=p[:, 2], level=p[:, 4], crs="EPSG:4326",
-                                    kind="landmarks")
-        trace.meta["landmark_ids"] = p[:, 1].astype(int)
-        trace.meta["building_ids"] = p[:, 5].astype(int)
-    a = arrays["AHRS"]
-    if len(a):
-        trace.meta["ahrs"] = {"t": a[:, 1] - offset, "pitch_roll_yaw_deg": a[:, 2:5]}
-    for kind, n in unknown.items():
-        issues.append(TraceIssue("unknown_record", kind, f"{n} line(s) of unknown record type {kind!r} ignored", n))
-    trace.meta["header"] = header
-    trace.meta["format"] = "ipin"
-    trace.issues = issues + errors.issues()
-    report_missing(trace)
-    return trace
+    return rows, line_numbers, unknown, header
+
+
+def _set_gnss(trace, g, issues):
+    """The GNSS fixes of the GNSS rows (AppTs; SensorTs (unix); lat; lon; alt; bearing; accuracy; speed; sat in
+    view; sat in use), a fix repeating the previous receiver time dropped."""
+    if not len(g):
+        return
+    repeated = np.concatenate([[False], np.diff(g[:, 1]) == 0])
+    if repeated.any():
+        issues.append(TraceIssue("duplicate", "gnss", f"{int(repeated.sum())} GNSS line(s) repeat the previous "
+                                 "fix (same receiver time); dropped", int(repeated.sum())))
+        g = g[~repeated]
+    trace.gnss = make_gnss(g[:, 0], g[:, 2], g[:, 3], g[:, 4], g[:, 6], None, None, g[:, 9], issues)
+    trace.meta["t0_unix"] = float(np.median(g[:, 1] - g[:, 0]))
+
+
+def _set_landmarks(trace, p):
+    """The reference landmarks of the POSI rows (AppTs; counter; lat; lon; floor; building)."""
+    if not len(p):
+        return
+    trace.reference = Reference(t=p[:, 0], x=p[:, 3], y=p[:, 2], level=p[:, 4], crs="EPSG:4326", kind="landmarks")
+    trace.meta["landmark_ids"] = p[:, 1].astype(int)
+    trace.meta["building_ids"] = p[:, 5].astype(int)
 
 
 FORMAT = TraceFormat("ipin", read_ipin, "an IPIN logfile", sniff=sniff)

@@ -95,6 +95,31 @@ def read_msilc(path, skip_bad_lines=False, floor_geojson=None, floor_info=None):
     """Read a Microsoft Indoor Location Competition 2.0 trace file into a :class:`Trace`."""
     path = Path(path)
     errors = BadLines(skip_bad_lines)
+    rows, line_numbers, header = _records(path, errors)
+    issues = []
+    arrays = {k: np.asarray(v, dtype=float).reshape(-1, 4 if k != "TYPE_WAYPOINT" else 3) for k, v in rows.items()}
+    starts = [a[0, 0] for a in arrays.values() if len(a)]
+    if not starts:
+        raise InputError("no sensor or waypoint line found", source=path)
+    t0_ms = float(header.get("startTime", min(starts))) if header.get("startTime", "").isdigit() else min(starts)
+    trace = Trace(name=path.stem, source=str(path))
+    trace.meta.update({"format": "msilc", "t0_unix": t0_ms / 1000.0, "header": header})
+    for kind, name in _SENSORS.items():
+        a = arrays[kind]
+        if len(a):
+            setattr(trace, name, make_series(name, (a[:, 0] - t0_ms) / 1000.0, a[:, 1:4], issues, path,
+                                             line_numbers[kind], errors))
+    check_clocks(trace, {name: (path, kind) for kind, name in _SENSORS.items()})
+    if len(arrays["TYPE_WAYPOINT"]):
+        _set_waypoints(trace, arrays["TYPE_WAYPOINT"], t0_ms, path, header, floor_geojson, floor_info, issues)
+    trace.issues = issues + errors.issues()
+    report_missing(trace)
+    return trace
+
+
+def _records(path, errors):
+    """(kind → rows [unix ms, values...], kind → their line numbers, header key → value) of a trace file; bad
+    lines go to ``errors``."""
     rows = {k: [] for k in list(_SENSORS) + ["TYPE_WAYPOINT"]}
     line_numbers = {k: [] for k in rows}
     header = {}
@@ -112,61 +137,55 @@ def read_msilc(path, skip_bad_lines=False, floor_geojson=None, floor_info=None):
             errors.bad(path, lineno, f"expected 'unix_ms<TAB>TYPE_...<TAB>values', got {line[:60]!r}")
             continue
         kind = parts[1]
-        if kind not in rows:
-            continue
-        need = 2 if kind == "TYPE_WAYPOINT" else 3
-        try:
-            vals = [float(parts[0])] + [float(v) for v in parts[2:2 + need]]
-        except ValueError:
-            errors.bad(path, lineno, f"{kind} line has a non-numeric value: {line[:60]!r}")
-            continue
-        if len(vals) < need + 1:
-            errors.bad(path, lineno, f"{kind} line has {len(vals) - 1} values, expected {need}")
-            continue
-        if kind == "TYPE_WAYPOINT" and not (np.isfinite(vals).all() and max(map(abs, vals[1:])) < 1e6):
-            errors.bad(path, lineno, f"TYPE_WAYPOINT position {vals[1:]} is not finite or beyond ±1e6 m")
-            continue
-        rows[kind].append(vals)
-        line_numbers[kind].append(lineno)
-    issues = []
-    arrays = {k: np.asarray(v, dtype=float).reshape(-1, 4 if k != "TYPE_WAYPOINT" else 3) for k, v in rows.items()}
-    starts = [a[0, 0] for a in arrays.values() if len(a)]
-    if not starts:
-        raise InputError("no sensor or waypoint line found", source=path)
-    t0_ms = float(header.get("startTime", min(starts))) if header.get("startTime", "").isdigit() else min(starts)
-    trace = Trace(name=path.stem, source=str(path))
-    trace.meta.update({"format": "msilc", "t0_unix": t0_ms / 1000.0, "header": header})
-    for kind, name in _SENSORS.items():
-        a = arrays[kind]
-        if len(a):
-            setattr(trace, name, make_series(name, (a[:, 0] - t0_ms) / 1000.0, a[:, 1:4], issues, path,
-                                             line_numbers[kind], errors))
-    check_clocks(trace, {name: (path, kind) for kind, name in _SENSORS.items()})
-    w = arrays["TYPE_WAYPOINT"]
-    if len(w):
-        t = (w[:, 0] - t0_ms) / 1000.0
-        order = np.argsort(t, kind="stable")
-        dup = np.concatenate([[False], (np.diff(t[order]) == 0)
-                              & (np.abs(np.diff(w[order, 1])) + np.abs(np.diff(w[order, 2])) == 0)])
-        if dup.any():
-            issues.append(TraceIssue("duplicate", "reference", f"{int(dup.sum())} repeated TYPE_WAYPOINT line(s) "
-                                     "(same time and position) dropped", int(dup.sum())))
-        w, t = w[order][~dup], t[order][~dup]
-        trace.meta["local_xy"] = w[:, 1:3].copy()
-        geojson = _find(path, "geojson_map.json", floor_geojson)
-        level = np.full(len(t), floor_level(header.get("FloorName")))
-        if geojson is not None:
-            frame = local_frame(geojson, _find(path, "floor_info.json", floor_info))
-            lon, lat = local_to_lonlat(frame, w[:, 1], w[:, 2])
-            trace.meta["local_frame"] = frame
-            trace.reference = Reference(t=t, x=lon, y=lat, level=level, crs="EPSG:4326", kind="landmarks")
-        else:
-            issues.append(TraceIssue("no_georeference", "reference", "no floor GeoJSON found: waypoints stay "
-                                     "in the floor's local metres (no CRS)"))
-            trace.reference = Reference(t=t, x=w[:, 1], y=w[:, 2], level=level, crs=None, kind="landmarks")
-    trace.issues = issues + errors.issues()
-    report_missing(trace)
-    return trace
+        if kind in rows:
+            vals = _record_values(path, lineno, line, kind, parts, errors)
+            if vals is not None:
+                rows[kind].append(vals)
+                line_numbers[kind].append(lineno)
+    return rows, line_numbers, header
+
+
+def _record_values(path, lineno, line, kind, parts, errors):
+    """[unix ms, values...] of one record line, or None (in ``errors``) when a value is missing, not a number, or
+    a waypoint position is not finite or beyond ±1e6 m."""
+    need = 2 if kind == "TYPE_WAYPOINT" else 3
+    try:
+        vals = [float(parts[0])] + [float(v) for v in parts[2:2 + need]]
+    except ValueError:
+        errors.bad(path, lineno, f"{kind} line has a non-numeric value: {line[:60]!r}")
+        return None
+    if len(vals) < need + 1:
+        errors.bad(path, lineno, f"{kind} line has {len(vals) - 1} values, expected {need}")
+        return None
+    if kind == "TYPE_WAYPOINT" and not (np.isfinite(vals).all() and max(map(abs, vals[1:])) < 1e6):
+        errors.bad(path, lineno, f"TYPE_WAYPOINT position {vals[1:]} is not finite or beyond ±1e6 m")
+        return None
+    return vals
+
+
+def _set_waypoints(trace, w, t0_ms, path, header, floor_geojson, floor_info, issues):
+    """The reference landmarks of the waypoint rows ``w`` (repeats dropped): in WGS 84 when the floor's GeoJSON
+    is found (or given), else in the floor's local metres."""
+    t = (w[:, 0] - t0_ms) / 1000.0
+    order = np.argsort(t, kind="stable")
+    dup = np.concatenate([[False], (np.diff(t[order]) == 0)
+                          & (np.abs(np.diff(w[order, 1])) + np.abs(np.diff(w[order, 2])) == 0)])
+    if dup.any():
+        issues.append(TraceIssue("duplicate", "reference", f"{int(dup.sum())} repeated TYPE_WAYPOINT line(s) "
+                                 "(same time and position) dropped", int(dup.sum())))
+    w, t = w[order][~dup], t[order][~dup]
+    trace.meta["local_xy"] = w[:, 1:3].copy()
+    geojson = _find(path, "geojson_map.json", floor_geojson)
+    level = np.full(len(t), floor_level(header.get("FloorName")))
+    if geojson is not None:
+        frame = local_frame(geojson, _find(path, "floor_info.json", floor_info))
+        lon, lat = local_to_lonlat(frame, w[:, 1], w[:, 2])
+        trace.meta["local_frame"] = frame
+        trace.reference = Reference(t=t, x=lon, y=lat, level=level, crs="EPSG:4326", kind="landmarks")
+    else:
+        issues.append(TraceIssue("no_georeference", "reference", "no floor GeoJSON found: waypoints stay "
+                                 "in the floor's local metres (no CRS)"))
+        trace.reference = Reference(t=t, x=w[:, 1], y=w[:, 2], level=level, crs=None, kind="landmarks")
 
 
 FORMAT = TraceFormat("msilc", read_msilc, "a Microsoft indoor-competition trace", sniff=sniff,
