@@ -16,7 +16,7 @@ barometric level changes, see :attr:`NavGraph.level_elevation`).
 """
 
 from dataclasses import dataclass, field
-from typing import Optional
+from typing import NamedTuple, Optional
 
 import networkx as nx
 import numpy as np
@@ -81,6 +81,62 @@ def level_elevations(level_from, level_to, elevation, source=None, fids=None):
                              feature=None if fids is None else f"{fids[lo]} and {fids[hi]}")
         out[float(level)] = float(np.median(z))
     return out
+
+
+def _column(feats, name, default, source, check=None, what="a finite number"):
+    """The float values of field ``name`` of the records, checked (see :func:`_number`)."""
+    return np.array([_number(f, name, default, source, check, what) for f in feats], dtype=float)
+
+
+class _EdgeEnds(NamedTuple):
+    """The node ids, levels and plan end points of edge records."""
+
+    a: np.ndarray
+    b: np.ndarray
+    level_from: np.ndarray
+    level_to: np.ndarray
+    start: np.ndarray  # (n, 2)
+    end: np.ndarray
+    length: np.ndarray  # plan length of the geometry
+
+
+def _edge_ends(source, feats, geoms):
+    """:class:`_EdgeEnds` of the edge records; an error for a horizontal edge 0 m long or a bad ``length``
+    field (checked only: the geometry's length is the one used)."""
+    a = np.array([_node_id(f, "node_a", source) for f in feats], dtype=np.int64)
+    b = np.array([_node_id(f, "node_b", source) for f in feats], dtype=np.int64)
+    level_from = _column(feats, "level_from", 0.0, source)
+    level_to = _column(feats, "level_to", 0.0, source)
+    vertical = level_from != level_to  # a lift between stacked doors is 0 m long in plan
+    if "length" in feats[0].attributes:
+        _column(feats, "length", 1.0, source, lambda v: np.isfinite(v) and v >= 0, "a finite length ≥ 0 m")
+    lengths = np.array([g.length for g in geoms])
+    flat = np.flatnonzero((lengths <= 0) & ~vertical)
+    if flat.size:
+        raise InputError("edge geometry has length 0 m on one level; a horizontal edge must join two distinct "
+                         "points (only an edge changing level may be 0 m long in plan)", source=source,
+                         feature=feats[flat[0]].fid)
+    return _EdgeEnds(a, b, level_from, level_to, np.array([g.coords[0] for g in geoms]),
+                     np.array([g.coords[-1] for g in geoms]), lengths)
+
+
+def _edge_values(source, feats, ends):
+    """The NavGraph fields of the edges' costs (NULL: impassable), indoor flags, floor elevations, one-way
+    directions and σ (NULL: the indoor / outdoor defaults), each field checked as it is read."""
+    rows = [f.attributes for f in feats]
+    cost = {key[5:]: _column(feats, key, np.nan, source, lambda v: not v < 0, "a cost ≥ 0 (NULL: impassable)")
+            for key in rows[0] if key.startswith("cost_")}
+    indoor = np.array([bool(r.get("indoor")) for r in rows], dtype=bool)
+    elevation = level_elevations(ends.level_from, ends.level_to, _column(feats, "floor_elevation", np.nan, source),
+                                 source, [f.fid for f in feats])
+    oneway = _column(feats, "oneway", 0, source)
+    _check_oneway(oneway, source, feats)
+    sigma_h = _column(feats, "sigma_heading", np.nan, source, _positive_or_nan, "a σ > 0 (degrees)")
+    sigma_p = _column(feats, "sigma_pos", np.nan, source, _positive_or_nan, "a σ > 0 (m)")
+    return {"edge_cost": cost, "edge_indoor": indoor, "level_elevation": elevation,
+            "edge_oneway": oneway.astype(np.int8),
+            "edge_sigma_heading": np.where(np.isfinite(sigma_h), sigma_h, np.where(indoor, 10.0, 20.0)),
+            "edge_sigma_pos": np.where(np.isfinite(sigma_p), sigma_p, np.where(indoor, 1.0, 3.0))}
 
 
 @dataclass
@@ -189,48 +245,19 @@ class NavGraph:
         levels and σ that are not finite numbers.  Repaired: a node layer in
         another CRS than the edges is reprojected to the edges' CRS (logged
         with its count); NULL costs mean impassable, NULL levels 0 and NULL σ
-        the indoor/outdoor defaults.  (One pass over the fields of the records, each checked where it is
-        read: long for that reason.)"""
+        the indoor/outdoor defaults."""
         feats, geoms = _edge_lines(edges)
         rows = [f.attributes for f in feats]
-
-        def column(name, default, check=None, what="a finite number"):
-            return np.array([_number(f, name, default, edges.name, check, what) for f in feats], dtype=float)
-
-        a = np.array([_node_id(f, "node_a", edges.name) for f in feats], dtype=np.int64)
-        b = np.array([_node_id(f, "node_b", edges.name) for f in feats], dtype=np.int64)
-        level_from = column("level_from", 0.0)
-        level_to = column("level_to", 0.0)
-        vertical = level_from != level_to  # a lift between stacked doors is 0 m long in plan
-        if "length" in rows[0]:  # checked only: the geometry's length is the one used
-            column("length", 1.0, lambda v: np.isfinite(v) and v >= 0, "a finite length ≥ 0 m")
-        starts = np.array([g.coords[0] for g in geoms])
-        ends = np.array([g.coords[-1] for g in geoms])
-        lengths = np.array([g.length for g in geoms])
-        flat = np.flatnonzero((lengths <= 0) & ~vertical)
-        if flat.size:
-            raise InputError("edge geometry has length 0 m on one level; a horizontal edge must join two distinct "
-                             "points (only an edge changing level may be 0 m long in plan)", source=edges.name,
-                             feature=feats[flat[0]].fid)
-        node_pos = {}
-        for j in range(len(rows)):
-            node_pos.setdefault(int(a[j]), (starts[j], level_from[j]))
-            node_pos.setdefault(int(b[j]), (ends[j], level_to[j]))
-        kinds, refs = {}, {}
+        ends = _edge_ends(edges.name, feats, geoms)
         if nodes is not None:
-            node_pos, kinds, refs = _node_records(nodes, edges, feats, a, b)
+            node_pos, kinds, refs = _node_records(nodes, edges, feats, ends.a, ends.b)
+        else:
+            node_pos, kinds, refs = {}, {}, {}
+            for j in range(len(rows)):
+                node_pos.setdefault(int(ends.a[j]), (ends.start[j], ends.level_from[j]))
+                node_pos.setdefault(int(ends.b[j]), (ends.end[j], ends.level_to[j]))
         ids = np.array(sorted(node_pos), dtype=np.int64)
-        cost = {key[5:]: column(key, np.nan, lambda v: not v < 0, "a cost ≥ 0 (NULL: impassable)")
-                for key in rows[0] if key.startswith("cost_")}
-        indoor = np.array([bool(r.get("indoor")) for r in rows], dtype=bool)
-        elevation = level_elevations(level_from, level_to, column("floor_elevation", np.nan), edges.name,
-                                     [f.fid for f in feats])
-        oneway = column("oneway", 0)
-        _check_oneway(oneway, edges.name, feats)
-        sigma_h = column("sigma_heading", np.nan, _positive_or_nan, "a σ > 0 (degrees)")
-        sigma_h = np.where(np.isfinite(sigma_h), sigma_h, np.where(indoor, 10.0, 20.0))
-        sigma_p = column("sigma_pos", np.nan, _positive_or_nan, "a σ > 0 (m)")
-        sigma_p = np.where(np.isfinite(sigma_p), sigma_p, np.where(indoor, 1.0, 3.0))
+        values = _edge_values(edges.name, feats, ends)
         return cls(
             crs=edges.crs,
             node_id=ids,
@@ -238,15 +265,14 @@ class NavGraph:
             node_level=np.array([node_pos[int(i)][1] for i in ids], dtype=float),
             node_kind=np.array([kinds.get(int(i), "") for i in ids], dtype=object),
             node_ref=np.array([refs.get(int(i), "") for i in ids], dtype=object),
-            edge_id=column("id", 0).astype(np.int64) if "id" in rows[0] else np.arange(len(rows), dtype=np.int64),
-            edge_a=a, edge_b=b, edge_geometry=geoms, edge_length=lengths,
-            edge_azimuth=azimuth_deg(ends[:, 0] - starts[:, 0], ends[:, 1] - starts[:, 1]),
+            edge_id=(_column(feats, "id", 0, edges.name).astype(np.int64) if "id" in rows[0]
+                     else np.arange(len(rows), dtype=np.int64)),
+            edge_a=ends.a, edge_b=ends.b, edge_geometry=geoms, edge_length=ends.length,
+            edge_azimuth=azimuth_deg(ends.end[:, 0] - ends.start[:, 0], ends.end[:, 1] - ends.start[:, 1]),
             edge_scene=np.array([str(r.get("scene_id") or "") for r in rows], dtype=object),
             edge_kind=np.array([str(r.get("kind") or "corridor") for r in rows], dtype=object),
-            edge_indoor=indoor, edge_level_from=level_from, edge_level_to=level_to,
-            edge_sigma_heading=sigma_h, edge_sigma_pos=sigma_p, edge_cost=cost,
-            graph_type=str(rows[0].get("graph_type") or "portal"), level_elevation=elevation,
-            edge_oneway=oneway.astype(np.int8),
+            edge_level_from=ends.level_from, edge_level_to=ends.level_to, **values,
+            graph_type=str(rows[0].get("graph_type") or "portal"),
         )
 
     def bounds(self):

@@ -14,7 +14,7 @@ Frame: x east, y north in the route's metric CRS; grid north is taken as true
 north (the meridian convergence is below 1° in a UTM zone)."""
 
 from dataclasses import asdict, dataclass, field
-from typing import Sequence, Union
+from typing import NamedTuple, Sequence, Union
 
 import numpy as np
 import shapely
@@ -161,49 +161,57 @@ def _plan(route_parts, sp, rng):
             plan.add(t, d, z)
             prev_indoor = bool(part.indoor)
         if part.kind == "elevator":
-            lv = np.atleast_1d(np.asarray(part.levels, dtype=float))
-            z1 = lv[-1] * sp.storey_height
-            ride = max(abs(z1 - z) / sp.elevator_speed, 1.0)
-            t += sp.elevator_wait
-            plan.add(t, d, z)
-            plan.labels.append((t, t + ride, "EU" if z1 > z else "ED"))
-            t += ride
-            z = z1
-            plan.add(t, d, z)
-            t += sp.elevator_wait
-            plan.add(t, d, z)
+            t, z = _plan_ride(plan, part, t, d, z, sp)
             continue
-        g = part.geometry
-        coords = np.asarray(g.coords)[:, :2]
-        seg = np.hypot(*np.diff(coords, axis=0).T)
-        cum = np.concatenate([[0.0], np.cumsum(seg)])
-        zv = _vertex_levels(part, len(coords), f"route part {i}") * sp.storey_height
-        stairs = part.kind == "stairs"
-        cadence = sp.stairs_cadence if stairs else sp.cadence
-        freq = cadence * (1.0 + sp.cadence_sd * rng.standard_normal(int(g.length / 0.2) + 4))
-        if stairs:
-            length = np.full(len(freq), sp.stairs_step_length)
-        else:
-            length = sp.step_scale * (sp.user_height * (sp.a * freq + sp.b) + sp.c)
-        n = max(1, int(round(g.length / np.mean(length))))
-        length = length[:n] * g.length / length[:n].sum()
-        times = t + np.cumsum(1.0 / freq[:n])
-        dist = np.cumsum(length)
-        zs = np.interp(dist, cum, zv)
-        level_at = np.interp(dist, cum, zv / sp.storey_height)
-        t_start = t
-        for k in range(n):
-            plan.add(times[k], d + dist[k], zs[k])
-            plan.steps.append((times[k], length[k], level_at[k], stairs))
-        if stairs:
-            plan.labels.append((t_start, times[-1], "US" if zv[-1] > zv[0] else "DS"))
-        t = times[-1]
-        d += g.length
-        z = zv[-1]
+        t, z = _plan_steps(plan, part, i, t, d, sp, rng)
+        d += part.geometry.length
     t += sp.end_static
     plan.add(t, d, z)
     plan.labels.append((t - sp.end_static, t, "Static"))
     return plan
+
+
+def _plan_ride(plan, part, t, d, z, sp):
+    """A lift ride (wait, ride, wait) at distance ``d`` from height ``z``; returns the time and height after."""
+    lv = np.atleast_1d(np.asarray(part.levels, dtype=float))
+    z1 = lv[-1] * sp.storey_height
+    ride = max(abs(z1 - z) / sp.elevator_speed, 1.0)
+    t += sp.elevator_wait
+    plan.add(t, d, z)
+    plan.labels.append((t, t + ride, "EU" if z1 > z else "ED"))
+    t += ride
+    plan.add(t, d, z1)
+    t += sp.elevator_wait
+    plan.add(t, d, z1)
+    return t, z1
+
+
+def _plan_steps(plan, part, i, t, d, sp, rng):
+    """The steps along route part ``i`` (cadence drawn around the walking or stairs cadence, lengths from it by
+    E. 15 or the stairs step), from time ``t`` at distance ``d``; returns the time and height at its end."""
+    g = part.geometry
+    coords = np.asarray(g.coords)[:, :2]
+    cum = np.concatenate([[0.0], np.cumsum(np.hypot(*np.diff(coords, axis=0).T))])
+    zv = _vertex_levels(part, len(coords), f"route part {i}") * sp.storey_height
+    stairs = part.kind == "stairs"
+    cadence = sp.stairs_cadence if stairs else sp.cadence
+    freq = cadence * (1.0 + sp.cadence_sd * rng.standard_normal(int(g.length / 0.2) + 4))
+    if stairs:
+        length = np.full(len(freq), sp.stairs_step_length)
+    else:
+        length = sp.step_scale * (sp.user_height * (sp.a * freq + sp.b) + sp.c)
+    n = max(1, int(round(g.length / np.mean(length))))
+    length = length[:n] * g.length / length[:n].sum()
+    times = t + np.cumsum(1.0 / freq[:n])
+    dist = np.cumsum(length)
+    zs = np.interp(dist, cum, zv)
+    level_at = np.interp(dist, cum, zv / sp.storey_height)
+    for k in range(n):
+        plan.add(times[k], d + dist[k], zs[k])
+        plan.steps.append((times[k], length[k], level_at[k], stairs))
+    if stairs:
+        plan.labels.append((t, times[-1], "US" if zv[-1] > zv[0] else "DS"))
+    return times[-1], zv[-1]
 
 
 def _route_line(route_parts):
@@ -276,14 +284,64 @@ def simulate_walk(route_parts, params=None, seed=0, crs=None, buildings=None):
 
     ``crs`` is the route's metric CRS (needed for GNSS latitude/longitude when
     some part is outdoors); ``buildings`` optional shapely polygons (default:
-    the indoor parts buffered by 5 m) degrade GNSS near them.  (One function on purpose: every sensor is
-    drawn from one timeline by one generator, and the order of the draws is what a seed reproduces.)"""
+    the indoor parts buffered by 5 m) degrade GNSS near them.  Every sensor is drawn from one timeline by one
+    generator: the steps below draw from it in this order, which is what a seed reproduces."""
     sp = params or SimParams()
     _check_parts(route_parts)
     check_simulation_size(sum(part.geometry.length for part in route_parts), sp.rate, sp.cadence)
     rng = np.random.default_rng(seed)
     plan = _plan(route_parts, sp, rng)
     line = _route_line(route_parts)
+    m = _motion(plan, line, sp)
+    beta = _misalignment(m, sp, rng)
+    rot = _attitude(m, beta, sp)
+    acc_b, amps, missed, extra_t = _accelerometer(m, rot, sp, rng)
+    gyro_b, gyro_bias = _gyroscope(m.t, rot, sp, rng)
+    indoor = _indoor_flag(m.t, plan.indoor)
+    mag_b = _magnetometer(m, rot, indoor, line.length, sp, rng)
+    trace = Trace(name=f"simulated walk (seed {seed})", source="pednav.core.simulate", simulated=True)
+    trace.acc = SensorSeries(m.t, acc_b, "m/s²")
+    trace.gyro = SensorSeries(m.t.copy(), gyro_b, "rad/s")
+    trace.mag = SensorSeries(m.t.copy(), mag_b, "µT")
+    trace.pressure = _barometer(m.t, m.z, sp, rng)
+    trace.gnss = _gnss(m.t, m.xy, m.z, indoor, route_parts, sp, rng, crs, buildings)
+    trace.reference = _reference_track(m, sp, crs)
+    step_t, steps = m.step_t, m.steps
+    step_az = np.interp(step_t, m.t, m.walk_az) % (2 * np.pi) if len(step_t) else np.empty(0)
+    spans = _merge_spans([(float(s - 1.0 / sp.cadence), float(s)) for s in step_t])
+    labels = plan.labels + _corner_labels(line, m.plan_t, m.plan_d, sp)
+    trace.meta.update({
+        "format": "simulated", "t0_unix": sp.start_unix,
+        "labels": [(round(a, 3), round(b, 3), c) for a, b, c in _fill_walking(labels, spans)],
+        "true_steps": {"t": step_t, "length": steps[:, 1], "heading": step_az, "level": steps[:, 2],
+                       "misalignment": np.interp(step_t, m.t, beta), "missed": missed.astype(float)},
+        "extra_impacts": extra_t, "simulation": {**asdict(sp), "seed": seed},
+        "misalignment_mean_deg": float(np.degrees(np.mean(beta))), "gyro_bias": gyro_bias,
+    })
+    return trace
+
+
+class _Motion(NamedTuple):
+    """The walker's true motion on the sensor clock ``t`` (rate ``fs``)."""
+
+    fs: float
+    plan_t: np.ndarray  # the plan's knots: time, distance along the route, height
+    plan_d: np.ndarray
+    plan_z: np.ndarray
+    t: np.ndarray
+    d: np.ndarray  # distance along the route
+    z: np.ndarray  # height (m)
+    xy: np.ndarray  # (n, 2) position
+    walk_az: np.ndarray  # walking direction (unwrapped, smoothed)
+    steps: np.ndarray  # (n_steps, 4) the plan's steps: time, length, level, ...
+    step_t: np.ndarray
+    moving: np.ndarray  # bool: within a step
+    phase: np.ndarray  # 2π × step count (interpolated)
+    sway: np.ndarray  # 1 while moving, else 0
+
+
+def _motion(plan, line, sp):
+    """:class:`_Motion` of a plan along ``line``."""
     fs = sp.rate
     pt, pd, pz = (np.asarray(a) for a in (plan.t, plan.d, plan.z))
     t = np.arange(0.0, pt[-1], 1.0 / fs)
@@ -302,21 +360,33 @@ def simulate_walk(route_parts, params=None, seed=0, crs=None, buildings=None):
         step_start = step_t - np.minimum(gaps, 1.0)
         inside = np.searchsorted(step_start, t, side="right") - 1
         moving = (inside >= 0) & (t <= step_t[np.clip(inside, 0, None)])
-    # device attitude: walking direction + hand misalignment, tilted, swaying with the steps
-    # β wanders (OU, 1 Hz knots, smooth) with the walking time only: a still hand keeps its angle
-    walk_clock = np.cumsum(moving) / fs
-    knots = _ar1(rng.standard_normal(int(walk_clock[-1]) + 3), sp.misalignment_tau)
-    beta = np.radians(sp.misalignment_deg) + np.radians(sp.misalignment_sd_deg) * \
-        gaussian_filter1d(np.interp(walk_clock, np.arange(len(knots)), knots), 0.5 * fs)
     phase = 2 * np.pi * np.interp(t, step_t, np.arange(len(step_t))) if len(step_t) else np.zeros(len(t))
-    sway = np.where(moving, 1.0, 0.0)
-    yaw = walk_az + beta + np.radians(1.5) * sway * np.sin(phase / 2)
-    pitch = np.radians(sp.pitch_deg) + np.radians(2.0) * sway * np.sin(phase)
-    roll = np.radians(3.0) * sway * np.sin(phase / 2 + 0.5)
-    rot = Rotation.from_euler("ZXY", np.column_stack([-yaw, pitch, roll]))  # body → east-north-up
-    # specific force in ENU: motion + gravity + step impacts
-    pos = np.column_stack([xy, z])
-    smooth = gaussian_filter1d(pos, 0.15 * fs, axis=0)
+    return _Motion(fs, pt, pd, pz, t, d, z, xy, walk_az, steps, step_t, moving, phase, np.where(moving, 1.0, 0.0))
+
+
+def _misalignment(m, sp, rng):
+    """The hand's misalignment β: it wanders (OU, 1 Hz knots, smooth) with the walking time only, so that a
+    still hand keeps its angle."""
+    walk_clock = np.cumsum(m.moving) / m.fs
+    knots = _ar1(rng.standard_normal(int(walk_clock[-1]) + 3), sp.misalignment_tau)
+    return np.radians(sp.misalignment_deg) + np.radians(sp.misalignment_sd_deg) * \
+        gaussian_filter1d(np.interp(walk_clock, np.arange(len(knots)), knots), 0.5 * m.fs)
+
+
+def _attitude(m, beta, sp):
+    """Device attitude (body → east-north-up): walking direction + misalignment, tilted, swaying with the
+    steps."""
+    yaw = m.walk_az + beta + np.radians(1.5) * m.sway * np.sin(m.phase / 2)
+    pitch = np.radians(sp.pitch_deg) + np.radians(2.0) * m.sway * np.sin(m.phase)
+    roll = np.radians(3.0) * m.sway * np.sin(m.phase / 2 + 0.5)
+    return Rotation.from_euler("ZXY", np.column_stack([-yaw, pitch, roll]))
+
+
+def _accelerometer(m, rot, sp, rng):
+    """(body specific force, step impact amplitudes, missed-step flags, extra impact times): motion + gravity +
+    step impacts (some missed, some extra) and the body bounce, in the body frame with bias and noise."""
+    t, fs, step_t = m.t, m.fs, m.step_t
+    smooth = gaussian_filter1d(np.column_stack([m.xy, m.z]), 0.15 * fs, axis=0)
     acc_n = np.gradient(np.gradient(smooth, 1.0 / fs, axis=0), 1.0 / fs, axis=0)
     amps = sp.step_impact * (1.0 + 0.15 * rng.standard_normal(len(step_t)))
     missed = rng.random(len(step_t)) < sp.p_missed
@@ -326,62 +396,59 @@ def simulate_walk(route_parts, params=None, seed=0, crs=None, buildings=None):
     centres = np.concatenate([step_t - 0.05, extra_t])
     all_amps = np.concatenate([amps, np.full(len(extra_t), 0.8 * sp.step_impact)])
     impacts = _pulse_sum(t, centres, all_amps, fs)
-    # body bounce at the step rate (peaks at the steps), scaled like each step's impact
-    if len(step_t):
-        bounce_amp = np.interp(t, step_t, amps) * sway
-        impacts += 0.5 * bounce_amp * np.cos(phase)
-    forward = np.column_stack([np.sin(walk_az), np.cos(walk_az), np.zeros(len(t))])
+    if len(step_t):  # body bounce at the step rate (peaks at the steps), scaled like each step's impact
+        impacts += 0.5 * (np.interp(t, step_t, amps) * m.sway) * np.cos(m.phase)
+    forward = np.column_stack([np.sin(m.walk_az), np.cos(m.walk_az), np.zeros(len(t))])
     acc_n[:, 2] += impacts + G
     acc_n += forward * (0.4 * np.gradient(impacts, 1.0 / fs) / (2 * np.pi * 3.0))[:, None]
     acc_b = rot.inv().apply(acc_n) + sp.acc_bias_sd * rng.standard_normal(3) + \
         sp.acc_noise * rng.standard_normal((len(t), 3))
-    # gyroscope: body rates from consecutive attitudes
-    rel = (rot[:-1].inv() * rot[1:]).as_rotvec() * fs
+    return acc_b, amps, missed, extra_t
+
+
+def _gyroscope(t, rot, sp, rng):
+    """(body rates from consecutive attitudes with bias and noise, the bias)."""
+    rel = (rot[:-1].inv() * rot[1:]).as_rotvec() * sp.rate
     gyro_bias = sp.gyro_bias_sd * rng.standard_normal(3)
-    gyro_b = np.vstack([rel, rel[-1:]]) + gyro_bias + sp.gyro_noise * rng.standard_normal((len(t), 3))
-    # magnetometer: Earth field (declination) + indoor disturbance correlated along the route
+    return np.vstack([rel, rel[-1:]]) + gyro_bias + sp.gyro_noise * rng.standard_normal((len(t), 3)), gyro_bias
+
+
+def _magnetometer(m, rot, indoor, route_length, sp, rng):
+    """Body magnetic field: the Earth's (declination) + an indoor disturbance correlated along the route, with
+    noise."""
+    t, fs = m.t, m.fs
     dec = np.radians(sp.declination_deg)
     m_n = np.tile([sp.mag_horizontal * np.sin(dec), sp.mag_horizontal * np.cos(dec), -sp.mag_vertical], (len(t), 1))
-    indoor = _indoor_flag(t, plan.indoor)
     if sp.mag_indoor_disturbance > 0:
         grid_step = 0.25
-        ng = int(line.length / grid_step) + 2
+        ng = int(route_length / grid_step) + 2
         noise = gaussian_filter1d(rng.standard_normal((ng, 3)), sp.mag_correlation_length / grid_step, axis=0)
         noise *= sp.mag_indoor_disturbance / max(np.sqrt(np.mean(noise ** 2)), 1e-12)
-        dist_field = np.column_stack([np.interp(d / grid_step, np.arange(ng), noise[:, k]) for k in range(3)])
+        dist_field = np.column_stack([np.interp(m.d / grid_step, np.arange(ng), noise[:, k]) for k in range(3)])
         m_n += dist_field * gaussian_filter1d(indoor.astype(float), fs)[:, None]
-    mag_b = rot.inv().apply(m_n) + sp.mag_noise * rng.standard_normal((len(t), 3))
-    trace = Trace(name=f"simulated walk (seed {seed})", source="pednav.core.simulate", simulated=True)
-    trace.acc = SensorSeries(t, acc_b, "m/s²")
-    trace.gyro = SensorSeries(t.copy(), gyro_b, "rad/s")
-    trace.mag = SensorSeries(t.copy(), mag_b, "µT")
+    return rot.inv().apply(m_n) + sp.mag_noise * rng.standard_normal((len(t), 3))
+
+
+def _barometer(t, z, sp, rng):
+    """Pressure at ``baro_rate`` from the height, with a random-walk drift and noise."""
     tb = np.arange(0.0, t[-1], 1.0 / sp.baro_rate)
     zb = np.interp(tb, t, z)
     drift = np.cumsum(rng.standard_normal(len(tb))) * 0.002 / np.sqrt(sp.baro_rate)
     pressure = sp.p0 * (1.0 - zb / 44330.0) ** 5.255 + sp.baro_noise * rng.standard_normal(len(tb)) + drift
-    trace.pressure = SensorSeries(tb, pressure, "hPa")
-    trace.gnss = _gnss(t, xy, z, indoor, route_parts, sp, rng, crs, buildings)
-    # ground truth: reference track (10 Hz), levels, true steps, labels
-    ref_idx = np.arange(0, len(t), max(1, int(round(fs / 10))))
+    return SensorSeries(tb, pressure, "hPa")
+
+
+def _reference_track(m, sp, crs):
+    """The ground-truth track at 10 Hz, with the levels of the steps (before the first: the start height's)."""
+    t, step_t, steps = m.t, m.step_t, m.steps
+    ref_idx = np.arange(0, len(t), max(1, int(round(m.fs / 10))))
     level_keys = steps[:, 2] if len(steps) else np.zeros(1)
     level = np.round(np.interp(t[ref_idx], step_t, level_keys)) if len(step_t) else np.zeros(len(ref_idx))
-    level = np.where(t[ref_idx] < (step_t[0] if len(step_t) else 0), np.round(pz[0] / sp.storey_height), level)
-    trace.reference = Reference(t=t[ref_idx], x=xy[ref_idx, 0], y=xy[ref_idx, 1], level=level,
-                                crs=CRS.from_user_input(crs).to_wkt() if crs is not None else None, kind="track",
-                                height=z[ref_idx])
-    step_az = np.interp(step_t, t, walk_az) % (2 * np.pi) if len(step_t) else np.empty(0)
-    walking = [(float(s - 1.0 / sp.cadence), float(s)) for s in step_t]
-    spans = _merge_spans(walking)
-    labels = plan.labels + _corner_labels(line, pt, pd, sp)
-    trace.meta.update({
-        "format": "simulated", "t0_unix": sp.start_unix,
-        "labels": [(round(a, 3), round(b, 3), c) for a, b, c in _fill_walking(labels, spans)],
-        "true_steps": {"t": step_t, "length": steps[:, 1], "heading": step_az, "level": steps[:, 2],
-                       "misalignment": np.interp(step_t, t, beta), "missed": missed.astype(float)},
-        "extra_impacts": extra_t, "simulation": {**asdict(sp), "seed": seed},
-        "misalignment_mean_deg": float(np.degrees(np.mean(beta))), "gyro_bias": gyro_bias,
-    })
-    return trace
+    level = np.where(t[ref_idx] < (step_t[0] if len(step_t) else 0), np.round(m.plan_z[0] / sp.storey_height),
+                     level)
+    return Reference(t=t[ref_idx], x=m.xy[ref_idx, 0], y=m.xy[ref_idx, 1], level=level,
+                     crs=CRS.from_user_input(crs).to_wkt() if crs is not None else None, kind="track",
+                     height=m.z[ref_idx])
 
 
 def _ar1(white, tau_samples):

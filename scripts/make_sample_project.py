@@ -98,17 +98,7 @@ def _context_style(layer, fill, outline):
 
 
 def make_project(path=PROJECT):
-    from qgis.core import (
-        QgsApplication,
-        QgsCoordinateReferenceSystem,
-        QgsExpressionContextUtils,
-        QgsProject,
-        QgsReferencedRectangle,
-    )
-    from qgis.gui import QgsMapCanvas
-
-    from pednav.core.features import ogr_layer_names
-    from pednav.plugin import styling
+    from qgis.core import QgsCoordinateReferenceSystem, QgsExpressionContextUtils, QgsProject, QgsReferencedRectangle
 
     project = QgsProject.instance()
     project.clear()
@@ -116,57 +106,76 @@ def make_project(path=PROJECT):
     crs = QgsCoordinateReferenceSystem(CRS)
     project.setCrs(crs)
     project.writeEntry("Paths", "/Absolute", False)
-    root = project.layerTreeRoot()
-    available = set(ogr_layer_names(SITE_GPKG))
-
-    def add(group, layer, style=None, visible=True):
-        if style:
-            styling.apply_style(layer, style)
-        project.addMapLayer(layer, False)
-        node = group.addLayer(layer)
-        node.setItemVisibilityChecked(visible)
-        node.setExpanded(False)
-        return layer
-
-    walks = root.addGroup("Sample walks")
-    for folder in sorted(p for p in (SAMPLE / "walks").iterdir() if (p / "trace.json").exists()):
-        ref = add(walks, _csv_points(folder / "reference.csv", f"{folder.name} — reference", "x", "y", CRS),
-                  visible=folder.name == DEFAULT_WALK)
-        _simple_style(ref, "#424242", "0.8")
-        gnss = add(walks, _csv_points(folder / "gnss.csv", f"{folder.name} — GNSS fixes", "lon", "lat",
-                                      "EPSG:4326"), visible=False)
-        _simple_style(gnss, "#e53935", "1.6", "cross2")
-    if "pois" in available:
-        add(root.addGroup("POIs"), _vector(f"{SITE_GPKG}|layername=pois", "POIs"), "pois")
-    graph = root.addGroup("Portal graph")
-    add(graph, _vector(f"{SITE_GPKG}|layername=edges", "graph edges"), "edges")
-    add(graph, _vector(f"{SITE_GPKG}|layername=nodes", "graph nodes"), "nodes", visible=False)
-    site = root.addGroup("Campus site")
-    add(site, _vector(f"{SITE_GPKG}|layername=portals", "portals"), "portals", visible=False)
-    add(site, _vector(f"{SITE_GPKG}|layername=scenes", "scenes"), "scenes")
-    osm = SAMPLE / "campus.osm"
-    buildings = _vector(f"{osm}|layername=multipolygons|subset=\"building\" IS NOT NULL", "buildings (campus.osm)")
-    _context_style(buildings, "#d7ccc8", "#6d4c41")
-    add(site, buildings)
-    road = _vector(f"{osm}|layername=lines|subset=\"highway\" = 'residential'", "road (campus.osm)")
-    _context_style(road, None, "#bdbdbd")
-    add(site, road)
-
+    _add_layers(project)
     QgsExpressionContextUtils.setProjectVariable(project, "pednav_trace", f"resources/sample/walks/{DEFAULT_WALK}")
     scenes = project.mapLayersByName("scenes")[0]
     extent = _project_extent(project, scenes)
     project.viewSettings().setDefaultViewExtent(QgsReferencedRectangle(extent, crs))
     _add_level_bookmarks(project, scenes)
-    canvas = QgsMapCanvas()  # writes the <mapcanvas> extent QGIS Desktop opens the project on
+    canvas = _map_canvas(crs, extent)  # alive until the project is written: it writes its extent then
+    if not project.write(str(path)):
+        sys.exit(f"cannot write {path}: {project.error()}")
+    print(f"wrote {path} ({len(project.mapLayers())} layers, {len(project.bookmarkManager().bookmarks())} bookmarks)")
+    del canvas
+
+
+def _add(project, group, layer, style=None, visible=True):
+    """Add ``layer`` to ``group`` of ``project`` (collapsed), styled with the plugin's QML ``style``."""
+    from pednav.plugin import styling
+
+    if style:
+        styling.apply_style(layer, style)
+    project.addMapLayer(layer, False)
+    node = group.addLayer(layer)
+    node.setItemVisibilityChecked(visible)
+    node.setExpanded(False)
+    return layer
+
+
+def _add_layers(project):
+    """The groups of the sample project: the walks (reference, GNSS), the POIs, the portal graph, the site
+    (portals, scenes, and buildings and road of campus.osm for context)."""
+    from pednav.core.features import ogr_layer_names
+
+    root = project.layerTreeRoot()
+    walks = root.addGroup("Sample walks")
+    for folder in sorted(p for p in (SAMPLE / "walks").iterdir() if (p / "trace.json").exists()):
+        ref = _add(project, walks, _csv_points(folder / "reference.csv", f"{folder.name} — reference", "x", "y",
+                                               CRS), visible=folder.name == DEFAULT_WALK)
+        _simple_style(ref, "#424242", "0.8")
+        gnss = _add(project, walks, _csv_points(folder / "gnss.csv", f"{folder.name} — GNSS fixes", "lon", "lat",
+                                                "EPSG:4326"), visible=False)
+        _simple_style(gnss, "#e53935", "1.6", "cross2")
+    if "pois" in set(ogr_layer_names(SITE_GPKG)):
+        _add(project, root.addGroup("POIs"), _vector(f"{SITE_GPKG}|layername=pois", "POIs"), "pois")
+    graph = root.addGroup("Portal graph")
+    _add(project, graph, _vector(f"{SITE_GPKG}|layername=edges", "graph edges"), "edges")
+    _add(project, graph, _vector(f"{SITE_GPKG}|layername=nodes", "graph nodes"), "nodes", visible=False)
+    site = root.addGroup("Campus site")
+    _add(project, site, _vector(f"{SITE_GPKG}|layername=portals", "portals"), "portals", visible=False)
+    _add(project, site, _vector(f"{SITE_GPKG}|layername=scenes", "scenes"), "scenes")
+    osm = SAMPLE / "campus.osm"
+    buildings = _vector(f"{osm}|layername=multipolygons|subset=\"building\" IS NOT NULL", "buildings (campus.osm)")
+    _context_style(buildings, "#d7ccc8", "#6d4c41")
+    _add(project, site, buildings)
+    road = _vector(f"{osm}|layername=lines|subset=\"highway\" = 'residential'", "road (campus.osm)")
+    _context_style(road, None, "#bdbdbd")
+    _add(project, site, road)
+
+
+def _map_canvas(crs, extent):
+    """A map canvas shown on ``extent``: it writes the <mapcanvas> extent QGIS Desktop opens the project on."""
+    from qgis.core import QgsApplication
+    from qgis.gui import QgsMapCanvas
+
+    canvas = QgsMapCanvas()
     canvas.setObjectName("theMapCanvas")
     canvas.setDestinationCrs(crs)
     canvas.resize(1200, 800)
     canvas.show()  # the map settings take the widget's size once it is shown and the events processed
     QgsApplication.processEvents()
     canvas.setExtent(extent)
-    if not project.write(str(path)):
-        sys.exit(f"cannot write {path}: {project.error()}")
-    print(f"wrote {path} ({len(project.mapLayers())} layers, {len(project.bookmarkManager().bookmarks())} bookmarks)")
+    return canvas
 
 
 def _project_extent(project, layer, margin=12.0, expression=None):

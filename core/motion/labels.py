@@ -12,6 +12,7 @@ import io
 from collections import Counter
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import NamedTuple
 
 import numpy as np
 import shapely
@@ -196,8 +197,47 @@ def derive_labels(trace, buildings=None, doors=None, params=None, map_crs=None):
     """Label segments of ``trace`` from its reference (and optional building outlines and doors,
     shapely geometries in ``map_crs``, default the reference's CRS).  Returns ``(segments, LabelReport)``.
     (The rules assign classes one after the other on one code array, later rules over earlier ones: their
-    order is the labelling, kept in one place.)"""
+    order is the labelling, kept here in one place.)"""
     params = params or LabelParams()
+    grid, buildings, doors = _label_grid(trace, buildings, doors, params, map_crs)
+    t, x, y = grid.t, grid.x, grid.y
+    report = LabelReport(trace.name)
+    code = np.full(len(t), "", dtype=object)
+    reason = np.full(len(t), "", dtype=object)
+    speed, turn = _speed_and_turn(t, x, y, params)
+    moving = speed >= params.static_speed
+    _assign(code, reason, moving & (turn < np.radians(params.straight_deg)), "NW")
+    _assign(code, reason, moving & (turn >= np.radians(params.straight_deg)), _UNDECIDED,
+            "curving between the straight and corner thresholds")
+    _label_corners(t, x, y, code, reason, params)
+    _label_stops(trace.reference.kind, grid, ~moving, code, reason, params)
+    if trace.reference.kind == "track":
+        for g in np.flatnonzero(np.diff(grid.rt) > params.max_reference_gap_s):
+            sel = (t > grid.rt[g]) & (t < grid.rt[g + 1])
+            _assign(code, reason, sel, _UNDECIDED, "gap in the reference track")
+    _label_doors(t, x, y, code, reason, buildings, doors, params, report)
+    _label_vertical(trace, t, grid.rt, grid.rlev, speed, code, reason, params, report)
+    segments = _label_segments(trace, grid, code, reason, report, 1.0 / params.grid_hz)
+    report.counts = count_by_class(segments)
+    return segments, report
+
+
+class _LabelGrid(NamedTuple):
+    """The reference sorted by time (``rt``, metric ``rx``, ``ry``, ``rlev``) and interpolated on the labelling
+    grid ``t`` (``x``, ``y``)."""
+
+    rt: np.ndarray
+    rx: np.ndarray
+    ry: np.ndarray
+    rlev: np.ndarray
+    t: np.ndarray
+    x: np.ndarray
+    y: np.ndarray
+
+
+def _label_grid(trace, buildings, doors, params, map_crs):
+    """(:class:`_LabelGrid`, buildings, doors): the reference on a grid of ``params.grid_hz``, the map
+    geometries in its metric frame; an error when there is no reference or it is too short."""
     ref = trace.reference
     if ref is None or len(ref) < 2:
         raise InputError(f"trace '{trace.name}' ({trace.source}) has no reference trajectory to label from")
@@ -208,17 +248,18 @@ def derive_labels(trace, buildings=None, doors=None, params=None, map_crs=None):
     if not map_frame.is_identity:
         buildings = [map_frame.geometry_to_metric(g) for g in buildings or []]
         doors = [map_frame.geometry_to_metric(g) for g in doors or []]
-    rlev = np.asarray(ref.level, dtype=float)[order]
-    report = LabelReport(trace.name)
-    dt = 1.0 / params.grid_hz
-    t = np.arange(rt[0], rt[-1] + 1e-9, dt)
+    t = np.arange(rt[0], rt[-1] + 1e-9, 1.0 / params.grid_hz)
     if len(t) < 4:
         raise InputError(f"trace '{trace.name}': reference spans {rt[-1] - rt[0]:.2f} s, too short to label")
-    x, y = np.interp(t, rt, rx), np.interp(t, rt, ry)
-    code = np.full(len(t), "", dtype=object)
-    reason = np.full(len(t), "", dtype=object)
+    grid = _LabelGrid(rt, rx, ry, np.asarray(ref.level, dtype=float)[order], t, np.interp(t, rt, rx),
+                      np.interp(t, rt, ry))
+    return grid, buildings, doors
 
-    # horizontal speed and heading change (chords over turn_span_s before / after each instant)
+
+def _speed_and_turn(t, x, y, params):
+    """Horizontal speed (chord over one second) and heading change (chords over ``turn_span_s`` before / after
+    each instant, 0 where a chord is under 0.5 m) on the grid."""
+    dt = 1.0 / params.grid_hz
     half = max(1, int(round(0.5 * params.grid_hz)))
     speed = np.hypot(x[2 * half:] - x[:-2 * half], y[2 * half:] - y[:-2 * half]) / (2 * half * dt)
     speed = np.concatenate([np.full(half, speed[0]), speed, np.full(half, speed[-1])])
@@ -228,68 +269,69 @@ def derive_labels(trace, buildings=None, doors=None, params=None, map_crs=None):
     head_in = np.arctan2(x - x[back], y - y[back])
     head_out = np.arctan2(x[fwd] - x, y[fwd] - y)
     chord_ok = (np.hypot(x - x[back], y - y[back]) > 0.5) & (np.hypot(x[fwd] - x, y[fwd] - y) > 0.5)
-    turn = np.where(chord_ok, np.abs(wrap_angle(head_out - head_in)), 0.0)
-    moving = speed >= params.static_speed
+    return speed, np.where(chord_ok, np.abs(wrap_angle(head_out - head_in)), 0.0)
 
-    _assign(code, reason, moving & (turn < np.radians(params.straight_deg)), "NW")
-    _assign(code, reason, moving & (turn >= np.radians(params.straight_deg)), _UNDECIDED,
-            "curving between the straight and corner thresholds")
 
-    # corners: runs of sustained turning whose total heading change exceeds the threshold
+def _label_corners(t, x, y, code, reason, params):
+    """Co over runs of sustained turning (smoothed heading rate above ``turn_rate_deg_s``) whose total heading
+    change exceeds ``turn_deg``, ``co_min_s`` to ``co_max_s`` long around the peak rate."""
+    dt = 1.0 / params.grid_hz
+    half = max(1, int(round(0.5 * params.grid_hz)))
     dxc, dyc = x[2 * half:] - x[:-2 * half], y[2 * half:] - y[:-2 * half]
     heading = np.full(len(t), np.nan)
     heading[half:-half] = np.arctan2(dxc, dyc)
     heading[np.hypot(np.pad(dxc, half, mode="edge"), np.pad(dyc, half, mode="edge")) < 0.2] = np.nan
     good = np.isfinite(heading)
-    if good.sum() >= 2:
-        heading = np.interp(t, t[good], np.unwrap(heading[good]))
-        smooth = uniform_filter1d(heading, max(1, int(round(params.grid_hz))), mode="nearest")
-        rate = np.abs(np.gradient(smooth, dt))
-        for a, b in zip(*_runs(rate > np.radians(params.turn_rate_deg_s))):
-            if abs(smooth[b - 1] - smooth[a]) < np.radians(params.turn_deg):
-                continue
-            peak = a + int(np.argmax(rate[a:b]))
-            dur = float(np.clip((b - a) * dt, params.co_min_s, params.co_max_s))
-            lo = min(max(t[a], t[peak] - dur / 2), t[b - 1] - dur) if (b - a) * dt > dur else t[peak] - dur / 2
-            _assign(code, reason, (t >= lo) & (t <= lo + dur), "Co")
+    if good.sum() < 2:
+        return
+    heading = np.interp(t, t[good], np.unwrap(heading[good]))
+    smooth = uniform_filter1d(heading, max(1, int(round(params.grid_hz))), mode="nearest")
+    rate = np.abs(np.gradient(smooth, dt))
+    for a, b in zip(*_runs(rate > np.radians(params.turn_rate_deg_s))):
+        if abs(smooth[b - 1] - smooth[a]) < np.radians(params.turn_deg):
+            continue
+        peak = a + int(np.argmax(rate[a:b]))
+        dur = float(np.clip((b - a) * dt, params.co_min_s, params.co_max_s))
+        lo = min(max(t[a], t[peak] - dur / 2), t[b - 1] - dur) if (b - a) * dt > dur else t[peak] - dur / 2
+        _assign(code, reason, (t >= lo) & (t <= lo + dur), "Co")
 
-    # stops: a landmark reference only proves a stop where a landmark repeats
-    stopped = ~moving
-    if ref.kind == "landmarks":
-        same = np.hypot(np.diff(rx), np.diff(ry)) < 0.5
+
+def _label_stops(kind, grid, stopped, code, reason, params):
+    """Static over stops of at least ``static_min_s`` (shorter ones undecided); a landmark reference only
+    proves a stop where a landmark repeats (and not at a corner, where the chord speed dips)."""
+    t, dt = grid.t, 1.0 / params.grid_hz
+    if kind == "landmarks":
+        same = np.hypot(np.diff(grid.rx), np.diff(grid.ry)) < 0.5
         proven = np.zeros(len(t), bool)
         for i in np.flatnonzero(same):
-            proven |= (t >= rt[i]) & (t <= rt[i + 1])
-        corner = code == "Co"  # the chord speed dips at a landmark vertex
+            proven |= (t >= grid.rt[i]) & (t <= grid.rt[i + 1])
+        corner = code == "Co"
         _assign(code, reason, stopped & ~proven & ~corner, _UNDECIDED, "slow between landmarks (stop not proven)")
-        stopped &= proven & ~corner
+        stopped = stopped & proven & ~corner
     for a, b in zip(*_runs(stopped)):
         if (b - a) * dt >= params.static_min_s:
             _assign(code, reason, slice(a, b), "Static")
         else:
             _assign(code, reason, slice(a, b), _UNDECIDED, "short stop")
 
-    if ref.kind == "track":
-        for g in np.flatnonzero(np.diff(rt) > params.max_reference_gap_s):
-            sel = (t > rt[g]) & (t < rt[g + 1])
-            _assign(code, reason, sel, _UNDECIDED, "gap in the reference track")
-    _label_doors(t, x, y, code, reason, buildings, doors, params, report)
-    _label_vertical(trace, t, rt, rlev, speed, code, reason, params, report)
 
+def _label_segments(trace, grid, code, reason, report, dt):
+    """The runs of one code (and reason) as :class:`LabelSegment` (undecided runs to ``report.undecided``),
+    clipped to the reference's end."""
+    t = grid.t
     segments = []
     change = np.flatnonzero((code[1:] != code[:-1]) | (reason[1:] != reason[:-1])) + 1
     bounds = np.concatenate([[0], change, [len(t)]])
     for a, b in zip(bounds[:-1], bounds[1:]):
         t0, t1 = t[a], t[b - 1] + dt if b == len(t) else t[b]
-        t1 = min(t1, rt[-1])
+        t1 = min(t1, grid.rt[-1])
         if t1 <= t0 or code[a] == "":
             continue
         if code[a] == _UNDECIDED:
             report.undecided.append((float(t0), float(t1), reason[a]))
         else:
             segments.append(LabelSegment(trace.name, float(t0), float(t1), code[a], bool(trace.simulated), "derived"))
-    report.counts = count_by_class(segments)
-    return segments, report
+    return segments
 
 
 def _label_doors(t, x, y, code, reason, buildings, doors, params, report):
