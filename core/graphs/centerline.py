@@ -24,10 +24,12 @@ from ..sizes import check_skeleton_size
 from .common import (
     GraphAssembly,
     ScenePaths,
+    each_scene,
     edge_obstacles,
     finish_graph,
     grow,
     portal_nodes,
+    portals_on_level,
     scene_centre,
     vertical_edges_only,
 )
@@ -110,15 +112,13 @@ def build_centerline_graph(scene_set, profiles, spacing=0.25, prune=1.0, progres
     asm = GraphAssembly(scene_set.frame.metric.to_wkt(), "centerline")
     issues = []
     node_of, in_scene = portal_nodes(asm, scene_set, issues)
-    for n, scene in enumerate(scene_set.scenes):
-        if n % 20 == 0:
-            progress(0.9 * n / max(len(scene_set.scenes), 1), None)
+    for scene in each_scene(scene_set, progress):
         skel = nx.Graph()
         for part in shapely.get_parts(scene.geometry):
             skel = nx.union(skel, skeleton(part, spacing, prune))
         obstacles = edge_obstacles(scene, (), True)
         for level in sorted(scene.levels):
-            members = [i for i in in_scene[scene.scene_id] if abs(scene_set.portals[i].level - level) < 1e-6]
+            members = portals_on_level(scene_set, in_scene[scene.scene_id], level)
             _scene_centerline(asm, scene, level, members, scene_set.portals, node_of, skel, obstacles, issues)
     progress(0.9, "vertical links")
     vertical_edges_only(asm, scene_set, node_of, in_scene, issues)

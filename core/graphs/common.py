@@ -415,11 +415,8 @@ def add_vertical_edges(asm, scene_set, link, k, paths, node_of, issues):
     if lower is None or upper is None:
         return
     portals = scene_set.portals
-
-    def at(entry, level):
-        return [i for i in entry[1] if abs(portals[i].level - level) < 1e-6]
-
-    below, above = at(lower, link.level_lower), at(upper, link.level_upper)
+    below = portals_on_level(scene_set, lower[1], link.level_lower)
+    above = portals_on_level(scene_set, upper[1], link.level_upper)
     if link.upper is not link.lower:  # stacked scenes: the portals nearest the overlap
         below = sorted(below, key=lambda i: portals[i].point.distance(link.point))[:1]
         above = sorted(above, key=lambda i: portals[i].point.distance(link.point))[:1]
@@ -439,6 +436,20 @@ def add_vertical_edges(asm, scene_set, link, k, paths, node_of, issues):
     if not made:
         issues.append(MapIssue("vertical_link_unused", f"{link.kind} between levels {link.level_lower:g} and "
                                f"{link.level_upper:g} has no portal on one side", link.lower.scene_id))
+
+
+def each_scene(scene_set, progress, share=0.9):
+    """The scenes of ``scene_set``, reporting progress up to ``share`` every 20 scenes."""
+    n_scenes = len(scene_set.scenes)
+    for n, scene in enumerate(scene_set.scenes):
+        if n % 20 == 0:
+            progress(share * n / max(n_scenes, 1), None)
+        yield scene
+
+
+def portals_on_level(scene_set, members, level):
+    """The portal indices among ``members`` whose portal is on ``level``."""
+    return [i for i in members if abs(scene_set.portals[i].level - level) < 1e-6]
 
 
 def portal_nodes(asm, scene_set, issues):

@@ -19,10 +19,12 @@ from ..sizes import check_mesh_size
 from .common import (
     GraphAssembly,
     ScenePaths,
+    each_scene,
     edge_obstacles,
     finish_graph,
     grow,
     portal_nodes,
+    portals_on_level,
     vertical_edges_only,
 )
 
@@ -64,11 +66,9 @@ def build_mesh_graph(scene_set, profiles, cell_size=1.0, shape="square", progres
     node_of, in_scene = portal_nodes(asm, scene_set, issues)
     radius = cell_size * (1.05 if shape == "hex" else 1.45)
     linked = set()
-    for n, scene in enumerate(scene_set.scenes):
-        if n % 20 == 0:
-            progress(0.9 * n / max(len(scene_set.scenes), 1), None)
+    for scene in each_scene(scene_set, progress):
         for level in sorted(scene.levels):
-            members = [i for i in in_scene[scene.scene_id] if abs(scene_set.portals[i].level - level) < 1e-6]
+            members = portals_on_level(scene_set, in_scene[scene.scene_id], level)
             linked |= _mesh_scene(asm, scene, level, members, scene_set.portals, node_of, cell_size, shape, radius)
     for i, p in enumerate(scene_set.portals):
         if p.scenes and node_of[i] not in linked:

@@ -22,6 +22,7 @@ from .common import (
     GraphAssembly,
     ScenePaths,
     add_vertical_edges,
+    each_scene,
     edge_obstacles,
     edge_width,
     finish_graph,
@@ -53,10 +54,7 @@ def build_portal_graph(scene_set, profiles, progress=None):
         if link.upper is not link.lower:
             link_points.setdefault(link.upper.scene_id, []).append(("link", k))
     paths = {}
-    n_scenes = len(scene_set.scenes)
-    for n, scene in enumerate(scene_set.scenes):
-        if n % 20 == 0:
-            progress(0.9 * n / max(n_scenes, 1), None)
+    for scene in each_scene(scene_set, progress):
         members = in_scene[scene.scene_id]
         extra = sorted(set(link_points.get(scene.scene_id, [])))
         cover = scene.kind in COVER_KINDS and len(scene.levels) == 1 and len(members) > 0

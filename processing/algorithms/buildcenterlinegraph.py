@@ -4,26 +4,15 @@ from qgis.core import QgsProcessingParameterNumber
 
 from ...core.errors import InputError
 from ...core.graphs.centerline import build_centerline_graph
-from ..base import PedNavAlgorithm, progress_callback
-from ._maps_io import (
-    add_graph_outputs,
-    add_profile_params,
-    add_scene_inputs,
-    profiles_from,
-    read_scene_set,
-    write_graph_outputs,
-)
-from .buildportalgraph import GRAPH_HELP
+from ..graph_build import GRAPH_HELP, GraphBuildAlgorithm
 
 
-class BuildCenterlineGraph(PedNavAlgorithm):
+class BuildCenterlineGraph(GraphBuildAlgorithm):
     SPACING = "SPACING"
     PRUNE = "PRUNE"
 
     ALG_ID = "buildcenterlinegraph"
     DISPLAY_NAME = "Build centerline graph"
-    GROUP = "Graphs"
-    GROUP_ID = "graphs"
     TAGS = ("graph", "centerline", "skeleton", "medial axis", "kernel", "baseline")
     HELP = (
         "Builds the classic centerline (skeleton) network on the same scenes as the portal graph, for "
@@ -35,23 +24,18 @@ class BuildCenterlineGraph(PedNavAlgorithm):
         "Spacing (m, default 0.25) and Prune (m, default 1.0)." + GRAPH_HELP
     )
 
-    def initAlgorithm(self, config=None):
-        add_scene_inputs(self)
-        add_profile_params(self)
+    def add_graph_params(self):
         self.addParameter(QgsProcessingParameterNumber(self.SPACING, self.tr("Outline sample spacing (m)"),
                                                        QgsProcessingParameterNumber.Double, 0.25))
         self.addParameter(QgsProcessingParameterNumber(self.PRUNE, self.tr("Shortest spur kept (m)"),
                                                        QgsProcessingParameterNumber.Double, 1.0))
-        add_graph_outputs(self)
 
-    def process(self, parameters, context, feedback):
+    def graph_options(self, parameters, context):
         spacing = self.parameterAsDouble(parameters, self.SPACING, context)
         prune = self.parameterAsDouble(parameters, self.PRUNE, context)
         if not spacing > 0 or prune < 0:
             raise InputError("SPACING must be > 0 and PRUNE ≥ 0 (metres)", field="SPACING")
-        profiles = profiles_from(self, parameters, context)
-        scene_set = read_scene_set(self, parameters, context, feedback)
-        graph, extras, issues = build_centerline_graph(scene_set, profiles, spacing, prune,
-                                                       progress_callback(feedback, 5, 90))
-        return write_graph_outputs(self, parameters, context, graph, extras, scene_set.frame, profiles,
-                                   scene_set.issues + issues, feedback)
+        return {"spacing": spacing, "prune": prune}
+
+    def build(self, scene_set, profiles, progress, spacing, prune):
+        return build_centerline_graph(scene_set, profiles, spacing, prune, progress)
