@@ -530,9 +530,7 @@ def start_qgis():
 
     os.environ.setdefault("QT_QPA_PLATFORM", "offscreen")
     if "pednav" not in sys.modules:
-        parent = Path(tempfile.mkdtemp(prefix="pednav-bench-"))
-        (parent / "pednav").symlink_to(REPO, target_is_directory=True)
-        sys.path.insert(0, str(parent))
+        import _paths  # noqa: F401 - the bench bootstrap: pednav (this checkout) on sys.path
     from qgis.core import QgsApplication
 
     app = QgsApplication([], False)

@@ -25,10 +25,8 @@ from pathlib import Path
 import numpy as np
 
 HERE = Path(__file__).resolve().parent
-if "pednav" not in sys.modules:
-    _PARENT = Path(tempfile.mkdtemp(prefix="pednav-bench-"))
-    (_PARENT / "pednav").symlink_to(HERE.parent, target_is_directory=True)
-    sys.path.insert(0, str(_PARENT))
+if "pednav" not in sys.modules:  # run as a script, not imported: bench/_paths.py puts pednav on sys.path
+    import _paths  # noqa: F401
 
 from pednav.core.batch import GpkgWriter, make_run, read_manifest, run_batch  # noqa: E402
 from pednav.core.batch.output import summary_rows  # noqa: E402

@@ -9,21 +9,16 @@ horizontal graph.  Usage: .venv/bin/python bench/cad_floors.py F1.dxf [F2.dxf ..
 
 import argparse
 import importlib
-import sys
-import tempfile
 import time
 from pathlib import Path
 
 import numpy as np
-
-REPO = Path(__file__).resolve().parent.parent
-_PARENT = Path(tempfile.mkdtemp(prefix="pednav-bench-"))
-sys.path.insert(0, str(_PARENT))
+from _paths import PARENT, REPO  # the bench bootstrap: the folder on sys.path other checkouts are linked into
 
 
 def load_tree(path, name):
     """Import the PedNav copy at ``path`` as package ``name``."""
-    (_PARENT / name).symlink_to(Path(path).resolve(), target_is_directory=True)
+    (PARENT / name).symlink_to(Path(path).resolve(), target_is_directory=True)
     return {m: importlib.import_module(f"{name}.core.{m}") for m in ("maps.cad", "graphs.portal", "profiles")}
 
 

@@ -11,21 +11,13 @@ distance ratio (PDR / reference) per data set before and after.
     .venv/bin/python bench/calibrate_step_length.py
 """
 
-import sys
-import tempfile
-from pathlib import Path
 
 import numpy as np
-
-REPO = Path(__file__).resolve().parent.parent
-_PARENT = Path(tempfile.mkdtemp(prefix="pednav-bench-"))
-(_PARENT / "pednav").symlink_to(REPO, target_is_directory=True)
-sys.path.insert(0, str(_PARENT))
+from _paths import DATA  # the bench bootstrap: pednav (this checkout) on sys.path
 
 from pednav.core.pdr import PdrParams, run_pdr  # noqa: E402
 from pednav.core.traces import load_trace  # noqa: E402
 
-DATA = REPO.parent / "shared" / "data"
 HEIGHT = 1.75
 TRACES = [
     ("IPIN trial 01", "ipin2023-track3-nuremberg/logfiles/IPIN2023_T3_TrainingTrial01_repetition01.txt", {}),

@@ -22,22 +22,11 @@ Replay: mean error of pednav's graph filter without and with corner resets (no m
 
 import argparse
 import sys
-import tempfile
 import time
-from pathlib import Path
 
 import numpy as np
+from _paths import DATA  # the bench bootstrap: pednav (this checkout), bench/ and scripts/ on sys.path
 
-HERE = Path(__file__).resolve().parent
-REPO = HERE.parent
-if "pednav" not in sys.modules:
-    _PARENT = Path(tempfile.mkdtemp(prefix="pednav-bench-"))
-    (_PARENT / "pednav").symlink_to(REPO, target_is_directory=True)
-    sys.path.insert(0, str(_PARENT))
-sys.path.insert(0, str(HERE))
-sys.path.insert(1, str(REPO / "scripts"))
-
-DATA = REPO.parent / "shared" / "data"
 TOLERANCE_S = 3.0  # a detection matches a true turn within this time
 MARGIN_S = 1.0  # scored only this far inside a span the reference proves
 

@@ -7,21 +7,13 @@ times, portal / edge counts, the speed-up and the mean ratio of baseline to port
 """
 
 import argparse
-import sys
-import tempfile
 import time
-from pathlib import Path
 
 import networkx as nx
 import numpy as np
 import shapely
+from _paths import DATA  # the bench bootstrap: pednav (this checkout) on sys.path
 from scipy.spatial import cKDTree
-
-REPO = Path(__file__).resolve().parent.parent
-DATA = REPO.parent / "shared" / "data"
-_PARENT = Path(tempfile.mkdtemp(prefix="pednav-bench-"))
-(_PARENT / "pednav").symlink_to(REPO, target_is_directory=True)
-sys.path.insert(0, str(_PARENT))
 
 from pednav.core.features import read_ogr  # noqa: E402
 from pednav.core.graphs.centerline import build_centerline_graph  # noqa: E402

@@ -12,17 +12,10 @@ the replay use) and for training-style windows (consecutive 1.5 s).
 
 import argparse
 import resource
-import sys
-import tempfile
 import time
-from pathlib import Path
 
+import _paths  # noqa: F401 - the bench bootstrap: pednav (this checkout) on sys.path
 import numpy as np
-
-REPO = Path(__file__).resolve().parent.parent
-_PARENT = Path(tempfile.mkdtemp(prefix="pednav-bench-"))
-(_PARENT / "pednav").symlink_to(REPO, target_is_directory=True)
-sys.path.insert(0, str(_PARENT))
 
 
 def synthetic_trace(minutes, rate, seed=0):

@@ -26,7 +26,6 @@ training part and its OA on the held-out part; HTML reports in ``--out``.
 """
 
 import argparse
-import sys
 import tempfile
 import time
 from pathlib import Path
@@ -44,12 +43,7 @@ VERTICAL = ("US", "DS", "EU", "ED")
 
 
 def import_pednav():
-    if "pednav" not in sys.modules:
-        parent = Path(tempfile.mkdtemp(prefix="pednav-bench-"))
-        (parent / "pednav").symlink_to(REPO, target_is_directory=True)
-        sys.path.insert(0, str(parent))
-    sys.path.insert(0, str(HERE))
-    sys.path.insert(1, str(REPO / "scripts"))
+    import _paths  # noqa: F401 - the bench bootstrap: pednav (this checkout), bench/ and scripts/ on sys.path
 
 
 def pct(v):

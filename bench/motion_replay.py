@@ -19,23 +19,11 @@ detection moves the estimate to a POI farther than R.
 """
 
 import argparse
-import sys
-import tempfile
 import time
-from pathlib import Path
 
 import numpy as np
+from _paths import DATA, REPO  # the bench bootstrap: pednav (this checkout), bench/ and scripts/ on sys.path
 
-HERE = Path(__file__).resolve().parent
-REPO = HERE.parent
-if "pednav" not in sys.modules:
-    _PARENT = Path(tempfile.mkdtemp(prefix="pednav-bench-"))
-    (_PARENT / "pednav").symlink_to(REPO, target_is_directory=True)
-    sys.path.insert(0, str(_PARENT))
-sys.path.insert(0, str(HERE))
-sys.path.insert(1, str(REPO / "scripts"))
-
-DATA = REPO.parent / "shared" / "data"
 TRAIN_SEED0, TEST_SEED0 = 100, 300  # walk seeds: the two ranges never overlap
 
 

@@ -13,25 +13,19 @@ Usage: .venv/bin/python bench/osm_graph_qa.py FILE.osm [--other /tmp/old] [--rep
 
 import argparse
 import importlib
-import sys
-import tempfile
 import time
 from pathlib import Path
 
 import numpy as np
 import shapely
-
-REPO = Path(__file__).resolve().parent.parent
-_PARENT = Path(tempfile.mkdtemp(prefix="pednav-bench-"))
-(_PARENT / "pednav").symlink_to(REPO, target_is_directory=True)
-sys.path.insert(0, str(_PARENT))
+from _paths import PARENT, REPO  # the bench bootstrap: pednav (this checkout) on sys.path
 
 from pednav.core.graphs.validate import check_graph  # noqa: E402
 
 
 def load_tree(path, name):
     """Import the PedNav copy at ``path`` as package ``name``."""
-    (_PARENT / name).symlink_to(Path(path).resolve(), target_is_directory=True)
+    (PARENT / name).symlink_to(Path(path).resolve(), target_is_directory=True)
     return {m: importlib.import_module(f"{name}.core.{m}") for m in ("maps.osm", "graphs.portal", "profiles")}
 
 

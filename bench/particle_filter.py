@@ -27,18 +27,12 @@ import math
 import multiprocessing
 import os
 import sys
-import tempfile
 import time
 import tracemalloc
-from pathlib import Path
 from types import SimpleNamespace
 
 import numpy as np
-
-HERE = Path(__file__).resolve().parent
-_PARENT = Path(tempfile.mkdtemp(prefix="pednav-bench-"))
-(_PARENT / "pednav").symlink_to(HERE.parent, target_is_directory=True)
-sys.path.insert(0, str(_PARENT))
+from _paths import HERE  # the bench bootstrap: pednav (this checkout) and bench/ on sys.path
 
 from pednav.core.filter.common import systematic_resample  # noqa: E402
 from pednav.core.filter.graph_arrays import GraphArrays  # noqa: E402

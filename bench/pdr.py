@@ -17,10 +17,7 @@ import tempfile
 import time
 from pathlib import Path
 
-REPO = Path(__file__).resolve().parent.parent
-_PARENT = Path(tempfile.mkdtemp(prefix="pednav-bench-"))
-(_PARENT / "pednav").symlink_to(REPO, target_is_directory=True)
-sys.path.insert(0, str(_PARENT))
+from _paths import PARENT  # the bench bootstrap: pednav (this checkout) on sys.path
 
 CHILD = """
 import json, resource, sys, time
@@ -82,7 +79,7 @@ def main():
     duration = trace.time_span()[1]
     sim_rss = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0
     del trace
-    out = subprocess.run([sys.executable, "-c", CHILD.format(parent=str(_PARENT), folder=str(folder))],
+    out = subprocess.run([sys.executable, "-c", CHILD.format(parent=str(PARENT), folder=str(folder))],
                          capture_output=True, text=True, check=True)
     res = json.loads(out.stdout.strip().splitlines()[-1])
     print(f"simulated {duration / 60:.1f} min at {args.rate:.0f} Hz ({res['samples']} IMU samples, "

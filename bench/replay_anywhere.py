@@ -37,10 +37,8 @@ from pathlib import Path
 import numpy as np
 
 HERE = Path(__file__).resolve().parent
-if "pednav" not in sys.modules:
-    _PARENT = Path(tempfile.mkdtemp(prefix="pednav-bench-"))
-    (_PARENT / "pednav").symlink_to(HERE.parent, target_is_directory=True)
-    sys.path.insert(0, str(_PARENT))
+if "pednav" not in sys.modules:  # run as a script, not imported: bench/_paths.py puts pednav on sys.path
+    import _paths  # noqa: F401
 
 import networkx as nx  # noqa: E402
 from shapely.geometry import LineString  # noqa: E402

@@ -15,17 +15,14 @@ import argparse
 import importlib
 import json
 import sys
-import tempfile
 import time
 from pathlib import Path
 
 import numpy as np
 
 HERE = Path(__file__).resolve().parent
-if "pednav" not in sys.modules:
-    _PARENT = Path(tempfile.mkdtemp(prefix="pednav-bench-"))
-    (_PARENT / "pednav").symlink_to(HERE.parent, target_is_directory=True)
-    sys.path.insert(0, str(_PARENT))
+if "pednav" not in sys.modules:  # run as a script, not imported: bench/_paths.py puts pednav on sys.path
+    import _paths  # noqa: F401
 
 import shapely  # noqa: E402
 from shapely.geometry import shape  # noqa: E402
