@@ -22,16 +22,14 @@ from ..maps.scenes import MapIssue
 from ..progress import no_progress
 from ..sizes import check_skeleton_size
 from .common import (
-    GraphAssembly,
     ScenePaths,
     each_scene,
     edge_obstacles,
-    finish_graph,
+    finish_baseline,
     grow,
-    portal_nodes,
     portals_on_level,
     scene_centre,
-    vertical_edges_only,
+    start_graph,
 )
 
 
@@ -109,9 +107,7 @@ def build_centerline_graph(scene_set, profiles, spacing=0.25, prune=1.0, progres
     if not (spacing > 0 and math.isfinite(spacing)):
         raise InputError(f"SPACING must be a positive number of metres, got {spacing}", field="SPACING")
     check_skeleton_size(scene_set, spacing)
-    asm = GraphAssembly(scene_set.frame.metric.to_wkt(), "centerline")
-    issues = []
-    node_of, in_scene = portal_nodes(asm, scene_set, issues)
+    asm, issues, node_of, in_scene = start_graph(scene_set, "centerline")
     for scene in each_scene(scene_set, progress):
         skel = nx.Graph()
         for part in shapely.get_parts(scene.geometry):
@@ -120,9 +116,7 @@ def build_centerline_graph(scene_set, profiles, spacing=0.25, prune=1.0, progres
         for level in sorted(scene.levels):
             members = portals_on_level(scene_set, in_scene[scene.scene_id], level)
             _scene_centerline(asm, scene, level, members, scene_set.portals, node_of, skel, obstacles, issues)
-    progress(0.9, "vertical links")
-    vertical_edges_only(asm, scene_set, node_of, in_scene, issues)
-    return finish_graph(asm, profiles, issues, progress)
+    return finish_baseline(asm, scene_set, node_of, in_scene, issues, profiles, progress)
 
 
 def _scene_centerline(asm, scene, level, members, portals, node_of, skel, obstacles, issues):

@@ -507,3 +507,19 @@ def finish_graph(asm, profiles, issues, progress):
     report_levels(graph, issues)
     progress(1.0, f"{graph.n_nodes} nodes, {graph.n_edges} edges")
     return graph, extras, issues
+
+
+def start_graph(scene_set, graph_type):
+    """(assembly, issues, {portal index: node id}, {scene id: [portal indices]}) of a new graph of
+    ``graph_type`` holding one node per portal that joins a scene (:func:`portal_nodes`)."""
+    asm = GraphAssembly(scene_set.frame.metric.to_wkt(), graph_type)
+    issues = []
+    node_of, in_scene = portal_nodes(asm, scene_set, issues)
+    return asm, issues, node_of, in_scene
+
+
+def finish_baseline(asm, scene_set, node_of, in_scene, issues, profiles, progress):
+    """:func:`finish_graph` of a baseline graph (mesh, centerline) after the portal graph's vertical edges."""
+    progress(0.9, "vertical links")
+    vertical_edges_only(asm, scene_set, node_of, in_scene, issues)
+    return finish_graph(asm, profiles, issues, progress)

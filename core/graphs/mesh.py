@@ -16,17 +16,7 @@ from ..errors import InputError
 from ..maps.scenes import MapIssue
 from ..progress import no_progress
 from ..sizes import check_mesh_size
-from .common import (
-    GraphAssembly,
-    ScenePaths,
-    each_scene,
-    edge_obstacles,
-    finish_graph,
-    grow,
-    portal_nodes,
-    portals_on_level,
-    vertical_edges_only,
-)
+from .common import ScenePaths, each_scene, edge_obstacles, finish_baseline, grow, portals_on_level, start_graph
 
 SHAPES = ("square", "hex")
 
@@ -61,9 +51,7 @@ def build_mesh_graph(scene_set, profiles, cell_size=1.0, shape="square", progres
     if shape not in SHAPES:
         raise InputError(f"SHAPE must be one of {', '.join(SHAPES)}, got '{shape}'", field="SHAPE")
     check_mesh_size(scene_set, cell_size)
-    asm = GraphAssembly(scene_set.frame.metric.to_wkt(), f"mesh_{shape}")
-    issues = []
-    node_of, in_scene = portal_nodes(asm, scene_set, issues)
+    asm, issues, node_of, in_scene = start_graph(scene_set, f"mesh_{shape}")
     radius = cell_size * (1.05 if shape == "hex" else 1.45)
     linked = set()
     for scene in each_scene(scene_set, progress):
@@ -74,9 +62,7 @@ def build_mesh_graph(scene_set, profiles, cell_size=1.0, shape="square", progres
         if p.scenes and node_of[i] not in linked:
             issues.append(MapIssue("portal_not_meshed", f"no cell centre visible within {1.5 * cell_size:g} m",
                                    p.portal_id))
-    progress(0.9, "vertical links")
-    vertical_edges_only(asm, scene_set, node_of, in_scene, issues)
-    return finish_graph(asm, profiles, issues, progress)
+    return finish_baseline(asm, scene_set, node_of, in_scene, issues, profiles, progress)
 
 
 def _mesh_scene(asm, scene, level, members, portals, node_of, cell_size, shape, radius):

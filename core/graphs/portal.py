@@ -19,7 +19,6 @@ from shapely.geometry import MultiLineString
 from ..maps.scenes import MapIssue
 from ..progress import no_progress
 from .common import (
-    GraphAssembly,
     ScenePaths,
     add_vertical_edges,
     each_scene,
@@ -27,7 +26,7 @@ from .common import (
     edge_width,
     finish_graph,
     grow,
-    portal_nodes,
+    start_graph,
     vertical_links,
 )
 
@@ -44,9 +43,7 @@ def build_portal_graph(scene_set, profiles, progress=None):
     :class:`MapIssue` (scenes with ≤ 1 portal, portal pairs with no route
     inside their scene, portals in no scene)."""
     progress = progress or no_progress
-    asm = GraphAssembly(scene_set.frame.metric.to_wkt(), "portal")
-    issues = []
-    node_of, in_scene = portal_nodes(asm, scene_set, issues)
+    asm, issues, node_of, in_scene = start_graph(scene_set, "portal")
     links = vertical_links(scene_set)
     link_points = {}
     for k, link in enumerate(links):
