@@ -191,18 +191,7 @@ def fmt(v, pct=True):
 
 
 def main():
-    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--seeds", type=int, nargs="+", default=list(range(1, 11)))
-    ap.add_argument("--particles", type=int, default=1000)
-    ap.add_argument("--sim-walks", type=int, default=4)
-    ap.add_argument("--no-replay", action="store_true")
-    ap.add_argument("--every", type=int, default=0, help="start anywhere: a start every N steps (0: the "
-                    "reference's start only)")
-    ap.add_argument("--start-sigma", type=float, default=3.0, help="start error σ (m) with --every")
-    ap.add_argument("--classifier", action="store_true", help="also score the classifier's Co class "
-                    "(model trained as bench/motion_replay.py does) and use its other POIs in the replay")
-    ap.add_argument("--detail", action="store_true")
-    args = ap.parse_args()
+    args = _arguments()
     if not DATA.is_dir():
         sys.exit(f"no real data at {DATA}")
     from pednav.core.motion.detection import DetectionParams
@@ -227,27 +216,55 @@ def main():
             base, reset, acc = replay_errors(trace, steps, height, maps[site], params, args.seeds, args.particles,
                                              model, args.every, args.start_sigma)
             if len(base):  # a walk too short for any start (--every) has no replay row
-                    row.update(base=base.mean(), reset=reset.mean(), better=int(np.sum(reset < base)), runs=len(base),
+                row.update(base=base.mean(), reset=reset.mean(), better=int(np.sum(reset < base)), runs=len(base),
                            resets=acc.mean())
         rows.append(row)
         print(f"  {name}: {row}", flush=True)
+    _print_table(rows, model is not None, not args.no_replay)
+    _print_pooled(rows)
+    print(f"({time.perf_counter() - t0:.0f} s; R = {params.radius_m:g} m, seeds {args.seeds}, "
+          f"{args.particles} particles)")
+
+
+def _arguments():
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--seeds", type=int, nargs="+", default=list(range(1, 11)))
+    ap.add_argument("--particles", type=int, default=1000)
+    ap.add_argument("--sim-walks", type=int, default=4)
+    ap.add_argument("--no-replay", action="store_true")
+    ap.add_argument("--every", type=int, default=0, help="start anywhere: a start every N steps (0: the "
+                    "reference's start only)")
+    ap.add_argument("--start-sigma", type=float, default=3.0, help="start error σ (m) with --every")
+    ap.add_argument("--classifier", action="store_true", help="also score the classifier's Co class "
+                    "(model trained as bench/motion_replay.py does) and use its other POIs in the replay")
+    ap.add_argument("--detail", action="store_true")
+    return ap.parse_args()
+
+
+def _print_table(rows, classifier, replay):
+    """The Markdown table of the walks: turns, corner events, accepted ones (and the classifier's Co, and the
+    replay errors)."""
     head = ("| walk | true turns | turns | precision | recall | corner events | precision | recall | accepted |"
             " precision | recall |"
-            + (" classifier Co | precision | recall |" if model is not None else "")
-            + ("" if args.no_replay else " replay mean, no resets (m) | with corner resets (m) | runs better |"
-                                          " resets/run |"))
+            + (" classifier Co | precision | recall |" if classifier else "")
+            + (" replay mean, no resets (m) | with corner resets (m) | runs better | resets/run |" if replay
+               else ""))
     print("\n" + head)
     print("|" + "---|" * (head.count("|") - 1))
     for r in rows:
         line = (f"| {r['walk']} | {r['truth']} | {r['turns']} | {fmt(r['Pt'])} | {fmt(r['Rt'])} | "
                 f"{r['detected']} | {fmt(r['P'])} | {fmt(r['R'])} | "
                 f"{r.get('accepted', '–')} | {fmt(r.get('Pa'))} | {fmt(r.get('Ra'))} |")
-        if model is not None:
+        if classifier:
             line += f" {r['classifier']} | {fmt(r['Pc'])} | {fmt(r['Rc'])} |"
-        if not args.no_replay:
+        if replay:
             line += (f" {fmt(r.get('base'), False)} | {fmt(r.get('reset'), False)} | "
                      + (f"{r['better']}/{r['runs']} | {r['resets']:.1f} |" if "base" in r else "– | – |"))
         print(line)
+
+
+def _print_pooled(rows):
+    """Precision and recall pooled over the real walks, then over the simulated ones."""
     real = [r for r in rows if "SIMULATED" not in r["walk"]]
     for label, sel in (("real walks", real), ("SIMULATED", [r for r in rows if r not in real])):
         n_true = sum(r["truth"] for r in sel)
@@ -259,8 +276,6 @@ def main():
                 print(f"{label}: {n_true} true turns, {n_det} {what}, precision "
                       f"{fmt(tp_p / n_det if n_det else np.nan)}, recall {fmt(tp_r / n_true if n_true else np.nan)} "
                       "(pooled)")
-    print(f"({time.perf_counter() - t0:.0f} s; R = {params.radius_m:g} m, seeds {args.seeds}, "
-          f"{args.particles} particles)")
 
 
 if __name__ == "__main__":
