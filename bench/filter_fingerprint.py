@@ -7,9 +7,8 @@ Usage: python bench/filter_fingerprint.py [--seeds 1 2 3] [--particles 300]; run
 import argparse
 import hashlib
 
-import _paths  # noqa: F401 - the bench bootstrap: pednav (this checkout) on sys.path
 import numpy as np
-from _paths import REPO
+from _paths import REPO  # the bench bootstrap: pednav (this checkout) on sys.path
 
 from pednav.core.batch.engine import load_graph, read_layer
 from pednav.core.filter.synthetic import grid_graph, walk
