@@ -1,8 +1,9 @@
 """What the replay dock draws on the map canvas at the current step, and the level filter.
 
 Canvas items (rubber bands, vertex markers) only: nothing is added to the
-project.  :class:`LevelFilter` sets, and later restores, the subset strings of
-the map's PedNav layers so that only the current level shows.
+project.  :class:`LevelFilter` makes the map's PedNav layers draw the current
+level only, through their renderers and labels (never their data: a replay or
+a Processing run reading a layer sees all of it), and later restores them.
 """
 
 import math
@@ -11,9 +12,14 @@ import numpy as np
 from qgis.core import (
     QgsCoordinateTransform,
     QgsGeometry,
+    QgsPalLayerSettings,
     QgsPointXY,
     QgsProject,
+    QgsProperty,
+    QgsRuleBasedLabeling,
+    QgsRuleBasedRenderer,
     QgsVectorLayer,
+    QgsVectorLayerSimpleLabeling,
     QgsWkbTypes,
 )
 from qgis.gui import QgsRubberBand, QgsVertexMarker
@@ -174,8 +180,8 @@ def _level_text(value):
     return sorted(forms)
 
 
-def level_subset(layer, level):
-    """A provider subset string keeping the features of ``layer`` on ``level`` (None when it has no level field).
+def level_expression(layer, level):
+    """An expression true for the features of ``layer`` on ``level`` (None when it has no level field).
 
     Multi-level values (``0;1``) match each of their levels; edges match by ``level_from``/``level_to``."""
     fields = layer.fields()
@@ -197,18 +203,53 @@ def level_subset(layer, level):
     return " OR ".join(parts)
 
 
+def renderer_showing(renderer, expression):
+    """A rule-based renderer drawing what ``renderer`` draws, for the features matching ``expression`` only."""
+    converted = QgsRuleBasedRenderer.convertFromRenderer(renderer)  # owns its rules: kept while cloning
+    shown = converted.rootRule().clone()
+    shown.setFilterExpression(expression)
+    root = QgsRuleBasedRenderer.Rule(None)
+    root.appendChild(shown)
+    return QgsRuleBasedRenderer(root)
+
+
+def labeling_showing(labeling, expression):
+    """``labeling`` for the features matching ``expression`` only (simple or rule-based labels; else unchanged)."""
+    if isinstance(labeling, QgsRuleBasedLabeling):
+        shown = labeling.rootRule().clone()
+        shown.setFilterExpression(expression)
+        root = QgsRuleBasedLabeling.Rule(None)
+        root.appendChild(shown)
+        return QgsRuleBasedLabeling(root)
+    if isinstance(labeling, QgsVectorLayerSimpleLabeling):
+        settings = QgsPalLayerSettings(labeling.settings())
+        properties = settings.dataDefinedProperties()
+        show = properties.property(QgsPalLayerSettings.Show)
+        if show.isActive():
+            expression = f"({show.asExpression()}) AND ({expression})"
+        properties.setProperty(QgsPalLayerSettings.Show, QgsProperty.fromExpression(expression))
+        settings.setDataDefinedProperties(properties)
+        return QgsVectorLayerSimpleLabeling(settings)
+    return labeling.clone()
+
+
 class LevelFilter:
-    """Filters the project's PedNav map layers (scenes, portals, POIs, graph) to one level, restorably."""
+    """Draws the project's PedNav map layers (scenes, portals, POIs, graph) on one level only, restorably.
+
+    Only the drawing changes (renderer and labels): the layers' subset strings, hence what a replay, Processing
+    or any reader gets from them, stay as they were (a subset string here once fed a GUI replay the previous
+    replay's level of the graph)."""
 
     STYLES = ("scenes", "portals", "pois", "edges", "nodes")
 
     def __init__(self):
-        self.original = {}  # layer id -> subset string before filtering
+        self.original = {}  # layer id -> (renderer, labeling) before filtering
         self.level = None
 
     def layers(self):
         for layer in QgsProject.instance().mapLayers().values():
-            if isinstance(layer, QgsVectorLayer) and styling.guess_style(layer) in self.STYLES:
+            if isinstance(layer, QgsVectorLayer) and layer.renderer() is not None \
+                    and styling.guess_style(layer) in self.STYLES:
                 yield layer
 
     def apply(self, level):
@@ -217,20 +258,31 @@ class LevelFilter:
             return
         self.level = level
         for layer in self.layers():
-            subset = level_subset(layer, level)
-            if subset is None:
+            expression = level_expression(layer, level)
+            if expression is None:
                 continue
             if layer.id() not in self.original:
-                self.original[layer.id()] = layer.subsetString()
-            base = self.original[layer.id()]
-            layer.setSubsetString(f"({base}) AND ({subset})" if base else subset)
+                labeling = layer.labeling()
+                self.original[layer.id()] = (layer.renderer().clone(), labeling.clone() if labeling else None)
+            renderer, labeling = self.original[layer.id()]
+            layer.setRenderer(renderer_showing(renderer, expression))
+            if labeling is not None:
+                layer.setLabeling(labeling_showing(labeling, expression))
+            layer.triggerRepaint()
 
     def restore(self):
-        """Put every filtered layer back as it was."""
+        """Put every filtered layer's drawing back as it was."""
         project = QgsProject.instance()
-        for layer_id, subset in self.original.items():
+        for layer_id, (renderer, labeling) in self.original.items():
             layer = project.mapLayer(layer_id)
             if layer is not None:
-                layer.setSubsetString(subset)
+                layer.setRenderer(renderer.clone())
+                if labeling is not None:
+                    layer.setLabeling(labeling.clone())
+                layer.triggerRepaint()
+        self.forget()
+
+    def forget(self):
+        """Drop what was filtered without touching the layers (they are gone with the project)."""
         self.original = {}
         self.level = None

@@ -244,7 +244,7 @@ class ReplayDock(QgsDockWidget):
         self.level_check = QCheckBox(self.tr("Current level only"))
         self.level_check.setChecked(True)
         self.level_check.setToolTip(self.tr(
-            "Filter the scenes, portals, POIs and graph layers to the estimated level."))
+            "Draw the scenes, portals, POIs and graph layers on the estimated level only (their data stay whole)."))
         self.level_check.toggled.connect(self._level_toggled)
         options = QHBoxLayout()
         options.addWidget(self.follow_check)
@@ -668,7 +668,7 @@ class ReplayDock(QgsDockWidget):
     def _project_cleared(self):
         """The project is closing: cancel a run, forget the results (their layers are gone)."""
         self.cancel()
-        self.level_filter.original = {}
+        self.level_filter.forget()
         self.stop()
         self.layers = {}
 

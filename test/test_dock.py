@@ -52,10 +52,25 @@ def edges(project, tmp_path_factory):
 def dock(plugin, qgis_iface):
     d = plugin.show_replay_dock()
     d.stop()
+    d.level_check.setChecked(True)  # its default (a test may untick it; the dock lives as long as the plugin)
     yield d
     d.cancel()
     if d.task is not None:
         wait_until(lambda: d.task is None, 30)
+
+
+def drawn(layer):
+    """(id, level_from, level_to) of the features ``layer``'s renderer draws."""
+    from qgis.core import QgsExpressionContextUtils, QgsRenderContext
+
+    context = QgsRenderContext()
+    context.expressionContext().appendScopes(QgsExpressionContextUtils.globalProjectLayerScopes(layer))
+    renderer = layer.renderer().clone()
+    renderer.startRender(context, layer.fields())
+    shown = {(f.id(), f["level_from"], f["level_to"]) for f in layer.getFeatures()
+             if renderer.willRenderFeature(f, context)}
+    renderer.stopRender(context)
+    return shown
 
 
 def run_and_wait(dock):
@@ -119,14 +134,14 @@ def test_replay_adds_styled_temporal_layers_and_scrubs(dock, edges, project, tmp
     QCoreApplication.processEvents()
     assert abs(dock.slider.value() - target) <= 1
 
-    # level filter: on the first floor the graph layer shows level 1 only, restored when unticked
+    # level filter: on the first floor the graph layer draws level 1 only, restored when unticked
     upstairs = int(np.flatnonzero(result.level == 1)[0])
+    every_edge = {(f.id(), f["level_from"], f["level_to"]) for f in edges.getFeatures()}
     dock.slider.setValue(upstairs)
-    assert "level_from" in edges.subsetString()
-    shown = {(f["level_from"], f["level_to"]) for f in edges.getFeatures()}
-    assert shown and all(1.0 in pair for pair in shown)
+    shown = drawn(edges)
+    assert shown and all(1.0 in (low, high) for _, low, high in shown) and shown < every_edge
     dock.level_check.setChecked(False)
-    assert edges.subsetString() == ""
+    assert drawn(edges) == every_edge
 
     # play advances the slider
     dock.slider.setValue(0)
@@ -268,18 +283,7 @@ def batch_replay(how, edges, out):
     return trajectory(out)
 
 
-# Found by this test, not fixed (outside the GUI): in a fresh pytest process the first replays (dock or
-# processing.run) give y = 5228404.2898 at step 0 of this walk; replays after a dock replay in the same process, and
-# a fresh qgis_process, give 5228404.4116 (same inputs, configs equal field by field, same pyproj transformation;
-# core's run_replay gives .2898 in the main thread and in a plain Python thread alike, with 1 or more BLAS threads).
-# After other QGIS tests of the suite the two agree (the test passes). Some process-wide state that the dock's run
-# path and qgis_process's start-up set changes the particle filter's path; a candidate is which GEOS shapely binds
-# to (plugin/shapely_loader.py). Not strict, since it depends on what ran before in the process.
-STATE_LEAK = pytest.mark.xfail(strict=False, reason="the first replays of a fresh process differ from later ones")
-
-
-@pytest.mark.parametrize("how", [pytest.param("processing.run", marks=STATE_LEAK),
-                                 pytest.param("qgis_process", marks=[pytest.mark.slow, STATE_LEAK])])
+@pytest.mark.parametrize("how", ["processing.run", pytest.param("qgis_process", marks=pytest.mark.slow)])
 def test_dock_and_batch_replays_are_identical(how, dock, edges, tmp_path):
     dock.set_inputs(trace=TRACE, edges=edges, output=tmp_path / "dock.gpkg", particles=PARTICLES, seed=SEED)
     task = run_and_wait(dock)
@@ -294,8 +298,17 @@ def test_dock_and_batch_replays_are_identical(how, dock, edges, tmp_path):
         assert values == batch_values, f"step {step}: {dict(zip(FIELDS, values))} vs {dict(zip(FIELDS, batch_values))}"
 
 
-
-
-
-
-
+def test_the_level_filter_leaves_the_replay_inputs_whole(dock, edges, tmp_path):
+    """The dock's *Current level only* once set the graph layer's subset string: the next dock replay, and
+    pednav:replay given that layer, then ran on the shown level's edges only (97 of the sample's 126) and gave
+    another trajectory (y .4116 instead of .2898 at step 0) for the same inputs and seed."""
+    count, source = edges.featureCount(), edges.source()
+    runs = []
+    for name in ("first", "second"):
+        dock.set_inputs(trace=TRACE, edges=edges, output=tmp_path / f"{name}.gpkg", particles=PARTICLES, seed=SEED)
+        task = run_and_wait(dock)
+        assert task.outcome is not None, task.error
+        assert dock.level_check.isChecked() and dock.level_filter.level is not None  # the filter is on
+        assert (edges.featureCount(), edges.source(), edges.subsetString()) == (count, source, "")
+        runs.append(trajectory(tmp_path / f"{name}.gpkg", "trajectory"))
+    assert runs[0] == runs[1]
