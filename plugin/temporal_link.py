@@ -21,7 +21,8 @@ class TemporalLink:
         self._syncing = False
 
     def set_steps(self, datetimes):
-        """Take the steps' QDateTimes; the controller's extent becomes the walk's, one frame ≈ one step."""
+        """Take the steps' QDateTimes; the controller's extent becomes the walk's, one frame ≈ one step, its range
+        cumulative (from the walk's start to the current frame)."""
         self.disconnect()
         controller = self.canvas.temporalController() if self.canvas is not None else None
         if not isinstance(controller, QgsTemporalNavigationObject) or not datetimes:
@@ -35,6 +36,7 @@ class TemporalLink:
         try:
             controller.setNavigationMode(QgsTemporalNavigationObject.Animated)
             controller.setFrameDuration(QgsInterval(frame_s))
+            controller.setTemporalRangeCumulative(True)  # the temporal layers show the walk so far, as the dock
             controller.setTemporalExtents(QgsDateTimeRange(start, end))
         finally:
             self._syncing = False

@@ -226,6 +226,7 @@ def test_the_dock_and_the_temporal_controller_move_together(dock, edges, project
     when = [d.toMSecsSinceEpoch() for d in step_datetimes(result.t, task.outcome.t0_unix)]
     extent = navigation.temporalExtents()
     assert extent.begin().toMSecsSinceEpoch() == when[0] and extent.end().toMSecsSinceEpoch() >= when[-1]
+    assert navigation.temporalRangeCumulative()  # the trajectory layer shows the walk so far, as the dock's tracks
 
     # dock → controller: the current frame holds the step's time
     dock.slider.setValue(120)
