@@ -18,6 +18,7 @@ class InstallDialog(QDialog):
         self.resize(720, 420)
         self.requirements = requirements
         self.succeeded = False
+        self.lines = []  # pip's output
         self._constraints = Path(tempfile.mkdtemp(prefix="pednav-pip-")) / "qgis-owned.txt"
         self.command = installer.pip_command(requirements, installer.qgis_python(), self._constraints,
                                              installer.externally_managed())
@@ -33,6 +34,7 @@ class InstallDialog(QDialog):
             layout.addWidget(widget)
 
     def _append(self, line):
+        self.lines.append(line)
         self.output.appendPlainText(line)
         QCoreApplication.processEvents()
 
@@ -48,6 +50,10 @@ class InstallDialog(QDialog):
         if self.succeeded:
             installer.refresh_import_paths()
             self.status.setText(self.tr("Installed. Restart QGIS so that every part of PedNav uses them."))
+        elif any("No module named pip" in line for line in self.lines):
+            self.status.setText(self.tr("QGIS's Python has no pip: install it (Debian/Ubuntu: sudo apt install "
+                                        "python3-pip; elsewhere: {0} -m ensurepip --user), then try again. Nothing "
+                                        "of QGIS was changed.").format(self.command[0]))
         else:
             self.status.setText(self.tr("pip failed (exit code {0}): see its output below. Nothing of QGIS was "
                                         "changed.").format(code))

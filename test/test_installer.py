@@ -52,9 +52,11 @@ class _FakePopen:
     calls = []
     code = 0
 
+    lines = ["Collecting networkx>=2.6\n", "Successfully installed networkx-3.6.1\n"]
+
     def __init__(self, command, **kwargs):
         self.calls.append(command)
-        self.stdout = iter(["Collecting networkx>=2.6\n", "Successfully installed networkx-3.6.1\n"])
+        self.stdout = iter(self.lines)
 
     def wait(self):
         return self.code
@@ -117,6 +119,13 @@ def test_failed_install_keeps_the_actions_greyed(qgis_app, qgis_iface, monkeypat
         assert not dialog.succeeded and "exit code 1" in dialog.status.text()
         assert not instance.actions[0].isEnabled() and not instance.actions[1].isEnabled()
         assert instance.opened == ["provider"] and not told
+
+
+def test_a_python_without_pip_is_told_how_to_get_it(qgis_app, qgis_iface, monkeypatch):
+    monkeypatch.setattr(_FakePopen, "lines", ["/usr/bin/python3: No module named pip\n"])
+    for instance, dialog, told in _install(qgis_iface, monkeypatch, code=1, missing_after=["networkx"]):
+        assert not dialog.succeeded and "python3-pip" in dialog.status.text()
+        assert not instance.actions[0].isEnabled() and not told
 
 
 def test_qgis_owned_packages_are_never_pip_installed(qgis_app, qgis_iface, monkeypatch):

@@ -45,6 +45,13 @@ def test_missing_dependency_is_named_with_install_hint():
     hint = dependencies.install_hint(absent)
     assert "no-such-package>=1" in hint and "pip install" in hint
     assert all(platform in hint for platform in ("Debian 12", "--break-system-packages", "OSGeo4W", "macOS"))
+    # lower bounds from requirements.txt, and QGIS's numpy/scipy/pyproj named at their versions: unpinned, pip
+    # upgraded numpy into the user site for the newest skops (numpy 1.26.4 over Debian 12's 1.24.2)
+    import numpy
+
+    hint = dependencies.install_hint(["networkx", "skops"])
+    assert '"networkx>=2.6" "skops>=0.11"' in hint and f'"numpy=={numpy.__version__}"' in hint
+    assert "python3-pip" in hint
 
 
 def test_plugin_without_dependencies_loads_and_warns(qgis_iface, monkeypatch):
