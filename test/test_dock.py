@@ -313,3 +313,51 @@ def test_the_level_filter_leaves_the_replay_inputs_whole(dock, edges, tmp_path):
         assert (edges.featureCount(), edges.source(), edges.subsetString()) == (count, source, "")
         runs.append(trajectory(tmp_path / f"{name}.gpkg", "trajectory"))
     assert runs[0] == runs[1]
+
+
+def test_the_level_rule_wraps_renderers_and_labels(qgis_app):
+    from qgis.core import (
+        QgsExpressionContextUtils,
+        QgsFeature,
+        QgsGeometry,
+        QgsPalLayerSettings,
+        QgsPointXY,
+        QgsProperty,
+        QgsRenderContext,
+        QgsRuleBasedLabeling,
+        QgsVectorLayer,
+        QgsVectorLayerSimpleLabeling,
+    )
+
+    from pednav.plugin.replay_canvas import labeling_showing, level_expression, renderer_showing
+
+    layer = QgsVectorLayer("Point?field=level:string&field=name:string", "pois", "memory")
+    features = []
+    for i, level in enumerate(["0", "1", "0;1", "2"]):
+        f = QgsFeature(layer.fields())
+        f.setAttributes([level, f"p{i}"])
+        f.setGeometry(QgsGeometry.fromPointXY(QgsPointXY(i, 0)))
+        features.append(f)
+    layer.dataProvider().addFeatures(features)
+    expression = level_expression(layer, 1.0)
+    renderer = renderer_showing(layer.renderer(), expression)
+    context = QgsRenderContext()
+    context.expressionContext().appendScopes(QgsExpressionContextUtils.globalProjectLayerScopes(layer))
+    renderer.startRender(context, layer.fields())
+    assert [f["level"] for f in layer.getFeatures() if renderer.willRenderFeature(f, context)] == ["1", "0;1"]
+    renderer.stopRender(context)
+
+    settings = QgsPalLayerSettings()
+    settings.fieldName = "name"
+    shown = labeling_showing(QgsVectorLayerSimpleLabeling(settings), expression)
+    assert shown.settings().dataDefinedProperties().property(QgsPalLayerSettings.Show).asExpression() == expression
+    properties = settings.dataDefinedProperties()
+    properties.setProperty(QgsPalLayerSettings.Show, QgsProperty.fromExpression('"name" <> \'p3\''))
+    settings.setDataDefinedProperties(properties)
+    both = labeling_showing(QgsVectorLayerSimpleLabeling(settings), expression)
+    assert both.settings().dataDefinedProperties().property(QgsPalLayerSettings.Show).asExpression() == \
+        f"(\"name\" <> 'p3') AND ({expression})"  # the layer's own rule is kept
+    root = QgsRuleBasedLabeling.Rule(None)
+    root.appendChild(QgsRuleBasedLabeling.Rule(QgsPalLayerSettings(settings)))
+    ruled = labeling_showing(QgsRuleBasedLabeling(root), expression)
+    assert [r.filterExpression() for r in ruled.rootRule().children()] == [expression]
