@@ -90,7 +90,7 @@ def test_poi_search_nearest_of_type_within_radius_and_level():
         POIDatabase.from_records([{"poi_id": 1, "type": "X", "x": 0, "y": 0}])
 
 
-def test_a_lift_is_found_on_the_current_level_first():
+def test_a_lift_is_found_on_the_current_level_only():
     # one shaft drawn on two floors: its 4th-floor POI is 3 cm nearer, the walker is on the 1st floor
     db = POIDatabase.from_records([
         {"poi_id": "e4", "type": "E", "level": "4", "x": 0.0, "y": 0.0},
@@ -99,8 +99,9 @@ def test_a_lift_is_found_on_the_current_level_first():
     ])
     assert db.nearest("E", -0.5, 0.0, 10.0, level=1)[0] == 1
     assert db.nearest("E", -0.5, 0.0, 10.0, level=4)[0] == 0
-    assert db.nearest("E", -0.5, 0.0, 10.0, level=2)[0] == 0  # no lift POI on this level: the nearest
-    assert db.nearest("E", 25.0, 0.0, 10.0, level=4)[0] == 2  # the one on this level is out of reach
+    # no lift POI on this level, or the one on it out of reach: none (a reset elsewhere would change the level)
+    assert db.nearest("E", -0.5, 0.0, 10.0, level=2) == (None, None)
+    assert db.nearest("E", 25.0, 0.0, 10.0, level=4) == (None, pytest.approx(25.0))
 
 
 def test_observer_returns_observations_and_records_every_candidate():

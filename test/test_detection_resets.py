@@ -17,7 +17,7 @@ from pednav.core.motion.detection import (
     POIObserver,
     check_vertical_speed,
 )
-from pednav.core.trace import SensorSeries
+from pednav.core.trace import SensorSeries, Steps
 
 X0, Y0 = 500000.0, 5930000.0
 PATH = [(X0, Y0), (X0 + 60, Y0), (X0 + 60, Y0 + 40), (X0, Y0 + 40)]
@@ -160,3 +160,56 @@ def test_a_reset_keeps_the_particles_already_at_the_poi():
     assert flt.reset_at(X0 + 70.0, Y0, 4.0, 0.0, keep_consistent=True)  # nobody there: re-initialised
     x, _, _, _ = flt.g.positions(flt.seg, flt.dp)
     assert np.abs(np.median(x) - (X0 + 70.0)) < 1.0 and 0.45 < np.mean(flt.delta == 1.0) < 0.55
+
+
+def lift_building():
+    """Two stacked floors: on level 1 a corridor east to a lift, and on levels 0 and 1 a corridor north from it;
+    the map's corner of level 1 is at the lift, level 0 has none."""
+    lift = (X0 + 30.0, Y0)
+    north = [lift, (X0 + 30.0, Y0 + 30.0)]
+    g = graph_from_lines([[(X0, Y0), lift], [lift, lift], north, north],
+                         kinds=["corridor", "elevator", "corridor", "corridor"],
+                         levels=[1.0, (0.0, 1.0), 0.0, 1.0], crs="EPSG:32632")
+    corner = POIDatabase.from_records([{"poi_id": "c1", "type": "Co", "level": "1", "x": lift[0], "y": lift[1]}])
+    return g, corner
+
+
+def test_a_reset_never_puts_the_cloud_back_on_the_level_a_lift_ride_left():
+    """The campus_tour regression (make demo, 2.01 → 14.51 m): a Co event passed just after a lift ride down,
+    decided after the first steps on the new floor, searched where the estimate was at the last step before the
+    event (before the ride, on level 1) and reset onto level 1's corner: the rest of the walk on the wrong floor.
+    A reset is applied on the filter's current level only, and a corner whose level is behind is rejected."""
+    g, corner = lift_building()
+    a, ta, _ = walk([(X0, Y0), (X0 + 29.5, Y0)], heading_noise=np.radians(2), rng=np.random.default_rng(1))
+    b, tb, _ = walk([(X0 + 30.0, Y0), (X0 + 30.0, Y0 + 25.0)], heading_noise=np.radians(2), t0=a.t[-1] + 20.0,
+                    rng=np.random.default_rng(2))
+    change = np.zeros(len(a) + len(b))
+    change[len(a)] = -1  # the barometer: one level down, counted at the first step after the ride
+    steps = Steps(t=np.r_[a.t, b.t], length=np.r_[a.length, b.length], frequency=np.r_[a.frequency, b.frequency],
+                  heading=np.r_[a.heading, b.heading], height=np.zeros(len(change)), level_change=change,
+                  sigma_heading=np.radians(1.0),
+                  meta={"vertical_segments": [{"t_start": a.t[-1] + 2.0, "t_end": a.t[-1] + 15.0,
+                                               "mode": "elevator"}]})
+    # the classifier's corner, passed after the ride ended and before the first step on level 0
+    cand = Candidate(float(b.t[3]), "Co", "Co", 1.0, 1.975, "class", event_t=float(b.t[0] - 0.5))
+    obs = POIObserver([cand], corner, DetectionParams(), steps=steps)
+    flt = GraphParticleFilter(GraphArrays.from_navgraph(g), FilterParams(), 1000, np.random.default_rng(3))
+    rec = flt.run(steps, (X0, Y0), 1.0, observer=obs)
+    (row,) = obs.detections
+    assert not row["accepted"] and rec["observations"].sum() == 0
+    assert (rec["level"][len(a):] == 0).all(), "a reset put the cloud back on the level the lift left"
+    truth = np.vstack([ta, tb])
+    assert np.hypot(rec["x"] - truth[:, 0], rec["y"] - truth[:, 1])[len(a) + 5:].mean() < 3.0
+
+
+def test_a_stairs_poi_is_searched_on_the_filter_level_only():
+    """A stacked flight's DS POI on level 1 lies 2 m away, this flight's on level 0 8 m away: the walker on
+    level 0 gets the level-0 one; with only the level-1 one there is no POI (a reset would change the level)."""
+    db = POIDatabase.from_records([{"poi_id": "up", "type": "DS", "level": "1", "x": X0 + 2.0, "y": Y0},
+                                   {"poi_id": "here", "type": "DS", "level": "0", "x": X0 + 8.0, "y": Y0},
+                                   {"poi_id": "e", "type": "E", "level": "1;2", "x": X0 + 1.0, "y": Y0}])
+    idx, dist = db.nearest("DS", X0, Y0, 10.0, level=0.0)
+    assert db.ids[idx] == "here" and dist == pytest.approx(8.0)
+    assert db.nearest("DS", X0, Y0, 5.0, level=0.0) == (None, pytest.approx(8.0))
+    assert db.nearest("E", X0, Y0, 10.0, level=0.0) == (None, None)  # the lift does not stop on level 0
+    assert db.ids[db.nearest("E", X0, Y0, 10.0, level=2.0)[0]] == "e"

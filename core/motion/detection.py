@@ -32,6 +32,7 @@ from .turns import detect_turns
 
 STEADY = ("NW", "US", "DS")  # regimes whose changes name stairs POIs
 CORNER_SOURCES = ("turns", "classifier", "both")  # where Co events come from (DetectionParams.corners)
+SAME_LEVEL_POIS = {"Co": "corner", "Do": "door"}  # passed on one level: searched where the walker was at the event
 
 #: Fields of a detections layer (one row per candidate, accepted or not).
 DETECTION_FIELDS = [("step", int), ("time", float), ("class", str), ("type", str), ("rho", float),
@@ -57,7 +58,6 @@ class DetectionParams:
     flight_span_s: float = 15.0  # the foot of a flight, where the climb has just begun)
     settle_s: float = 4.0  # a top/bottom is decided once the barometer stayed flat this long after it (landings)
     refractory_s: float = 6.0  # one event per class (or sequence) within this time
-    level_tolerance: float = 1.0  # |level − POI level| allowed for stairs POIs (E: its POI on the current level first)
     keep_consistent: bool = True  # a reset keeps the particles already within its radius, in proportion to their weight
     corners: str = "turns"  # Co events from: "turns" (PDR heading, core/motion/turns.py), "classifier", "both"
     turn_min_deg: float = 50.0  # |heading change| of a turn (the map's corners turn by > 60°)
@@ -341,29 +341,28 @@ class POIDatabase:
         out = np.where(arrive[rows, along] <= 45.0, signed, size)
         return np.nan_to_num(out, nan=0.0)
 
-    def nearest(self, poi_type, x, y, radius, level=np.nan, level_tolerance=1.0, turn=None):
-        """(index, distance) of the nearest POI of ``poi_type`` within ``radius`` on a compatible
-        level, or (None, distance to the nearest of that type or None).  ``turn``: (signed angle,
-        incoming direction, tolerance) in degrees: only corners turning like it (:meth:`corner_mismatch`)."""
+    def nearest(self, poi_type, x, y, radius, level=np.nan, turn=None):
+        """(index, distance) of the nearest POI of ``poi_type`` within ``radius`` on ``level`` (NaN: any), or
+        (None, distance to the nearest of that type on that level or None).  A POI on another level is never
+        returned: the barometer says which level the walker is on, and a reset there would contradict it.
+        ``turn``: (signed angle, incoming direction, tolerance) in degrees: only corners turning like it
+        (:meth:`corner_mismatch`)."""
         cand = np.flatnonzero(self.types == poi_type)
         if turn is not None and poi_type == "Co" and len(cand):
             cand = cand[self.corner_mismatch(cand, turn[0], turn[1]) <= turn[2]]
+        if np.isfinite(level):
+            cand = np.array([i for i in cand if not self.levels[i] or any(_same_level(lv, level)
+                                                                        for lv in self.levels[i])], dtype=int)
         if not len(cand):
             return None, None
         d = np.hypot(self.x[cand] - x, self.y[cand] - y)
-        if np.isfinite(level):
-            off = np.array([min((abs(lv - level) for lv in self.levels[i]), default=0.0) for i in cand])
-            if poi_type == "E":  # a lift serves several levels: its POI on the current level first, if in reach
-                keep = (off < 0.5) & (d <= radius)
-                if not keep.any():
-                    keep = np.ones(len(cand), dtype=bool)
-            else:
-                keep = off < (0.5 if poi_type in ("Co", "Do") else level_tolerance + 0.5)
-                if not keep.any():
-                    return None, None
-            cand, d = cand[keep], d[keep]
         k = int(np.argmin(d))
         return (int(cand[k]), float(d[k])) if d[k] <= radius else (None, float(d[k]))
+
+
+def _same_level(a, b):
+    """Two levels are one (NaN, unknown, agrees with any)."""
+    return not (np.isfinite(a) and np.isfinite(b)) or abs(float(a) - float(b)) < 0.5
 
 
 def _wrap_deg(a):
@@ -411,20 +410,22 @@ class POIObserver:
             if (cand.t if cand.event_t is None else cand.event_t) < self._history[0][0]:
                 continue  # passed before the replay's first step (a later START_TIME or start): not its event
             then_t = t if self.steps is None or cand.event_t is None else min(float(cand.event_t), t)
-            _, then_xy, then_level = self._at(then_t)
-            if cand.poi_type == "E":  # the ride goes on after the event: the lift on the level the filter is now on
-                then_level = level
+            seen_t, then_xy, then_level = self._at(then_t)
             heading_in = np.nan
             if cand.turn_start is not None:  # the estimate's direction of travel before the turn (its mean
                 t_in = min(float(cand.turn_start), t) - 0.5 * self.params.turn_side_s  # lags near a corner)
                 heading_in = _heading_between(self._at(t_in - 2 * self.params.turn_side_s)[1], self._at(t_in)[1])
-            row, idx = self.search(cand, step_index, then_xy, then_level, heading_in)
+            # the POI on the level the filter is on now (the barometer's count): a reset never changes the level
+            row, idx = self.search(cand, step_index, then_xy, level, heading_in)
             if idx is None:
                 continue
-            moved = self._vertical_between(then_t, t) if cand.poi_type == "Co" else None
-            if moved is not None:  # the corner's level is behind: a reset there would undo the level change
-                row.update(accepted=False, reason=f"a vertical move ({moved}) since the corner")
-                continue
+            if cand.poi_type in SAME_LEVEL_POIS:  # searched where the estimate was at its last step before the event
+                moved = self._vertical_between(min(seen_t, then_t), t)
+                if moved is not None or not _same_level(then_level, level):
+                    what = f"a vertical move ({moved})" if moved is not None else \
+                        f"a level change ({then_level:g} → {level:g})"
+                    row.update(accepted=False, reason=f"{what} since the {SAME_LEVEL_POIS[cand.poi_type]}")
+                    continue
             dx, dy = self._displacement(then_t, t)
             rx, ry = row["poi_x"] + dx, row["poi_y"] + dy
             jump = float(np.hypot(rx - estimate_xy[0], ry - estimate_xy[1]))
@@ -432,12 +433,10 @@ class POIObserver:
             if not jump <= self.params.radius_m:
                 row.update(accepted=False, reason=f"reset point {jump:.1f} m from the estimate > R")
                 continue
-            levels = self.pois.levels[idx]
-            lv = min(levels, key=lambda v: abs(v - level)) if levels and np.isfinite(level) else level
             # the POI is map-matched (POIDatabase.map_matched); the filter re-initialises on the graph near it
             spread = self.params.corner_reset_radius_m if cand.kind == "turn" else self.params.reset_radius_m
             radius = spread + 0.1 * float(np.hypot(dx, dy))
-            out.append(PositionObservation(step_index, rx, ry, radius, float(lv),
+            out.append(PositionObservation(step_index, rx, ry, radius, float(level),
                                            f"poi:{cand.poi_type}:{row['poi_id']}"))
         return out
 
@@ -481,7 +480,7 @@ class POIObserver:
         level = np.nan if level is None else float(level)
         turn = None if cand.angle is None else (cand.angle, heading_in, self.params.angle_tolerance_deg)
         idx, dist = self.pois.nearest(cand.poi_type, row["search_x"], row["search_y"], self.params.radius_m,
-                                      level, self.params.level_tolerance, turn)
+                                      level, turn)
         row["distance"] = dist
         if idx is None:
             like = "" if turn is None else f" turning {cand.angle:+.0f}° ± {turn[2]:g}°"
