@@ -213,6 +213,9 @@ def main():
     ap.add_argument("--classifier", action="store_true", help="also score the classifier's Co class "
                     "(model trained as bench/motion_replay.py does) and use its other POIs in the replay")
     ap.add_argument("--detail", action="store_true")
+    ap.add_argument("--turn-min-deg", type=float, help="DetectionParams.turn_min_deg (default: its default)")
+    ap.add_argument("--corner-max-jump", type=float, help="DetectionParams.corner_max_jump_m (default: its default)")
+    ap.add_argument("--walks", help="only the walks whose name contains one of these comma-separated words")
     args = ap.parse_args()
     if not DATA.is_dir():
         sys.exit(f"no real data at {DATA}")
@@ -220,13 +223,16 @@ def main():
     from pednav.core.pdr import run_pdr
 
     t0 = time.perf_counter()
-    params = DetectionParams()
+    given = {"turn_min_deg": args.turn_min_deg, "corner_max_jump_m": args.corner_max_jump}
+    params = DetectionParams(**{k: v for k, v in given.items() if v is not None})
     model = None
     if args.classifier:
         from motion_replay import train
 
         model = train(8, 100)
     all_walks = walks(args.sim_walks)
+    if args.walks:
+        all_walks = [w for w in all_walks if any(word in w[0] for word in args.walks.split(","))]
     maps = sites({s for *_, s in all_walks if s is not None})
     print("maps: " + ", ".join(f"{k}: {g.n_edges} edges, {int(np.sum(p.types == 'Co'))} Co POIs"
                                 for k, (g, p) in maps.items()))
@@ -270,8 +276,8 @@ def main():
                 print(f"{label}: {n_true} true turns, {n_det} {what}, precision "
                       f"{fmt(tp_p / n_det if n_det else np.nan)}, recall {fmt(tp_r / n_true if n_true else np.nan)} "
                       "(pooled)")
-    print(f"({time.perf_counter() - t0:.0f} s; R = {params.radius_m:g} m, seeds {args.seeds}, "
-          f"{args.particles} particles)")
+    print(f"({time.perf_counter() - t0:.0f} s; R = {params.radius_m:g} m, turn_min_deg {params.turn_min_deg:g}, "
+          f"corner_max_jump_m {params.corner_max_jump_m:g}, seeds {args.seeds}, {args.particles} particles)")
 
 
 if __name__ == "__main__":

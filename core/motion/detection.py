@@ -52,6 +52,8 @@ class DetectionParams:
     radius_m: float = 10.0  # R: POI search radius around the propagated position
     reset_radius_m: float = 1.5  # spread of the re-initialised particles around the map-matched POI
     corner_reset_radius_m: float = 6.0  # the same for a turn (SIMULATED walks): corner POIs are 2–6 m off the turn
+    corner_max_jump_m: float = 8.0  # a turn's corner reset point farther than this from the estimate disagrees
+    # with the cloud (corners are ambiguous and placed 2–6 m off the turn): rejected (SIMULATED campus walks 0–3)
     max_match_m: float = 3.0  # a POI farther than this from every graph edge of its level is not used
     lift_speed_mps: float = 0.35  # an E event needs this barometric vertical speed (stairs climb slower)
     flight_rise_m: float = 1.5  # a top/bottom of stairs needs this height change over flight_span_s (30 % at
@@ -60,7 +62,7 @@ class DetectionParams:
     refractory_s: float = 6.0  # one event per class (or sequence) within this time
     keep_consistent: bool = True  # a reset keeps the particles already within its radius, in proportion to their weight
     corners: str = "turns"  # Co events from: "turns" (PDR heading, core/motion/turns.py), "classifier", "both"
-    turn_min_deg: float = 50.0  # |heading change| of a turn (the map's corners turn by > 60°)
+    turn_min_deg: float = 40.0  # |heading change| of a turn (map corners turn by > 60°; walkers cut them)
     turn_rate_deg_s: float = 25.0  # a turn is a run of heading rate above this
     turn_join_s: float = 1.0  # runs closer than this are one turn
     turn_side_s: float = 2.5  # heading before / after a turn: steps within this span of it
@@ -73,7 +75,7 @@ class DetectionParams:
     def extra_checks(self):
         """The ranges checked when the settings are made (see :func:`~pednav.core.parameters.settings`)."""
         ranges = {"hop_s": POSITIVE, "radius_m": POSITIVE, "reset_radius_m": POSITIVE,
-                  "corner_reset_radius_m": POSITIVE, "max_match_m": POSITIVE,
+                  "corner_reset_radius_m": POSITIVE, "corner_max_jump_m": POSITIVE, "max_match_m": POSITIVE,
                   "rho_band": Range(0, 1, hi_open=True), "confirm": Range(1), "corners": OneOf(CORNER_SOURCES),
                   "turn_min_deg": POSITIVE, "turn_rate_deg_s": POSITIVE, "turn_side_s": POSITIVE,
                   "turn_smooth_s": POSITIVE, "turn_grid_s": POSITIVE, "angle_tolerance_deg": POSITIVE,
@@ -432,6 +434,10 @@ class POIObserver:
             row["jump"] = jump
             if not jump <= self.params.radius_m:
                 row.update(accepted=False, reason=f"reset point {jump:.1f} m from the estimate > R")
+                continue
+            if cand.kind == "turn" and jump > self.params.corner_max_jump_m:
+                row.update(accepted=False, reason=f"corner reset point {jump:.1f} m from the estimate > "
+                                                  f"{self.params.corner_max_jump_m:g} m: it disagrees with the cloud")
                 continue
             # the POI is map-matched (POIDatabase.map_matched); the filter re-initialises on the graph near it
             spread = self.params.corner_reset_radius_m if cand.kind == "turn" else self.params.reset_radius_m
