@@ -202,3 +202,28 @@ def test_a_replay_started_after_a_turn_does_not_reset_at_it():
     i = int(np.searchsorted(steps.t, later.t[0]))
     flt.run(later, tuple(walk(PATH, rng=np.random.default_rng(5))[1][i]), observer=obs)
     assert [r["poi_id"] for r in obs.detections] == ["c2"]  # c1 was passed before the first step
+
+
+def test_corners_cut_by_the_walker_are_turns():
+    """Microsoft trace b57090: the walker cuts a zigzag's 73–98° corners, the PDR heading turns by 45–53°, 4–6 s
+    apart. Such turns count from turn_min_deg = 40° (with 50° most were lost)."""
+    for seed in (5, 7):
+        t, heading, centres = heading_walk([46.0, -53.0, 47.0], leg_s=4.0, seed=seed)
+        turns = [tr for tr in detect_turns(t, heading, DetectionParams()) if tr.confidence >= 0.5]
+        assert [tr.t for tr in turns] == pytest.approx(centres, abs=1.0)
+        assert np.sign([tr.angle for tr in turns]).tolist() == [1.0, -1.0, 1.0]
+
+
+def test_a_turn_corner_far_from_the_estimate_is_not_a_reset():
+    """The map's corner of the first turn is drawn 9 m up the next corridor (within R = 12 m, turning the same
+    way): its reset point disagrees with the cloud (> corner_max_jump_m), so it is rejected; the second is used."""
+    steps, _, _ = walk(PATH, heading_noise=np.radians(3), rng=np.random.default_rng(5))
+    db = corner_db()
+    db.y[0] += 9.0
+    params = DetectionParams(radius_m=12.0)
+    obs = POIObserver(candidates_for(None, None, params, steps), db, params, steps=steps)
+    _, rec = replay(steps, obs)
+    first, second = obs.detections
+    assert first["poi_id"] == "c1" and not first["accepted"] and first["jump"] > params.corner_max_jump_m
+    assert "disagrees with the cloud" in first["reason"]
+    assert second["poi_id"] == "c2" and second["accepted"] and rec["observations"].sum() == 1
