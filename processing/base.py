@@ -4,6 +4,7 @@ staged and renamed into place only when the whole run succeeded, see
 docs/data_safety.md) and conversion between QGIS features and the plain
 records of :mod:`pednav.core.features`.  No algorithm logic lives here."""
 
+import html
 import math
 import os
 import re
@@ -19,6 +20,7 @@ import shapely
 from pyproj import CRS
 from qgis.core import (
     Qgis,
+    QgsApplication,
     QgsCoordinateReferenceSystem,
     QgsFeature,
     QgsFeatureSink,
@@ -49,6 +51,12 @@ ICON = Path(__file__).resolve().parent.parent / "resources" / "icons" / "pednav.
 GROUP_DOCS = {"maps": "maps.md", "graphs": "maps.md", "traces": "traces.md", "navigation": "filter.md",
               "motion": "motion.md"}
 HOMEPAGE = plugin_metadata().get("homepage", "").rstrip("/")
+#: The parts of an algorithm's help (class attributes), in the order shown, with their headings.  DOES: one or
+#: two sentences, what the user gets it for; GIVE: the inputs that matter, in the dialog's order; GET: the
+#: outputs; NOTES (optional): defaults that matter, pitfalls; METHOD: how it works and the thesis references, last.
+#: A part is a paragraph (str) or a list of items (tuple).
+HELP_PARTS = (("DOES", "What it does"), ("GIVE", "What to give it"), ("GET", "What you get"),
+              ("NOTES", "Good to know"), ("METHOD", "Method and thesis references"))
 VARIANT_TYPES = {int: QVariant.LongLong, float: QVariant.Double, str: QVariant.String, bool: QVariant.Bool,
             "datetime": QVariant.DateTime}
 
@@ -69,7 +77,12 @@ class PedNavAlgorithm(QgsProcessingAlgorithm):
     DISPLAY_NAME = ""
     GROUP = ""
     GROUP_ID = ""
-    HELP = ""
+    HELP = ""  # a plain help, for an algorithm that declares no help parts (HELP_PARTS)
+    DOES = ""
+    GIVE = ()
+    GET = ()
+    NOTES = ()
+    METHOD = ""
     TAGS = ()
 
     def __init_subclass__(cls, **kwargs):
@@ -107,8 +120,27 @@ class PedNavAlgorithm(QgsProcessingAlgorithm):
     def tags(self):
         return [self.tr(t) for t in self.TAGS]
 
+    def help_parts(self):
+        """[(heading, [paragraph] or items, is a list)] of the help parts the algorithm declares, translated."""
+        parts = []
+        for attribute, heading in HELP_PARTS:
+            part = getattr(self, attribute)
+            if part:
+                items = [part] if isinstance(part, str) else list(part)
+                parts.append((self.tr(heading), [self.tr(item) for item in items], not isinstance(part, str)))
+        return parts
+
     def shortHelpString(self):
-        return self.tr(self.HELP)
+        """The help parts as HTML for the help panel, as plain text for ``qgis_process help``; else ``HELP``."""
+        if not self.DOES:
+            return self.tr(self.HELP)
+        if QgsApplication.platform() == "qgis_process":  # its help prints the short description (DOES) just above
+            return "\n" + render_help(self.help_parts()[1:], as_html=False)
+        return render_help(self.help_parts())
+
+    def shortDescription(self):
+        """The toolbox tooltip: what the algorithm does."""
+        return self.tr(self.DOES)
 
     def helpUrl(self):
         """The documentation page of the algorithm's group (docs/ of the home page in metadata.txt)."""
@@ -164,6 +196,21 @@ class PedNavAlgorithm(QgsProcessingAlgorithm):
             layer_like = definition.type() in ("source", "vector", "raster", "layer", "multilayer", "file")
             (inputs if layer_like else values)[f"{definition.description()} ({definition.name()})"] = text
         return ReportContext(inputs, values, {"PedNav": plugin_metadata()["version"], "QGIS": Qgis.QGIS_VERSION})
+
+
+def render_help(parts, as_html=True):
+    """``parts`` (:meth:`PedNavAlgorithm.help_parts`) as HTML on one line (the help panel makes a paragraph of every
+    line), or as plain text with the headings underlined and the items as dashes."""
+    if not as_html:
+        return "\n\n".join(f"{heading}\n{'-' * len(heading)}\n"
+                             + "\n".join(f"- {item}" if is_list else item for item in items)
+                             for heading, items, is_list in parts)
+    blocks = []
+    for heading, items, is_list in parts:
+        items = [html.escape(item, quote=False) for item in items]
+        body = "<ul>" + "".join(f"<li>{item}</li>" for item in items) + "</ul>" if is_list else f"<p>{items[0]}</p>"
+        blocks.append(f"<h3>{html.escape(heading, quote=False)}</h3>{body}")
+    return "".join(blocks)
 
 
 def progress_callback(feedback, start=0.0, end=100.0):
