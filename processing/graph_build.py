@@ -11,17 +11,23 @@ from .algorithms._maps_io import (
 )
 from .base import PedNavAlgorithm, progress_callback
 
-GRAPH_HELP = (
-    "\n\nProfiles: comma-separated names from the profile table (default: all of resources/profiles.csv: "
-    "pedestrian, wheelchair, rollator, crutches, white_cane, accompanied, stroller); Profile table: your own "
-    "CSV with the same columns (profile, label, min_width, penalty_1, penalty_2, then one column per obstacle "
-    "kind with its impact 0-3).\n"
-    "Outputs: nodes (node_id, kind, level, ref) and edges (id, node_a, node_b oriented A→B, length, azimuth "
-    "in degrees from grid north A→B, scene_id, kind, indoor, level_from, level_to, sigma_heading (deg), "
-    "sigma_pos (m), graph_type, oneway (+1 only A→B, -1 only B→A, 0 both: escalators and moving walkways "
-    "from the scenes' conveying field), cost_<profile> with NULL = impassable, width, obstacles), in the project "
-    "CRS. Save them to a GeoPackage: PedNav's core loads the edge layer without QGIS "
-    "(NavGraph.from_edge_features)."
+#: The inputs and outputs every graph builder shares (its help lists them around its own parameters).
+GRAPH_INPUTS = (
+    "Scenes and portals: the outputs of Import OSM, Import CAD plan or Import floor plan "
+    "(merge several levels first).",
+    "Mobility profiles: comma-separated names from the profile table (default: all of resources/profiles.csv: "
+    "pedestrian, wheelchair, rollator, crutches, white_cane, accompanied, stroller). Profile table: your own CSV "
+    "with the same columns (profile, label, min_width, penalty_1, penalty_2, then one column per obstacle kind "
+    "with its impact 0-3).",
+)
+GRAPH_OUTPUTS = (
+    "Graph nodes: node_id, kind, level, ref.",
+    "Graph edges: id, node_a, node_b (oriented A→B), length, azimuth (degrees from grid north, A→B), scene_id, "
+    "kind, indoor, level_from, level_to, sigma_heading (deg), sigma_pos (m), graph_type, oneway (+1 only A→B, "
+    "-1 only B→A, 0 both: escalators and moving walkways, from the scenes' conveying field), cost_<profile> "
+    "(NULL = impassable), width, obstacles.",
+    "Both in the project CRS. Save them to a GeoPackage: PedNav's core loads the edge layer without QGIS "
+    "(NavGraph.from_edge_features); Replay a walk with the particle filter and Plan accessible route take it.",
 )
 
 

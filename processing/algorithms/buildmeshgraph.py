@@ -3,7 +3,7 @@
 from qgis.core import QgsProcessingParameterEnum, QgsProcessingParameterNumber
 
 from ...core.graphs.mesh import SHAPES, build_mesh_graph
-from ..graph_build import GRAPH_HELP, GraphBuildAlgorithm
+from ..graph_build import GRAPH_INPUTS, GRAPH_OUTPUTS, GraphBuildAlgorithm
 
 
 class BuildMeshGraph(GraphBuildAlgorithm):
@@ -13,13 +13,19 @@ class BuildMeshGraph(GraphBuildAlgorithm):
     ALG_ID = "buildmeshgraph"
     DISPLAY_NAME = "Build mesh graph"
     TAGS = ("graph", "mesh", "grid", "hexagonal", "square", "baseline")
-    HELP = (
-        "Builds a regular mesh network on the same scenes as the portal graph, for comparison (thesis "
-        "§III.2.2, Figure 29; §VI.2.2.2): cell centres of a square or hexagonal grid of CELL_SIZE inside each "
-        "scene are nodes, joined to their 8 (square) or 6 (hexagonal) neighbours when the segment stays in "
-        "the scene; each portal joins the cell centres it sees within 1.5 cells in each of its scenes; scenes "
-        "too small for a cell join their portals directly. Vertical edges are those of the portal graph.\n\n"
-        "Cell size (m, default 1.0); Shape: square or hex." + GRAPH_HELP
+    DOES = ("Builds a regular mesh network (square or hexagonal cells) on the same scenes as the portal graph, to "
+            "compare the two graphs in a replay.")
+    GIVE = GRAPH_INPUTS + (
+        "Cell size (m, default 1.0).",
+        "Cell shape: square (8 neighbours) or hex (6 neighbours).",
+    )
+    GET = GRAPH_OUTPUTS
+    NOTES = ("Scenes too small for a cell join their portals directly. Vertical edges (stairs, elevators) are "
+             "those of the portal graph.",)
+    METHOD = (
+        "Thesis §III.2.2, Figure 29; §VI.2.2.2. The cell centres of a grid of CELL_SIZE inside each scene are "
+        "nodes, joined to their 8 (square) or 6 (hexagonal) neighbours when the segment stays in the scene; each "
+        "portal joins the cell centres it sees within 1.5 cells in each of its scenes."
     )
 
     def add_graph_params(self):

@@ -40,19 +40,21 @@ class CheckLayers(PedNavAlgorithm):
     GROUP = "Maps"
     GROUP_ID = "maps"
     TAGS = ("check", "validity", "osm", "indoor", "crs")
-    HELP = (
-        "Checks vector layers before a graph is built from them.\n\n"
-        "For every input layer it reports the CRS, the number of features and their geometry types, "
-        "the invalid geometries (feature id and the GEOS reason), the empty and null geometries, and "
-        "which navigation tags the layer carries (indoor, level, repeat_on, door, entrance, highway, "
-        "stairs, elevator, building, ...), with the most common values. Tags packed by GDAL into the "
-        "OSM 'other_tags' field are read too.\n\n"
-        "Input layers: any vector layers (for an .osm file add its 'multipolygons', 'lines' and "
-        "'points' sub-layers).\n"
-        "Report: an HTML page.\nSummary table: one row per layer.\n"
-        "Problems table: one row per invalid, empty or null geometry.\n"
-        "Nothing is modified."
+    DOES = ("Checks vector layers before a graph is built from them: CRS, geometry problems and the navigation "
+            "tags they carry. Nothing is modified.")
+    GIVE = (
+        "Input layers: any vector layers (for an .osm file add its 'multipolygons', 'lines' and 'points' "
+        "sub-layers).",
     )
+    GET = (
+        "Report: an HTML page. For every layer: the CRS, the number of features and their geometry types, the "
+        "invalid geometries (feature id and the GEOS reason), the empty and null geometries, and which navigation "
+        "tags it carries (indoor, level, repeat_on, door, entrance, highway, stairs, elevator, building, ...) with "
+        "their most common values.",
+        "Layer summary: one row per layer.",
+        "Geometry problems: one row per invalid, empty or null geometry.",
+    )
+    NOTES = ("Tags packed by GDAL into the OSM 'other_tags' field are read too.",)
 
     def initAlgorithm(self, config=None):
         self.addParameter(QgsProcessingParameterMultipleLayers(

@@ -26,17 +26,25 @@ class CheckGraph(PedNavAlgorithm):
     GROUP = "Maps"
     GROUP_ID = "maps"
     TAGS = ("qa", "check", "quality", "cartographer", "components", "flight", "lift", "portal")
-    HELP = (
-        "A QA report for cartographers on an imported map (scenes + portals) and the graph built from it: "
-        "one point feature per problem (fid, level, kind, ref = portal / scene / node / edge id, reason), to "
-        "zoom to and fix, and an HTML summary (counts per level and kind, then every problem).\n\n"
-        "Kinds: part (a connected part of a level's horizontal graph other than its largest: size and the "
-        "largest's), unreachable_scene (no portal and no edge), portal_onto_nothing (a portal opening only "
-        "onto stairs / a shaft, or onto nothing), flight_end (a two-level flight without one end portal on "
-        "each level), lift_level (a level of a shaft's range with no door), inferred_opening (a room opening "
-        "the OSM importer inferred: no door mapped).\n\n"
-        "Scenes / Portals: layers from importosm, importcad or importplan. Edges / Nodes: the graph built "
-        "from them. Nothing is modified."
+    DOES = ("A QA report for cartographers on an imported map and the graph built from it: one point per "
+            "problem, to zoom to and fix. Nothing is modified.")
+    GIVE = (
+        "Scenes / Portals: layers from Import OSM, Import CAD plan or Import floor plan.",
+        "Graph edges / Graph nodes: the graph built from them.",
+    )
+    GET = (
+        "Map problems: one point per problem with fid, level, kind, ref (the portal / scene / node / edge id) and "
+        "reason.",
+        "QA report: an HTML summary (counts per level and kind, then every problem).",
+    )
+    NOTES = (
+        "kind part: a connected part of a level's horizontal graph other than its largest (its size and the "
+        "largest's).",
+        "kind unreachable_scene: a scene with no portal and no edge.",
+        "kind portal_onto_nothing: a portal opening only onto stairs / a shaft, or onto nothing.",
+        "kind flight_end: a two-level flight without one end portal on each level.",
+        "kind lift_level: a level of a shaft's range with no door.",
+        "kind inferred_opening: a room opening the OSM importer inferred (no door mapped).",
     )
 
     def initAlgorithm(self, config=None):

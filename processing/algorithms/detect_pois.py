@@ -62,31 +62,39 @@ class DetectPois(PedNavAlgorithm):
     GROUP = "Motion recognition"
     GROUP_ID = "motion"
     TAGS = ("poi", "stairs", "elevator", "door", "corner", "detection", "motion")
-    HELP = (
-        "Online POI detection (thesis §IV.4.6, §V.3.5, Figure 56) over a whole trace, without the filter.\n\n"
-        "The signal is cut into windows of each length the model was trained with (1.5 s) and of the mean "
-        "duration of its variable classes (corners, doors), every HOP s; each window is classified and weighed "
-        "by ρ = t_window / t_mean(class) (E. 76), rejected outside [1 − RHO_BAND, 1 + RHO_BAND]. A class names a "
-        "POI directly (Co → Co, EU/ED → E, Do_Entry/Do_Exit → Do) after CONFIRM consecutive windows, or a "
-        "sequence does (NW then US = bottom of stairs DS, US then NW = top US, NW then DS = top US, DS then NW = "
-        "bottom DS); Static gives nothing. The nearest POI of that type within RADIUS m (R) of the searched "
-        "position is then looked up.\n\n"
-        "CORNERS: where corner (Co) events come from. turns (default): the turns of the PDR heading (a heading "
-        "change of 50° or more within seconds, walking before and after, not on stairs or in a lift), with "
-        "their signed angle (+ right) and a confidence; a turn matches only a map corner whose angle (field "
-        "angle) is within 35° of it, turning to the same side (fields arm_a / arm_b) when the direction of "
-        "travel is known. classifier: the model's Co class (it found no corner on the real walks: "
-        "docs/motion.md, Corners); both: the two, a classifier corner near a turn being that turn.\n\n"
-        "INPUT: a trace file or folder. MODEL: a .skops model from pednav:trainmotionmodel (the trace must carry "
-        "the model's sensors); optional with CORNERS=turns (corners only). POIS: the POI layer (fields poi_id, "
-        "type Co/US/DS/E/Do, level, source, x, y; corners angle, arm_a, arm_b, as pednav:extractpois writes).\n"
-        "POSITIONS: where to search: the trace's reference, a point-launched PDR track from the first GNSS "
-        "fix, or auto (reference when present). In pednav:replay the propagated filter position is used "
-        "instead.\n\n"
-        "OUTPUT_DETECTIONS: one point per candidate, accepted or rejected (at the POI when one was found, else "
-        "at the searched position): time, class, type, ρ, window length, searched position, POI found, poi_id, "
-        "distance, accepted, jump size and the reason, and for turns their angle, confidence and the matched "
-        "corner's angle — analysts need to see the false positives."
+    DOES = ("Finds where a walk passes points of interest (corners, stairs ends, elevators, doors) from its sensor "
+            "signal and the POI layer, over the whole trace and without the particle filter: to see what the POI "
+            "resets of a replay would use, false positives included.")
+    GIVE = (
+        "Trace file or folder (INPUT).",
+        "Motion model: a .skops model from Train motion model (the trace must carry the model's sensors); optional "
+        "when corners come from turns (corners only).",
+        "POI layer: from Extract POIs from the map (fields poi_id, type Co/US/DS/E/Do, level, source, x, y; for "
+        "corners angle, arm_a, arm_b).",
+        "Searched positions: where to search: the trace's reference, a PDR track launched from the first GNSS "
+        "fix, or auto (the reference when present). In a replay the filter's position is used instead.",
+        "Search radius R (m): the nearest POI of the detected type within it is taken.",
+        "Window-length tolerance ρ, hop between windows (s), windows to confirm: see Method.",
+        "Corners from: turns (default): the turns of the PDR heading (a change of 50° or more within seconds, "
+        "walking before and after, not on stairs or in a lift), matched only to a map corner whose angle is within "
+        "35° of the turn, turning to the same side (fields arm_a / arm_b) when the direction of travel is known; "
+        "classifier: the model's Co class (it found no corner on the real walks: docs/motion.md, Corners); both: "
+        "the two, a classifier corner near a turn being that turn.",
+    )
+    GET = (
+        "POI detections: one point per candidate, accepted or rejected (at the POI when one was found, else at the "
+        "searched position): time, class, type, ρ, window length, searched position, POI found, poi_id, distance, "
+        "accepted, jump size and the reason; for turns their signed angle (+ right), confidence and the matched "
+        "corner's angle.",
+    )
+    METHOD = (
+        "Thesis §IV.4.6, §V.3.5, Figure 56. The signal is cut into windows of each length the model was trained "
+        "with (1.5 s) and of the mean duration of its variable classes (corners, doors), every HOP s; each window "
+        "is classified and weighed by ρ = t_window / t_mean(class) (E. 76), rejected outside "
+        "[1 − RHO_BAND, 1 + RHO_BAND]. A class names a POI directly (Co → Co, EU/ED → E, Do_Entry/Do_Exit → Do) "
+        "after CONFIRM consecutive windows, or a sequence does (NW then US = bottom of stairs DS, US then NW = top "
+        "US, NW then DS = top US, DS then NW = bottom DS); Static gives nothing. The nearest POI of that type "
+        "within RADIUS (R) of the searched position is then looked up."
     )
 
     def initAlgorithm(self, config=None):
@@ -101,7 +109,7 @@ class DetectPois(PedNavAlgorithm):
                                                      POSITION_SOURCES, defaultValue=0))
         for name, label, value, kind in (
                 (self.RADIUS, "Search radius R (m)", d.radius_m, QgsProcessingParameterNumber.Double),
-                (self.RHO_BAND, "ρ rejection band", d.rho_band, QgsProcessingParameterNumber.Double),
+                (self.RHO_BAND, "Window-length tolerance ρ (±)", d.rho_band, QgsProcessingParameterNumber.Double),
                 (self.HOP, "Hop between windows (s)", d.hop_s, QgsProcessingParameterNumber.Double),
                 (self.CONFIRM, "Windows to confirm", d.confirm, QgsProcessingParameterNumber.Integer)):
             self.addParameter(QgsProcessingParameterNumber(name, self.tr(label), kind, value, minValue=0))

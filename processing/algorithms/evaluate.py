@@ -59,23 +59,29 @@ class Evaluate(PedNavAlgorithm):
     GROUP = "Navigation"
     GROUP_ID = "navigation"
     TAGS = ("error", "ground truth", "statistics", "ipin", "trajectory")
-    HELP = (
-        "Compares trajectory point layers (e.g. the OUTPUT_TRAJECTORY of pednav:replay, from several graphs, "
-        "traces or settings) with a reference (thesis §VI.2).\n\n"
-        "INPUT: point layers with a time field (seconds on the trace's clock) and optionally a level field.\n"
-        "TIME_FIELD / LEVEL_FIELD: their names (default 'time' and 'level'; empty LEVEL_FIELD: no floors; a "
-        "layer without the default 'level' field, e.g. pednav:pdr's steps of a walk with no known start "
-        "level, is evaluated without floors, and the log and report say so).\n"
-        "REFERENCE: a file with reference positions (a trace with its reference, e.g. IPIN POSI, or GPX), or "
-        "REFERENCE_LAYER: a point layer with REFERENCE_TIME_FIELD (and 'level' when present).\n"
-        "A dense reference is interpolated at the trajectory times; landmarks (IPIN POSI) are matched at "
-        "their own times. Layers are reprojected to the reference's metric CRS.\n\n"
-        "OUTPUT_TABLE: one row per layer: n, mean, median, RMSE, 75th and 95th percentile, max of the "
-        "planimetric error (m), floor_checked (points with a floor on both sides), wrong_floor (those of "
-        "them on another floor) and the IPIN score (75th percentile of error + "
-        "15 m per wrong floor). OUTPUT_REPORT: HTML with the error histograms (Figure 98), box plots "
-        "(Figure 104), errors over time and the map."
+    DOES = ("Measures how far trajectories are from a reference (error statistics, wrong floors, IPIN score), to "
+            "compare graphs, traces or settings, e.g. the filtered trajectories of several replays.")
+    GIVE = (
+        "Trajectory layers: point layers with a time field (seconds on the trace's clock) and optionally a level "
+        "field, e.g. the Filtered trajectory of Replay a walk.",
+        "Time field / Level field: their names (default 'time' and 'level'; an empty level field: no floors). A "
+        "layer without the default 'level' field (e.g. the PDR steps of a walk with no known start level) is "
+        "evaluated without floors; the log and report say so.",
+        "Reference file: reference positions (a trace with its reference, e.g. IPIN POSI, or GPX); or Reference "
+        "point layer with its Reference time field (and 'level' when present).",
     )
+    GET = (
+        "Error statistics: one row per layer: n, mean, median, RMSE, 75th and 95th percentile and max of the "
+        "planimetric error (m), floor_checked (points with a floor on both sides), wrong_floor (those of them on "
+        "another floor) and the IPIN score (75th percentile of the error + 15 m per wrong floor).",
+        "Report: HTML with the error histograms, box plots, errors over time and the map.",
+    )
+    NOTES = (
+        "A dense reference is interpolated at the trajectory times; landmarks (IPIN POSI) are matched at their own "
+        "times.",
+        "Layers are reprojected to the reference's metric CRS.",
+    )
+    METHOD = "Thesis §VI.2; the report's histograms and box plots are those of Figures 98 and 104."
 
     def initAlgorithm(self, config=None):
         self.addParameter(QgsProcessingParameterMultipleLayers(

@@ -33,17 +33,22 @@ class EvaluateMotionModel(PedNavAlgorithm):
     GROUP = "Motion recognition"
     GROUP_ID = "motion"
     TAGS = ("classification", "validation", "confusion matrix", "accuracy")
-    HELP = (
-        "Scores a model written by pednav:trainmotionmodel on labelled traces (for instance traces never seen "
-        "in training), as the thesis reports it (§VI.1.2).\n\n"
-        "MODEL: the .skops model file (refused when its feature definition or classes differ from this code's, "
-        "or when it holds types outside the allow-list).\n"
-        "INPUT: labelled data, paths separated by ';' (set folders or trace files, see pednav:trainmotionmodel); "
-        "traces lacking a channel of the model are left out and reported. LABELS (optional): a labels CSV.\n\n"
-        "OUTPUT_TABLE: one row per class (and per merged class: Do = Do_Entry+Do_Exit, E = EU+ED) with the "
-        "number of true windows, sensitivity and precision (NULL where undefined); the log gives OA and the "
-        "geometric macro-means. OUTPUT_REPORT (optional): HTML with the tables and the confusion matrix."
+    DOES = ("Scores a motion model from Train motion model on labelled traces, for instance traces it never saw in "
+            "training: sensitivity and precision per class.")
+    GIVE = (
+        "Model file: the .skops model (refused when its feature definition or classes differ from this code's, or "
+        "when it holds types outside the allow-list).",
+        "Labelled data: paths separated by ';' (set folders or trace files, as for Train motion model); traces "
+        "lacking a channel of the model are left out and reported.",
+        "Labels CSV (optional).",
     )
+    GET = (
+        "Scores per class: one row per class (and per merged class: Do = Do_Entry+Do_Exit, E = EU+ED) with the "
+        "number of true windows, sensitivity and precision (NULL where undefined). The log gives the overall "
+        "accuracy (OA) and the geometric macro-means.",
+        "Report (optional): HTML with the tables and the confusion matrix.",
+    )
+    METHOD = "Thesis §VI.1.2: the scores as the thesis reports them."
 
     def initAlgorithm(self, config=None):
         self.addParameter(QgsProcessingParameterFile(self.MODEL, self.tr("Model file"), extension="skops"))

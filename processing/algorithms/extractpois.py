@@ -20,25 +20,33 @@ class ExtractPois(PedNavAlgorithm):
     GROUP = "Maps"
     GROUP_ID = "maps"
     TAGS = ("poi", "corner", "stairs", "elevator", "door", "landmark")
-    HELP = (
-        "Builds the POI database of the thesis (§IV.4.2.1, Table 5) from scenes, portals and a navigation "
-        "graph:\n"
-        "E: centre of each elevator shaft, one per level it serves: every level the graph's elevator edges "
-        "reach (a shaft drawn on each floor plan, even labelled as a room on some, is one lift) or where a "
-        "portal opens into it; centres closer than 1.5 m on one level are one shaft;\n"
-        "US / DS: top / bottom of stairs: the upper / lower end of every vertical stairs edge, with the "
-        "level of that end, and the top / bottom ends of flights oriented by incline (a bottom only on the "
-        "lowest level of its flight, a top only on the highest; an edge end that is an oriented end of the "
-        "other kind is not used);\n"
-        "Do: each building entrance (centre of the threshold);\n"
-        "Co: corners where the walkable direction turns by more than CORNER_ANGLE (default 60°) along "
-        "corridors, halls, footways and sidewalks: bends of the edge polylines (they bend at obstacle "
-        "corners) and graph nodes joining two such edges. On each level the two closest corners are merged "
-        f"until none is closer than CORNER_MERGE (default {DEFAULT_CORNER_MERGE:g} m, at most "
-        f"{MAX_CORNER_MERGE:g} m; 0 keeps them all): each cluster is one POI (its member nearest the cluster "
-        "centroid), so that a corner detection is not ambiguous.\n\n"
-        "Output: points with poi_id, type, level, source (what it came from), x, y, in the project CRS. It "
-        "is a database: edit it by hand afterwards."
+    DOES = ("Builds the database of points of interest (elevators, stairs ends, entrances, corners) that the "
+            "motion model can recognise, for POI detection and the POI resets of a replay.")
+    GIVE = (
+        "Scenes / Portals: layers from Import OSM, Import CAD plan or Import floor plan.",
+        "Graph edges / Graph nodes: the graph built from them.",
+        "Corner angle (degrees, default 60): the smallest turn of the walkable direction that makes a corner.",
+        f"Corner merge distance (m, default {DEFAULT_CORNER_MERGE:g}, at most {MAX_CORNER_MERGE:g}; 0 keeps them "
+        "all): on each level corners closer than this are merged into one POI, so that a corner detection is not "
+        "ambiguous.",
+    )
+    GET = (
+        "POIs: points with poi_id, type, level, source (what it came from), x, y, in the project CRS. It is a "
+        "database: edit it by hand afterwards.",
+        "E: the centre of each elevator shaft, one per level it serves.",
+        "US / DS: the top / bottom of stairs, with the level of that end.",
+        "Do: each building entrance (the centre of the threshold).",
+        "Co: corners along corridors, halls, footways and sidewalks.",
+    )
+    METHOD = (
+        "Thesis §IV.4.2.1, Table 5. E: every level the graph's elevator edges reach (a shaft drawn on each floor "
+        "plan, even labelled as a room on some, is one lift) or where a portal opens into it; centres closer than "
+        "1.5 m on one level are one shaft. US / DS: the upper / lower end of every vertical stairs edge, and the "
+        "top / bottom ends of flights oriented by incline (a bottom only on the lowest level of its flight, a top "
+        "only on the highest; an edge end that is an oriented end of the other kind is not used). Co: bends of "
+        "the edge polylines (they bend at obstacle corners) and graph nodes joining two such edges, where the "
+        "direction turns by more than CORNER_ANGLE; on each level the two closest corners are merged until none "
+        "is closer than CORNER_MERGE, each cluster giving one POI (its member nearest the cluster centroid)."
     )
 
     def initAlgorithm(self, config=None):

@@ -36,31 +36,38 @@ class ImportTrace(TraceInputs, PedNavAlgorithm):
     GROUP = "Traces and PDR"
     GROUP_ID = "traces"
     TAGS = ("trace", "imu", "gnss", "ipin", "gpx", "csv", "import")
-    HELP = (
-        "Reads a recorded (or simulated) handheld walk and shows what it holds.\n\n"
-        "Input trace: a file (INPUT) or a folder (INPUT_FOLDER; a folder given as INPUT is accepted too) in any "
-        "format PedNav reads, recognised from its content: IPIN GetSensorData logfiles (ACCE;/GYRO;/MAGN;/PRES;/"
-        "GNSS;/POSI; lines, POSI = reference landmarks), Microsoft Indoor Location Competition 2.0 files (TYPE_* "
-        "lines, waypoints converted to WGS84 with the floor map), per-sensor CSV folders (acc.csv, gyr.csv, "
-        "mag.csv, bar.csv, ref.csv; the folder or one file in it; any of tab, semicolon, comma or blank "
-        "separators, times in s/ms/µs/ns since the epoch), Oxford step-counter CSVs, PedNav's own CSV schema "
-        "(folder or single file), GPX (as GNSS fixes) and ground-truth tables (time E N [height]). "
-        "docs/formats.md lists every variant accepted and what is refused.\n"
-        "Reference file (optional): a ground truth put on the trace's clock, e.g. a dense ground-truth table "
-        "(GroundTruthZero2Four.csv: time E N [height], any separator, time unit told from the range) or any "
-        "trace file carrying a reference; levels from the trace's own landmarks.\n"
+    DOES = ("Reads a recorded (or simulated) handheld walk and shows what it holds: sensors, rates, gaps, GNSS "
+            "fixes and reference positions, as layers and a summary. The input is never modified.")
+    GIVE = (
+        "Trace file (INPUT) or Trace folder (INPUT_FOLDER; a folder given as the file is accepted too), in any "
+        "format PedNav reads, recognised from its content: IPIN logfiles, Microsoft Indoor Location Competition "
+        "2.0 files, per-sensor CSV folders, Oxford step-counter CSVs, PedNav's own CSV schema, GPX and "
+        "ground-truth tables (see Method; docs/formats.md lists every variant accepted and what is refused).",
+        "Reference file (optional): a ground truth put on the trace's clock: a dense ground-truth table (e.g. "
+        "GroundTruthZero2Four.csv) or any trace file carrying a reference; levels come from the trace's own "
+        "landmarks.",
         "Reference CRS (optional): the CRS of reference positions that name none (tables, per-sensor folders: "
-        "default EPSG:32632).\n"
-        "Floor map / floor info (optional, Microsoft traces): geojson_map.json and floor_info.json; default: "
-        "found beside the trace or one folder up.\n"
-        "Skip malformed lines: off = the first malformed line stops the import with its file and line "
-        "number; on = such lines are skipped, counted and reported in the summary.\n\n"
-        "Outputs: GNSS fixes (WGS84 points: t in seconds from the trace start, time as a UTC date-time for "
-        "the temporal controller, accuracy, hdop, snr, satellites, altitude; NULL where the log has no value), "
-        "reference positions (points in the reference CRS with t, time, level, height, kind), and a summary "
-        "(HTML file; also as text in the log and the SUMMARY output): duration, samples and rate per sensor, "
-        "gaps, duplicate and out-of-order timestamps, unit fixes (e.g. acceleration in g), missing sensors "
-        "and skipped lines. The input is never modified."
+        "default EPSG:32632).",
+        "Floor map / floor info (optional, Microsoft traces): geojson_map.json and floor_info.json; default: found "
+        "beside the trace or one folder up.",
+        "Skip malformed lines: off = the first malformed line stops the import with its file and line number; on = "
+        "such lines are skipped, counted and reported in the summary.",
+    )
+    GET = (
+        "GNSS fixes: WGS84 points with t (s from the trace start), time (a UTC date-time for the Temporal "
+        "Controller), accuracy, hdop, snr, satellites, altitude; NULL where the log has no value.",
+        "Reference positions: points in the reference CRS with t, time, level, height, kind.",
+        "Summary: an HTML file (also as text in the log and the SUMMARY output): duration, samples and rate per "
+        "sensor, gaps, duplicate and out-of-order timestamps, unit fixes (e.g. acceleration in g), missing sensors "
+        "and skipped lines.",
+    )
+    METHOD = (
+        "Formats: IPIN GetSensorData logfiles (ACCE;/GYRO;/MAGN;/PRES;/GNSS;/POSI; lines, POSI = reference "
+        "landmarks); Microsoft Indoor Location Competition 2.0 files (TYPE_* lines, waypoints converted to WGS84 "
+        "with the floor map); per-sensor CSV folders (acc.csv, gyr.csv, mag.csv, bar.csv, ref.csv; the folder or "
+        "one file in it; tab, semicolon, comma or blank separators, times in s/ms/µs/ns since the epoch); Oxford "
+        "step-counter CSVs; PedNav's own CSV schema (folder or single file); GPX (as GNSS fixes); ground-truth "
+        "tables (time E N [height], any separator, the time unit told from the range)."
     )
 
     def initAlgorithm(self, config=None):

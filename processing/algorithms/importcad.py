@@ -35,32 +35,40 @@ class ImportCad(PedNavAlgorithm):
     GROUP = "Maps"
     GROUP_ID = "maps"
     TAGS = ("cad", "dxf", "autocad", "floor plan", "georeference", "scene", "portal")
-    HELP = (
-        "Builds decision scenes and portals from a DXF floor plan read by GDAL (entities with their CAD "
-        "layer; blocks exploded; text as UTF-8) with the $INSUNITS header read by ezdxf.\n\n"
-        "Layer roles: CAD layer name patterns (glob, case-insensitive, first match wins) → walls, doors, "
-        "stairs, elevators, outline, rooms, labels, ignore. Yours come first, e.g. 'MUR*=walls;PORTE*=doors'; "
-        "defaults: *STRS* / *STAIR* / 楼梯 → stairs, *EVTR* / *ELEV* / *LIFT* / 电梯 → elevators, *DOOR* / 门 "
-        "→ doors, *WALL* / *GLAZ* / 墙 → walls, *OUTLINE* / *Contour* / *FACADE* → outline, *ZONE* / *ROOM* "
-        "/ *SPACE* / *AREA* → rooms, *Text* → labels (AIA A-WALL, A-DOOR, A-FLOR-STRS, A-EVTR match). When no "
-        "layer matches walls or rooms the error lists the layers found.\n"
-        "Closed room outlines become scenes directly. Otherwise the walkable space is the floor outline (or, "
-        "without one, the footprint of the walls: the walls closed over gaps narrower than 5 m, so the outside "
-        "does not leak in through doors, windows and entrances) minus the walls grown by 5 cm; linework on "
-        "door/window layers (windows, frames) is an obstacle too, and so is the quarter disc swept by door "
-        "leaves drawn as swing arcs. It is split into scenes at the openings narrower than the door width "
-        "(then, in what is left, at those narrower than 1.2 m); each opening becomes a door portal inside the "
-        "scenes on both sides; without an outline, gaps of 0.6–5 m in the facade become building entrances "
-        "(ENTRANCES: by default on level 0 only; on other levels they are counted and reported). Short "
-        "linework on unmapped layers touching the walls (columns, wall pieces; ≤ 5 m) is taken as walls. "
-        "Long scenes up to 4 m wide are corridors, stairs/elevator geometry sets those kinds; labels name the "
-        "scenes.\n"
-        "Door width (advanced, default 2 m): the widest wall gap that still separates two scenes.\n"
-        "Units: auto ($INSUNITS) or mm, cm, m, in, ft. Level: the level of the plan.\n"
-        "Georeferencing: GCPS 'x,y>X,Y;...' (drawing coordinates > coordinates in GCP CRS; 2 points: "
-        "similarity, 3 or more: affine, least squares, RMS reported); without them CRS gives the projected "
-        "CRS of the drawing coordinates once scaled to metres (default: the project CRS).\n"
-        "Outputs: scenes and portals (same schema as importosm), in the project CRS."
+    DOES = ("Turns a DXF floor plan into decision scenes (walkable polygons) and portals (doors, openings), the "
+            "map a navigation graph is built from.")
+    GIVE = (
+        "DXF file: read by GDAL (entities with their CAD layer; blocks exploded; text as UTF-8), its $INSUNITS "
+        "header by ezdxf.",
+        "Layer roles: CAD layer name patterns (glob, case-insensitive, first match wins) → walls, doors, stairs, "
+        "elevators, outline, rooms, labels, ignore. Yours come first, e.g. 'MUR*=walls;PORTE*=doors'; defaults: "
+        "*STRS* / *STAIR* / 楼梯 → stairs, *EVTR* / *ELEV* / *LIFT* / 电梯 → elevators, *DOOR* / 门 → doors, "
+        "*WALL* / *GLAZ* / 墙 → walls, *OUTLINE* / *Contour* / *FACADE* → outline, *ZONE* / *ROOM* / *SPACE* / "
+        "*AREA* → rooms, *Text* → labels (AIA A-WALL, A-DOOR, A-FLOR-STRS, A-EVTR match). When no layer matches "
+        "walls or rooms the error lists the layers found.",
+        "Drawing units: auto ($INSUNITS) or mm, cm, m, in, ft. Level: the level of the plan.",
+        "Ground control points 'x,y>X,Y;...' (drawing coordinates > coordinates in the control points' CRS; 2 "
+        "points: similarity, 3 or more: affine, least squares, RMS reported); without them, CRS of the drawing: "
+        "the projected CRS of the drawing coordinates once scaled to metres (default: the project CRS).",
+        "Door width (advanced, m, default 2): the widest wall gap that still separates two scenes.",
+        "Facade gaps are building entrances: by default on level 0 only; on other levels they are counted and "
+        "reported.",
+    )
+    GET = ("Scenes and Portals (the same schema as Import OSM), in the project CRS.",)
+    NOTES = (
+        "Closed room outlines become scenes directly; otherwise the walkable space is cut out of the floor "
+        "outline or the walls (see Method).",
+        "Short linework on unmapped layers touching the walls (columns, wall pieces; ≤ 5 m) is taken as walls.",
+    )
+    METHOD = (
+        "Without rooms the walkable space is the floor outline (or, without one, the footprint of the walls: the "
+        "walls closed over gaps narrower than 5 m, so the outside does not leak in through doors, windows and "
+        "entrances) minus the walls grown by 5 cm; linework on door/window layers (windows, frames) is an obstacle "
+        "too, and so is the quarter disc swept by door leaves drawn as swing arcs. It is split into scenes at the "
+        "openings narrower than the door width (then, in what is left, at those narrower than 1.2 m); each opening "
+        "becomes a door portal inside the scenes on both sides; without an outline, gaps of 0.6–5 m in the facade "
+        "become building entrances. Long scenes up to 4 m wide are corridors, stairs/elevator geometry sets those "
+        "kinds; labels name the scenes."
     )
 
     def initAlgorithm(self, config=None):

@@ -50,35 +50,46 @@ class ImportOsm(PedNavAlgorithm):
     GROUP = "Maps"
     GROUP_ID = "maps"
     TAGS = ("osm", "openstreetmap", "indoor", "simple indoor tagging", "footway", "scene", "portal")
-    HELP = (
-        "Builds decision scenes (walkable polygons) and portals (openings) from an .osm or .pbf file, read by "
-        "GDAL's OSM driver with PedNav's own osmconf.ini (indoor keys as fields, indoor areas as polygons).\n\n"
-        "Indoor (Simple Indoor Tagging): indoor=room|corridor|area polygons are scenes (stairs=yes → stairs, "
-        "highway=elevator → elevator; those keep all their levels, the others get one scene per level of "
-        "level + repeat_on, e.g. 0;1 or -1--2); door=* and entrance=* nodes are portals joining the scenes "
-        "whose outline passes within 0.3 m; touching corridors/areas/stairs are joined by corridor ends. "
-        "A flight between two levels (highway=steps, or stairs=yes area; escalators: + conveying) opens at its "
-        "bottom end on the lower level and its top end on the upper one only: the way's direction with "
-        "incline=up|down says which end is the bottom, else the end touching scenes of the lower level. "
-        "conveying=forward|backward makes its edges one-way (routes never ride an escalator or moving walkway "
-        "against its motion). indoor=wall and barrier=* lines (0.1 m thick) and wall areas (pillars) are cut "
-        "out of the room/corridor/area scenes of their level, with a gap at each door. Infer openings: a room "
-        "with no door at all gets an inferred door (source=inferred) at the middle of the longest side (at "
-        "least 0.8 m) it shares with each corridor or area of its level; their count is reported.\n"
-        "Outdoor: highway=footway|path|pedestrian|steps|crossing|living_street ways (footway=sidewalk → "
-        "sidewalk, footway=crossing → crossing) are buffered by their width tag, or by the default per way "
-        "type (footway 2 m, sidewalk 2 m, crossing 3 m, path 1.5 m, pedestrian 4 m, steps 2 m, living_street "
-        "5 m), minus building footprints; pedestrian areas (highway=pedestrian + area=yes, place=square) are "
-        "squares; way ends and shared nodes are portals (footway ends, junctions, crossings, stairs ends with "
-        "top/bottom from incline, building entrances). Kerbs, surfaces and inclines become obstacles the "
-        "mobility profiles use.\n\n"
-        "Input file: .osm or .pbf.\nLevels: optional list (0;1) of levels to keep.\n"
-        "Widths: optional overrides of the default widths, e.g. footway=2.5;steps=3.\n"
-        "Infer openings: on by default; off keeps doorless rooms unreachable (reported as few_portals).\n"
-        "Outputs: scenes (scene_id, kind, level, indoor, name, source, width, obstacles, portal_count, "
-        "conveying: up/down for escalators, az=<azimuth> for moving walkways) and "
-        "portals (portal_id, kind, level, scenes, width, source, obstacles, stairs_end), in the project CRS. "
-        "Repaired polygons, scenes with at most one portal and anything not modelled are reported."
+    DOES = ("Turns an OpenStreetMap file (indoor and outdoor) into decision scenes (walkable polygons) and portals "
+            "(doors, openings, way ends), the map a navigation graph is built from.")
+    GIVE = (
+        "OSM file: .osm or .pbf, read by GDAL's OSM driver with PedNav's own osmconf.ini (indoor keys as fields, "
+        "indoor areas as polygons).",
+        "Levels to keep (optional): e.g. 0;1.",
+        "Default way widths (optional): overrides of the default widths, e.g. footway=2.5;steps=3.",
+        "Infer openings (on by default): a room with no door at all gets an inferred door (source=inferred) at "
+        "the middle of the longest side (at least 0.8 m) it shares with each corridor or area of its level; their "
+        "count is reported. Off keeps doorless rooms unreachable (reported as few_portals).",
+    )
+    GET = (
+        "Scenes: scene_id, kind, level, indoor, name, source, width, obstacles, portal_count, conveying (up/down "
+        "for escalators, az=<azimuth> for moving walkways).",
+        "Portals: portal_id, kind, level, scenes, width, source, obstacles, stairs_end.",
+        "Both in the project CRS. Repaired polygons, scenes with at most one portal and anything not modelled are "
+        "reported.",
+    )
+    NOTES = (
+        "Indoor maps use Simple Indoor Tagging: indoor=room|corridor|area polygons, door=* and entrance=* nodes, "
+        "level and repeat_on (e.g. 0;1 or -1--2), stairs=yes, highway=elevator, indoor=wall and barrier=*.",
+        "Outdoor: highway=footway|path|pedestrian|steps|crossing|living_street ways, pedestrian areas "
+        "(highway=pedestrian + area=yes, place=square); default widths footway 2 m, sidewalk 2 m, crossing 3 m, "
+        "path 1.5 m, pedestrian 4 m, steps 2 m, living_street 5 m (or the way's width tag).",
+        "Escalators and moving walkways (conveying=forward|backward) give one-way edges: routes never ride them "
+        "against their motion.",
+    )
+    METHOD = (
+        "Indoor: indoor=room|corridor|area polygons are scenes (stairs=yes → stairs, highway=elevator → elevator; "
+        "those keep all their levels, the others get one scene per level of level + repeat_on); door=* and "
+        "entrance=* nodes are portals joining the scenes whose outline passes within 0.3 m; touching "
+        "corridors/areas/stairs are joined by corridor ends. A flight between two levels (highway=steps, or "
+        "stairs=yes area; escalators: + conveying) opens at its bottom end on the lower level and its top end on "
+        "the upper one only: the way's direction with incline=up|down says which end is the bottom, else the end "
+        "touching scenes of the lower level. indoor=wall and barrier=* lines (0.1 m thick) and wall areas "
+        "(pillars) are cut out of the room/corridor/area scenes of their level, with a gap at each door. "
+        "Outdoor: ways (footway=sidewalk → sidewalk, footway=crossing → crossing) are buffered by their width, "
+        "minus building footprints; pedestrian areas are squares; way ends and shared nodes are portals (footway "
+        "ends, junctions, crossings, stairs ends with top/bottom from incline, building entrances). Kerbs, "
+        "surfaces and inclines become obstacles the mobility profiles use."
     )
 
     def initAlgorithm(self, config=None):

@@ -35,25 +35,28 @@ class ImportPlan(PedNavAlgorithm):
     GROUP = "Maps"
     GROUP_ID = "maps"
     TAGS = ("floor plan", "geojson", "imdf", "indoor", "scene", "portal")
-    HELP = (
-        "Builds decision scenes and portals from floor-plan polygons that already carry a type (GeoJSON, "
-        "GeoPackage, IMDF unit + opening...).\n\n"
-        "Each value of the type field maps to a role: room, corridor, hall, open_area, stairs, elevator "
-        "(scenes); door, building_entrance (door polygons or lines: a portal at their centre joining the "
-        "scenes they touch); obstacle (walls, facades, furniture: cut out of the scenes); ignore. Defaults "
-        "cope with messy labels: Room/Rooms/classroom/office... → room, Corridor/walkway → corridor, "
-        "Stairs/Staircase/Stairscase → stairs, Lift/Elevator → elevator, Door/D/B_Door/opening → door, "
-        "Wall/Wa/Fassade/furniture → obstacle, NaNs → ignore; IMDF sub-categories (restroom.male) use their "
-        "main category. Unknown values and null geometries are reported.\n\n"
-        "Input: the plan layer, or one layer per floor (e.g. PlanEG, Plan1OG, Plan4OG: imported together, so "
-        "that stairs and lifts join the floors). Type field: the field with the type (default Type).\n"
-        "Role map: optional overrides, e.g. Gallery=corridor;Balcony=ignore.\n"
-        "Level: the level of the whole plan, or Level field: a per-feature level (a number, or an IMDF "
-        "level_id looked up in the Level table layer's id → ordinal); without either, each layer's level is "
-        "the storey its file or layer name gives (EG / GF → 0, 1OG / 1.OG → 1, UG → −1, 2UG → −2, F1 → 0, "
-        "B1 → −1).\n"
-        "Openings: optional door lines/polygons (IMDF opening.geojson).\n"
-        "Outputs: scenes and portals (same schema as importosm), in the project CRS."
+    DOES = ("Turns floor-plan polygons that already carry a type (GeoJSON, GeoPackage, IMDF unit + opening...) "
+            "into decision scenes and portals, the map a navigation graph is built from.")
+    GIVE = (
+        "Floor-plan layer(s): the plan layer, or one layer per floor (e.g. PlanEG, Plan1OG, Plan4OG: imported "
+        "together, so that stairs and lifts join the floors).",
+        "Type field: the field with the type (default Type).",
+        "Role map (optional): overrides of the roles below, e.g. Gallery=corridor;Balcony=ignore.",
+        "Level of the plan, or Level field: a per-feature level (a number, or an IMDF level_id looked up in the "
+        "Level table layer's id → ordinal); without either, each layer's level is the storey its file or layer "
+        "name gives (EG / GF → 0, 1OG / 1.OG → 1, UG → −1, 2UG → −2, F1 → 0, B1 → −1).",
+        "Openings (optional): door lines/polygons (IMDF opening.geojson).",
+    )
+    GET = ("Scenes and Portals (the same schema as Import OSM), in the project CRS.",)
+    NOTES = (
+        "Each value of the type field maps to a role: room, corridor, hall, open_area, stairs, elevator (scenes); "
+        "door, building_entrance (door polygons or lines: a portal at their centre joining the scenes they touch); "
+        "obstacle (walls, facades, furniture: cut out of the scenes); ignore.",
+        "The default roles cope with messy labels: Room/Rooms/classroom/office... → room, Corridor/walkway → "
+        "corridor, Stairs/Staircase/Stairscase → stairs, Lift/Elevator → elevator, Door/D/B_Door/opening → door, "
+        "Wall/Wa/Fassade/furniture → obstacle, NaNs → ignore; IMDF sub-categories (restroom.male) use their main "
+        "category.",
+        "Unknown values and null geometries are reported.",
     )
 
     def initAlgorithm(self, config=None):

@@ -35,22 +35,31 @@ class LabelSegments(PedNavAlgorithm):
     GROUP = "Motion recognition"
     GROUP_ID = "motion"
     TAGS = ("labels", "motion", "classes", "stairs", "elevator", "door", "corner", "training")
-    HELP = (
-        "Derives labelled segments in the motion classes of the thesis (Table 4: Co, US, DS, NW, Static, EU, ED, "
-        "Do_Entry, Do_Exit) from a trace's reference trajectory and the map, instead of labelling by hand "
-        "(§IV.4.4.2).\n\n"
-        "Static where the reference stops (speed below STATIC_SPEED for ≥ 1.5 s; with landmark references only "
-        "where a landmark repeats); NW on straight stretches (heading change over ±1.5 s below STRAIGHT_DEG); "
-        "Co where the reference turns by more than TURN_DEG; stairs (US/DS) or lift (EU/ED) where the level "
-        "changes, told apart by the barometric vertical speed (> 0.6 m/s: lift) and the horizontal speed "
-        "(lift < 0.3 m/s); Do_Entry / Do_Exit where the reference crosses a BUILDINGS outline within "
-        "DOOR_TOLERANCE m of a DOORS feature (3.5 s centred on the crossing).\n\n"
-        "INPUT: a trace file or folder with a reference (any format pednav reads).\n"
-        "BUILDINGS (optional): building outline polygons. DOORS (optional): door points/lines/polygons; a layer "
-        "with a 'type' field (e.g. the POI layer) contributes only its 'Do' features.\n\n"
-        "OUTPUT: the labels CSV (trace_id,t_start,t_end,class,simulated,source), the input of "
-        "pednav:trainmotionmodel. OUTPUT_TABLE: the same segments plus the stretches it could not decide "
-        "(class NULL, with the reason). The log gives the count and duration per class."
+    DOES = ("Labels a trace's motion (corners, stairs up/down, walking, standing, lift up/down, door entry/exit) "
+            "from its reference trajectory and the map, instead of labelling by hand: training data for Train "
+            "motion model.")
+    GIVE = (
+        "Trace file or folder (INPUT): with a reference, in any format PedNav reads.",
+        "Building outlines (optional): polygons, for door entries and exits.",
+        "Doors (optional): door points/lines/polygons; a layer with a 'type' field (e.g. the POI layer) "
+        "contributes only its 'Do' features.",
+        "Corner threshold (°), straight walking tolerance (°), static below speed (m/s), door tolerance (m): see "
+        "Method.",
+    )
+    GET = (
+        "Labels CSV: trace_id, t_start, t_end, class, simulated, source: the input of Train motion model.",
+        "Labelled segments: the same segments plus the stretches it could not decide (class NULL, with the "
+        "reason).",
+        "The log gives the count and duration per class.",
+    )
+    METHOD = (
+        "Thesis Table 4 (classes Co, US, DS, NW, Static, EU, ED, Do_Entry, Do_Exit), §IV.4.4.2. Static where the "
+        "reference stops (speed below STATIC_SPEED for ≥ 1.5 s; with landmark references only where a landmark "
+        "repeats); NW on straight stretches (heading change over ±1.5 s below STRAIGHT_DEG); Co where the "
+        "reference turns by more than TURN_DEG; stairs (US/DS) or lift (EU/ED) where the level changes, told "
+        "apart by the barometric vertical speed (> 0.6 m/s: lift) and the horizontal speed (lift < 0.3 m/s); "
+        "Do_Entry / Do_Exit where the reference crosses a building outline within DOOR_TOLERANCE of a door "
+        "(3.5 s centred on the crossing)."
     )
 
     def initAlgorithm(self, config=None):

@@ -37,39 +37,45 @@ class Pdr(TraceInputs, PedNavAlgorithm):
     GROUP = "Traces and PDR"
     GROUP_ID = "traces"
     TAGS = ("pdr", "step", "heading", "dead reckoning", "barometer", "imu")
-    HELP = (
-        "Computes the steps of a handheld walk and its point-launched PDR track (thesis §II.2).\n\n"
-        "Steps are peaks of the low-passed acceleration norm (adaptive threshold, minimum step period); the "
-        "step frequency is estimated separately from a sliding spectrum; the step length is "
-        "s = h·(a·f + b) + c (E. 15); the heading comes from a gyro/magnetometer/accelerometer complementary "
-        "filter (declination added, grid convergence applied); the barometer gives the height and the level "
-        "changes (stairs or elevator from the vertical speed).\n\n"
-        "Trace: a file (TRACE) or a folder (TRACE_FOLDER) in any format PedNav reads (see Import sensor trace "
-        "and docs/formats.md).\n"
-        "Reference file (optional): a ground truth on the trace's clock, e.g. a dense ground-truth table "
-        "(time E N [height]; only used for the start position); Reference CRS: the CRS of a reference that names "
-        "none; Floor map / floor info: a Microsoft trace's geojson_map.json / floor_info.json (default: found "
-        "beside the trace or one folder up).\n"
-        "User height (m): h of E. 15.\n"
-        "Start, in this order (the same choice as pednav:replay): Start point (optional) with its uncertainty "
-        "START_SIGMA; else the reference at the start time (e.g. the first IPIN POSI landmark); else the first "
-        "GNSS fix near the first step that passes the GNSS test (accuracy ≤ 15 m and ≥ 4 satellites in use, "
-        "or SNR/HDOP) and reports its accuracy; else the origin (0, 0) of a local frame for a trace without "
-        "positions (the steps are computed all the same). START_TIME (optional, s on the trace clock; default "
-        "the first landmark's time of a landmark reference such as IPIN POSI): steps before it, e.g. the "
-        "phone's calibration motions before an IPIN walk, are left out. START_LEVEL (optional; default the "
-        "reference's level at the start): the level "
-        "field of the steps is that level plus the barometric changes (NULL when unknown).\n"
-        f"a, b, c: step-length parameters (defaults {DEFAULTS.a}, {DEFAULTS.b}, {DEFAULTS.c}, calibrated on "
-        "the IPIN 2023, Microsoft competition and HCU landmarks with h = 1.75 m; see docs/traces.md).\n"
-        "Magnetic declination (degrees, east positive): no geomagnetic model is available offline, give it "
-        "for the place and date (default 0).\n"
-        f"Floor height (m): height of one level for counting level changes (default {DEFAULTS.floor_height}).\n\n"
-        "Outputs: PDR steps (one point per step: step, time in seconds on the trace clock, step_length m, "
-        "frequency Hz, heading in degrees clockwise from grid north, height m relative to the start (NULL "
-        "without a barometer), level_change signed levels at that step, level) and the PDR track (one line, "
-        "with the start's source, σ and time and the number of steps left out before it), in the metric CRS "
-        "of the trace's positions (UTM zone) or of the start point."
+    DOES = ("Turns a recorded handheld walk into its steps (time, length, heading, level) and the track they draw "
+            "from a start point, without a map.")
+    GIVE = (
+        "Trace: a file (TRACE) or a folder (TRACE_FOLDER) in any format PedNav reads (docs/formats.md).",
+        "Reference file (optional): a ground truth on the trace's clock (e.g. a table time E N [height]), used for "
+        "the start; Reference CRS: its CRS when it names none.",
+        "Floor map / floor info: a Microsoft trace's geojson_map.json / floor_info.json (default: found beside the "
+        "trace or one folder up).",
+        "User height (m): scales the step length.",
+        f"Step-length parameters a, b, c (defaults {DEFAULTS.a}, {DEFAULTS.b}, {DEFAULTS.c}).",
+        "Magnetic declination (degrees, east positive; default 0): give it for the place and date (no geomagnetic "
+        "model is available offline).",
+        f"Floor height (m, default {DEFAULTS.floor_height}): the height of one level, to count level changes.",
+    )
+    GET = (
+        "PDR steps: one point per step: step, time (s, trace clock), step_length (m), frequency (Hz), heading "
+        "(degrees clockwise from grid north), height (m from the start; NULL without a barometer), level_change "
+        "(signed levels at that step), level.",
+        "PDR track: one line, with the start's source, σ and time and the number of steps left out before it.",
+        "Both in the metric CRS (UTM zone) of the trace's positions or of the start point.",
+    )
+    NOTES = (
+        "Start point (optional, with its uncertainty σ): else, as in Replay a walk, the reference at the start "
+        "time (e.g. the first IPIN POSI landmark); else the first GNSS fix near the first step that passes the "
+        "GNSS test and reports its accuracy; else (0, 0) in a local frame.",
+        "Start time (s, trace clock; default the first landmark's time of a landmark reference, e.g. IPIN POSI): "
+        "earlier steps, e.g. the phone's calibration motions before an IPIN walk, are left out.",
+        "Start level (default: the reference's level at the start): the steps' level is it plus the barometric "
+        "changes (NULL when unknown).",
+    )
+    METHOD = (
+        "Thesis §II.2. Steps are peaks of the low-passed acceleration norm (adaptive threshold, minimum step "
+        "period); the step frequency f is estimated separately from a sliding spectrum; the step length is "
+        "s = h·(a·f + b) + c (E. 15, h the user height); the heading comes from a gyro/magnetometer/accelerometer "
+        "complementary filter (declination added, grid convergence applied); the barometer gives the height and "
+        "the level changes (stairs or elevator from the vertical speed). a, b, c were calibrated on the IPIN 2023, "
+        "Microsoft competition and HCU landmarks with h = 1.75 m (docs/traces.md). The GNSS test for a start: "
+        "accuracy ≤ 15 m and ≥ 4 satellites in use, or SNR/HDOP. A trace without positions starts at (0, 0): its "
+        "steps are computed all the same."
     )
 
     def initAlgorithm(self, config=None):

@@ -37,20 +37,30 @@ class PlanRoute(PedNavAlgorithm):
     GROUP = "Graphs"
     GROUP_ID = "graphs"
     TAGS = ("route", "a*", "accessibility", "wheelchair", "profile", "shortest path")
-    HELP = (
-        "Plans the best route between two points on a PedNav graph for a mobility profile (§I.1.1, "
-        "§III.1.1.3): both points snap to the nearest edge passable for the profile within TOLERANCE "
-        "(optionally on START_LEVEL / END_LEVEL), then A* runs on the profile's cost (cost_<profile> "
-        "field; NULL = impassable) with the straight-line heuristic. One-way edges (oneway = 1: only from "
-        "node_a to node_b, -1: only back; escalators and moving walkways) are only used in their direction.\n\n"
-        "Edges / Nodes: a graph from buildportalgraph, buildcenterlinegraph or buildmeshgraph.\n"
-        "Start / End: points (any CRS). Profile: one profile name of the graph (default pedestrian).\n"
-        "Tolerance: snapping distance in metres (default 10).\n"
-        "Output: the route line with profile, length (m), cost, levels in walking order (2;1;0), number of "
-        "level changes, "
-        "edge ids, obstacles met (penalised) and blocked_by: the obstacles on the unconstrained shortest "
-        "route that this profile cannot pass (what made other routes impassable). A clear error says when "
-        "no edge is within the tolerance or no accessible route exists, and what blocks it."
+    DOES = ("Plans the best route between two points on a PedNav graph for a mobility profile (wheelchair, "
+            "rollator, ...), and says what blocks it when there is none.")
+    GIVE = (
+        "Graph edges / Graph nodes: a graph from Build portal graph, Build centerline graph or Build mesh graph.",
+        "Start point / End point: points in any CRS.",
+        "Mobility profile: one profile of the graph (default pedestrian).",
+        "Snapping tolerance (m, default 10): how far from an edge passable for the profile a point may be.",
+        "Start level / End level (optional): snap each point to an edge on that level.",
+    )
+    GET = (
+        "Route: the route line with profile, length (m), cost, levels in walking order (2;1;0), the number of "
+        "level changes, the edge ids, the obstacles met (penalised) and blocked_by: the obstacles on the "
+        "unconstrained shortest route that this profile cannot pass (what made other routes impassable).",
+    )
+    NOTES = (
+        "A clear error says when no edge is within the tolerance or no accessible route exists, and what "
+        "blocks it.",
+        "One-way edges (oneway = 1: only from node_a to node_b, -1: only back; escalators and moving walkways) are "
+        "only used in their direction.",
+    )
+    METHOD = (
+        "Thesis §I.1.1, §III.1.1.3. Both points snap to the nearest edge passable for the profile within the "
+        "tolerance, then A* runs on the profile's cost (the cost_<profile> field; NULL = impassable) with the "
+        "straight-line heuristic."
     )
 
     def initAlgorithm(self, config=None):

@@ -48,24 +48,32 @@ class SimulateWalk(PedNavAlgorithm):
     GROUP = "Traces and PDR"
     GROUP_ID = "traces"
     TAGS = ("simulate", "trace", "synthetic", "imu", "gnss", "ground truth")
-    HELP = (
-        "Simulates what a phone held in front of the chest records along a route, with exact ground truth.\n\n"
-        "Route: a line layer (e.g. from Plan accessible route, or drawn by hand), walked feature after "
-        "feature (a feature is reversed when that joins it to the previous one). Level field: level value(s) "
-        "of each feature (0, 1, or 0;1 for stairs/elevators between two levels). Indoor field: 1/true/yes/"
-        "indoor or 0/false/no/outdoor (default indoor). Kind field: walk, stairs (or steps) or elevator (or "
-        "lift; the ride happens at the feature's first vertex).\n"
-        "Simulated: steps at the cadence (a little irregular) with E. 15 step lengths times the user's scale "
-        "(0.30 m treads on stairs), accelerometer with step impacts, gyroscope with bias and noise, "
+    DOES = ("Simulates what a phone held in front of the chest records along a route, with exact ground truth: "
+            "test walks for PDR, replays and motion models where no recording exists.")
+    GIVE = (
+        "Route: a line layer (e.g. from Plan accessible route, or drawn by hand), walked feature after feature (a "
+        "feature is reversed when that joins it to the previous one).",
+        "Level field: the level(s) of each feature (0, 1, or 0;1 for stairs/elevators between two levels).",
+        "Indoor field: 1/true/yes/indoor or 0/false/no/outdoor (default indoor).",
+        "Kind field: walk, stairs (or steps) or elevator (or lift; the ride happens at the feature's first "
+        "vertex).",
+        "Random seed: the same route, parameters and seed give the same output.",
+        "Cadence, step-length scale, user height, IMU rate, hand misalignment, declination, height of one level, "
+        "missed and extra step probabilities: the walker and the phone.",
+    )
+    GET = (
+        "Trace folder in PedNav's CSV schema: acc/gyro/mag/pressure/gnss.csv, reference.csv, labels.csv (the "
+        "events Co, US, DS, NW, Static, EU, ED, Do_Entry, Do_Exit), true_steps.csv, trace.json (docs/traces.md).",
+        "Ground truth: points (10 Hz) with time fields.",
+    )
+    NOTES = ("A trace folder that is not empty is refused unless Replace is set; then it is replaced whole (no "
+             "file of an earlier trace is left beside the new one).",)
+    METHOD = (
+        "Steps at the cadence (a little irregular) with E. 15 step lengths times the "
+        "user's scale (0.30 m treads on stairs), accelerometer with step impacts, gyroscope with bias and noise, "
         "magnetometer with declination and spatially correlated indoor disturbances, a slowly wandering hand "
         "misalignment, missed and extra steps, barometer on stairs and in elevators, GNSS fixes outdoors only "
-        "(correlated noise, HDOP up and SNR down near the indoor parts), a pause at each indoor/outdoor door. "
-        "Same route, parameters and seed give the same output.\n\n"
-        "Outputs: a trace folder in PedNav's CSV schema (acc/gyro/mag/pressure/gnss.csv, reference.csv, "
-        "labels.csv with the events Co, US, DS, NW, Static, EU, ED, Do_Entry, Do_Exit, true_steps.csv, "
-        "trace.json; see docs/traces.md) and the ground truth as points (10 Hz) with time fields. A trace "
-        "folder that is not empty is refused unless REPLACE is set; then it is replaced whole (no file of an "
-        "earlier trace is left beside the new one)."
+        "(correlated noise, HDOP up and SNR down near the indoor parts), a pause at each indoor/outdoor door."
     )
 
     def initAlgorithm(self, config=None):

@@ -42,42 +42,46 @@ class TrainMotionModel(PedNavAlgorithm):
     GROUP = "Motion recognition"
     GROUP_ID = "motion"
     TAGS = ("classification", "random forest", "svm", "neural network", "feature selection", "poi")
-    HELP = (
-        "Trains a motion-recognition model (thesis §IV.3–IV.4, §VI.1): 8 signal channels (Table 6) × 10 "
-        "descriptors (Table 8) per window, constant and duplicate columns dropped, standardised, selected by PCA, "
-        "Fisher score or mutual information, classified by Random Forest (TREES trees, 2/3 of the features per "
-        "split), a neural network (one hidden layer of 20) or an SVM.\n\n"
-        "TRAINING: labelled data, paths separated by ';': the iPhone CoreMotion or Galaxy HAR set folders, or "
-        "trace files/folders (labels from LABELS, else the simulator's labels, else derived from their "
-        "reference as pednav:labelsegments does).\n"
-        "VALIDATION (optional): the same, for traces never seen in training; without it, HOLDOUT (fraction) of "
-        "the training groups (subjects / sessions / traces) is held out.\n"
-        "LABELS (optional): a labels CSV (trace_id,t_start,t_end,class).\n"
-        "CHANNELS (optional): comma-separated channels (Acc, Mag, Grad_Mag, Gyro, Pres, Grad_Pres, AccUpEnv, "
-        "Grad_AccUpEnv); a trace lacking one is left out. Empty: the channels every trace can give (a set without "
-        "barometer or magnetometer removes those channels; nothing is ever filled with zeros).\n"
-        "SELECTOR / CLASSIFIER: the model written to OUTPUT_MODEL; default FS-RF, the pair that wins both "
-        "leave-one-phone-out cross-validation and leave-one-dataset-out on the real labelled sets "
-        "(docs/motion.md, Validation). EVALUATE_ALL: also cross-validate and "
-        "validate every other selector × classifier for the report.\n"
-        "GROUPING: what every cross-validation fold holds out whole (leave-one-group-out up to 10 groups, else "
-        "10 grouped folds): phone, user, day (session) or recording, as the data says them (the iPhone set: "
-        "day; the Galaxy set: user; other traces: their recording day and the phone their header names). A "
-        "trace whose data does not say the chosen key is grouped by its next finer one, so a recording is "
-        "never split. auto (default): the coarsest grouping with 3 groups or more in which every class occurs "
-        "in 2 groups or more. The report names the grouping and gives the OA of every fold (min / max).\n"
-        "PRESSURE_OFFSET_HPA (advanced, default 40): each training trace's pressure is shifted by a seeded offset "
-        "in ± this many hPa, so that the absolute pressure (site altitude, weather) cannot tell one data set from "
-        "another; 0: off.\n"
-        "ONLINE_LENGTHS (advanced, default on): every class is also cut at the other online segmentation lengths "
-        "(1.5 s and the mean corner and door durations), as pednav:detectpois and the POI resets of pednav:replay "
-        "segment the signal; without it a model tends to recognise a window's length rather than the motion. "
-        "Turn both off to reproduce the thesis's offline tables.\n\n"
-        "OUTPUT_MODEL: a skops file holding the pipeline, the feature definition, the classes and channels (loaded "
-        "with a type allow-list, never as a plain pickle). OUTPUT_REPORT: HTML with, per selector × classifier, "
-        "the sensitivity and precision tables of grouped cross-validation and of the unseen validation (per class "
-        "and with Do_Entry+Do_Exit, EU+ED merged), overall accuracy, geometric macro-means (E. 62–63) and "
-        "confusion matrices. Simulated traces are marked as such in every table."
+    DOES = ("Trains the model that recognises motions (corners, stairs, lifts, doors, walking, standing) for POI "
+            "detection and the POI resets of a replay, and scores it.")
+    GIVE = (
+        "Training data: paths separated by ';': the iPhone CoreMotion or Galaxy HAR set folders, or trace "
+        "files/folders (labels from the Labels CSV, else the simulator's, else derived from their reference as "
+        "Label motion segments does).",
+        "Validation data (optional): the same, unseen in training; else the held-out fraction of the training "
+        "groups.",
+        "Labels CSV (optional): trace_id,t_start,t_end,class.",
+        "Feature selection / Classifier: default FS-RF, the pair that wins both leave-one-phone-out and "
+        "leave-one-dataset-out validation on the real labelled sets (docs/motion.md, Validation).",
+        "Channels (optional): some of Acc, Mag, Grad_Mag, Gyro, Pres, Grad_Pres, AccUpEnv, Grad_AccUpEnv (a trace "
+        "lacking one is left out); empty: those every trace gives (never filled with zeros).",
+        "Evaluate every combination: also score every other selector × classifier.",
+        "Cross-validation grouping: what every fold holds out whole: phone, user, day (session) or recording; auto "
+        "(default): the coarsest with 3 groups or more in which every class occurs in 2 groups or more.",
+    )
+    GET = (
+        "Model file: a skops file (pipeline, feature definition, classes, channels), loaded with a type allow-list, "
+        "never as a plain pickle.",
+        "Evaluation report: HTML with, per selector × classifier, sensitivity and precision per class (and "
+        "Do_Entry+Do_Exit, EU+ED merged) in cross-validation and validation, the grouping, overall accuracy (OA) "
+        "per fold, geometric macro-means, confusion matrices. Simulated traces are marked.",
+    )
+    NOTES = ("Advanced: Pressure offset per trace (± 40 hPa) and Train at every online window length (on) keep a "
+             "model from recognising a data set by its pressure, or a window by its length (see Method); turn both "
+             "off to reproduce the thesis's offline tables.",)
+    METHOD = (
+        "Thesis §IV.3–IV.4, §VI.1. 8 signal channels (Table 6) × 10 descriptors (Table 8) per window, constant and "
+        "duplicate columns dropped, standardised, selected by PCA, Fisher score or mutual information, classified "
+        "by Random Forest (TREES trees, 2/3 of the features per split), a neural network (one hidden layer of 20) "
+        "or an SVM. Geometric macro-means: E. 62–63. Cross-validation: leave-one-group-out up to 10 groups, else 10 "
+        "grouped folds; groups as the data says them (iPhone set: day; Galaxy set: user; other traces: their "
+        "recording day and the phone their header names), a trace that does not say the chosen key being grouped "
+        "by its next finer one, so that a recording is never split. Online window lengths: every class is also cut "
+        "at the other online segmentation lengths (1.5 s and the mean corner and door durations), as POI detection "
+        "and the POI resets segment the signal; without it a model tends to recognise a window's length rather "
+        "than the motion. Pressure offset: each training trace's pressure is shifted by a seeded offset in ± this "
+        "many hPa (default 40; 0: off), so that the absolute pressure (site altitude, weather) cannot tell one "
+        "data set from another."
     )
 
     def initAlgorithm(self, config=None):
