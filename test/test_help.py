@@ -7,6 +7,8 @@ import pytest
 
 #: Algorithms whose help is still one plain HELP (being rewritten elsewhere; see processing/base.py).
 PLAIN_HELP = {"pednav:replay", "pednav:batchreplay"}
+#: Algorithms whose advanced labels are core/filter/params.py's PARAMETER_HELP (checked there, not here).
+FILTER_PARAMETER_ALGS = {"pednav:replay"}
 #: The help before METHOD, as qgis_process prints it, stays under this many characters: about 300 words, one
 #: screen of the dialog's help panel (the longest today, PDR, is about 1,900).
 MAX_HELP_CHARS = 2000
@@ -68,7 +70,7 @@ def test_parameter_labels_are_words(provider):
     raw = []
     for alg in algorithms(provider):
         for definition in alg.parameterDefinitions():
-            if alg.id() in PLAIN_HELP and definition.name() in owned_elsewhere:
+            if alg.id() in FILTER_PARAMETER_ALGS and definition.name() in owned_elsewhere:
                 continue
             why = raw_label_words(definition.description())
             if why:
