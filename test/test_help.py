@@ -2,8 +2,13 @@
 thesis references last (METHOD); every algorithm has a help URL; parameter labels are words, not raw names."""
 
 import re
+import shutil
+import subprocess
+from pathlib import Path
 
 import pytest
+
+SCRIPT = Path(__file__).resolve().parent.parent / "scripts" / "qgis-process"
 
 #: Algorithms whose help is still one plain HELP (being rewritten elsewhere; see processing/base.py).
 PLAIN_HELP = {"pednav:replay", "pednav:batchreplay"}
@@ -51,6 +56,20 @@ def test_every_algorithm_says_what_it_does_takes_and_gives(provider):
         assert html.startswith("<h3>What it does</h3>") and "\n" not in html, alg.id()
         if alg.METHOD:
             assert html.index("<h3>Method and thesis references</h3>") > html.index("<h3>What you get</h3>")
+
+
+@pytest.mark.slow
+@pytest.mark.skipif(not Path("/usr/bin/qgis_process.bin").exists() and not shutil.which("qgis_process"),
+                    reason="qgis_process is not installed")
+def test_qgis_process_help_is_plain_text(provider):
+    """``qgis_process help`` prints the short description (DOES) then the help: plain text, DOES not repeated."""
+    done = subprocess.run([str(SCRIPT), "help", "pednav:planroute"], capture_output=True, text=True, timeout=180)
+    assert done.returncode == 0, done.stderr
+    description = done.stdout.split("Description\n----------------\n", 1)[1].split("\n----------------\nArguments")[0]
+    alg = provider.algorithm("planroute")
+    assert description.startswith(alg.DOES + "\n\nWhat to give it\n---------------\n- Graph edges / Graph nodes: ")
+    assert description.count(alg.DOES) == 1 and "<" not in description.replace("cost_<profile>", "")
+    assert "\n\nMethod and thesis references\n----------------------------\nThesis §I.1.1" in description
 
 
 def raw_label_words(description):
