@@ -59,9 +59,9 @@ class Pdr(TraceInputs, PedNavAlgorithm):
         "Both in the metric CRS (UTM zone) of the trace's positions or of the start point.",
     )
     NOTES = (
-        "Start point (optional, with its uncertainty σ): else, as in Replay a walk, the reference at the start "
-        "time (e.g. the first IPIN POSI landmark); else the first GNSS fix near the first step that passes the "
-        "GNSS test and reports its accuracy; else (0, 0) in a local frame.",
+        "Start point (optional, with its uncertainty σ); without it, as in Replay a walk: the reference at the "
+        "start time (e.g. the first IPIN POSI landmark), else the first GNSS fix near the first step that passes "
+        "the GNSS test and reports its accuracy, else (0, 0) in a local frame.",
         "Start time (s, trace clock; default the first landmark's time of a landmark reference, e.g. IPIN POSI): "
         "earlier steps, e.g. the phone's calibration motions before an IPIN walk, are left out.",
         "Start level (default: the reference's level at the start): the steps' level is it plus the barometric "
