@@ -47,8 +47,8 @@ class Pdr(TraceInputs, PedNavAlgorithm):
         "trace or one folder up).",
         "User height (m): scales the step length.",
         f"Step-length parameters a, b, c (defaults {DEFAULTS.a}, {DEFAULTS.b}, {DEFAULTS.c}).",
-        "Magnetic declination (degrees, east positive; default 0): give it for the place and date (no geomagnetic "
-        "model is available offline).",
+        "Magnetic declination (degrees, east positive; default 0): the place's and date's (no geomagnetic model "
+        "offline).",
         f"Floor height (m, default {DEFAULTS.floor_height}): the height of one level, to count level changes.",
     )
     GET = (
@@ -63,7 +63,7 @@ class Pdr(TraceInputs, PedNavAlgorithm):
         "start time (e.g. the first IPIN POSI landmark), else the first GNSS fix near the first step that passes "
         "the GNSS test and reports its accuracy, else (0, 0) in a local frame.",
         "Start time (s, trace clock; default the first landmark's time of a landmark reference, e.g. IPIN POSI): "
-        "earlier steps, e.g. the phone's calibration motions before an IPIN walk, are left out.",
+        "earlier steps (e.g. calibration motions before an IPIN walk) are left out.",
         "Start level (default: the reference's level at the start): the steps' level is it plus the barometric "
         "changes (NULL when unknown).",
     )

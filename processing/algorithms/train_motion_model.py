@@ -56,8 +56,8 @@ class TrainMotionModel(PedNavAlgorithm):
         "Channels (optional): some of Acc, Mag, Grad_Mag, Gyro, Pres, Grad_Pres, AccUpEnv, Grad_AccUpEnv (a trace "
         "lacking one is left out); empty: those every trace gives (never filled with zeros).",
         "Evaluate every combination: also score every other selector × classifier.",
-        "Cross-validation grouping: what every fold holds out whole: phone, user, day (session) or recording; auto "
-        "(default): the coarsest with 3 groups or more in which every class occurs in 2 groups or more.",
+        "Cross-validation grouping: what every fold holds out whole (phone, user, day or recording); auto "
+        "(default): the coarsest with ≥ 3 groups in which every class occurs in ≥ 2.",
     )
     GET = (
         "Model file: a skops file (pipeline, feature definition, classes, channels), loaded with a type allow-list, "
