@@ -15,7 +15,8 @@ PLAIN_HELP = {"pednav:replay", "pednav:batchreplay"}
 #: Algorithms whose advanced labels are core/filter/params.py's PARAMETER_HELP (checked there, not here).
 FILTER_PARAMETER_ALGS = {"pednav:replay"}
 #: The help before METHOD, as qgis_process prints it, stays under this many characters: about 300 words, one
-#: screen of the dialog's help panel (the longest, PDR, Train motion model and Replay a walk once rewritten, are about 1,970).
+#: screen of the dialog's help panel (the longest, PDR, Train motion model and Replay a walk once rewritten,
+#: are about 1,970).
 MAX_HELP_CHARS = 2000
 #: A thesis reference: section, equation, figure or table number.
 THESIS_REFERENCE = re.compile(r"§|\bE\. ?\d|\b(?:Figure|Table|Fig\.) ?\d")
