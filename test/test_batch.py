@@ -80,9 +80,10 @@ def batch(dataset, workers, **kw):
 
 
 def comparable(writer):
-    """The rows without the timings (which vary from one run to the next)."""
+    """The summary rows (in job order) without the timings (which vary from one run to the next), and the
+    trajectory points by key (trace, run, seed, method, step): they come as the replays finish."""
     summary = [{k: v for k, v in r.items() if k not in ("wall_s", "cpu_s")} for r in writer.summary]
-    return summary, writer.trajectories
+    return summary, sorted(writer.trajectories, key=lambda point: point[2][:5])
 
 
 @pytest.fixture(scope="module")

@@ -1,19 +1,23 @@
 """The batch engine: every (trace, run, seed) replayed by ``core.replay.run_replay`` in worker processes.
 
-Work is cut into tasks of one trace and some of its (run, seed) jobs, so that a worker reads a trace and
-runs its PDR once for all the jobs of the task; each worker process keeps the graphs (and walkable
-layers) it has read, keyed by path.  Tasks go to a ``concurrent.futures.ProcessPoolExecutor`` (spawn
-context) or, given a scheduler address, to a ``dask.distributed`` cluster; results come back as they
-finish and are handed to the caller's writer in job order (a small reorder buffer), so the outputs are
-the same whatever the number of workers.  A job that fails is a result with its message; the batch goes
-on.  ``progress(fraction, message)`` may raise CancelledError: pending tasks are dropped, the running
-ones finish, and everything finished is kept.
+Work is cut into tasks of one trace, one graph and some of its (run, seed) jobs, so that a worker reads a
+trace and runs its PDR once for all the jobs of the task; each worker process keeps the graphs (and walkable
+layers) it has read, keyed by path, and prepares a graph (reading, metric CRS, ``GraphArrays``) only when it
+gets a task on it.  On the local pool (one single-process ``concurrent.futures.ProcessPoolExecutor`` per
+worker, spawn context) tasks go graph by graph, each graph's longest first (:class:`TaskQueue`): a worker
+keeps to the graphs it has prepared and takes another graph's tasks only when its own are done and the rest
+is worth the other graph's preparation.  Given a scheduler address, the same tasks, in the same order, go to a
+``dask.distributed`` cluster.  Results are handed to the caller's writer as they finish (``outcome.results``
+is in job order); the results do not depend on the number of workers.  A job that fails is a result with its
+message; the batch goes on.  ``progress(fraction, message)`` may raise CancelledError: pending tasks are
+dropped, the running ones finish, and everything finished is kept.
 """
 
 import math
 import multiprocessing
 import os
 import shutil
+import socket
 import sys
 import time
 import traceback
@@ -40,11 +44,36 @@ _TRACE_CACHE_SIZE = 2
 
 @dataclass(frozen=True)
 class Task:
-    """One trace and the jobs (job index, run, seed) a worker replays it with."""
+    """One trace, one graph and the jobs (job index, run, seed) a worker replays it with."""
 
     entry: object  # ManifestEntry
     jobs: tuple  # ((index, Run, seed), ...)
     trajectories: bool = True
+    graph: str = ""  # the edge layer of every job of the task
+    cost: float = 0.0  # estimated work (trace size × particles of the jobs), to schedule the longest first
+
+
+@dataclass
+class TaskResult:
+    """What a worker sends back for a task: the job results and the worker's CPU accounting."""
+
+    results: list  # JobResult, one per job
+    worker: str  # host:pid of the worker process
+    cpu_s: float  # CPU time of the task in the worker
+    prepare_s: float  # of which: reading and preparing graphs and layers the worker did not have
+    process_cpu_s: float  # CPU time of the worker process since it started (imports and idle included)
+
+
+@dataclass
+class WorkerStats:
+    """One worker process over a batch."""
+
+    tasks: int = 0
+    jobs: int = 0
+    cpu_s: float = 0.0  # CPU time of the process at its last task (since the process started)
+    task_cpu_s: float = 0.0  # CPU time in tasks
+    prepare_s: float = 0.0  # of which preparing graphs
+    graphs: set = field(default_factory=set)
 
 
 @dataclass
@@ -70,7 +99,8 @@ class JobResult:
 
 @dataclass
 class BatchOutcome:
-    """What :func:`run_batch` did: the summary rows (no trajectories), counts, and whether it was cancelled."""
+    """What :func:`run_batch` did: the summary rows (no trajectories), counts, whether it was cancelled, and
+    where the CPU went (per worker process, and in the submitting process: writing the results included)."""
 
     jobs: int
     done: int = 0
@@ -78,6 +108,19 @@ class BatchOutcome:
     cancelled: bool = False
     wall_s: float = 0.0
     results: list = field(default_factory=list)  # JobResult without trajectories, in job order
+    workers: dict = field(default_factory=dict)  # worker (host:pid) → WorkerStats
+    parent_cpu_s: float = 0.0  # CPU time of the submitting process during the batch
+    writer_cpu_s: float = 0.0  # of which in the writer
+
+    @property
+    def worker_cpu_s(self):
+        """CPU time of all the worker processes (since they started)."""
+        return sum(w.cpu_s for w in self.workers.values())
+
+    @property
+    def prepare_s(self):
+        """CPU time the workers spent reading and preparing graphs (each graph once per worker that used it)."""
+        return sum(w.prepare_s for w in self.workers.values())
 
 
 # ---------------------------------------------------------------- worker side (per process caches)
@@ -107,13 +150,29 @@ def read_layer(path):
 
 
 def load_graph(path):
-    """The NavGraph (in its metric CRS) of an edge layer, read once per process."""
+    """The NavGraph (in its metric CRS, its GraphArrays built) of an edge layer, read once per process."""
     if path not in _GRAPHS:
+        from ..filter.graph_arrays import GraphArrays
         from ..navgraph import NavGraph
         from ..replay import metric_graph
 
-        _GRAPHS[path] = metric_graph(NavGraph.from_edge_features(read_layer(path)))
+        graph = metric_graph(NavGraph.from_edge_features(read_layer(path)))
+        GraphArrays.of(graph)  # kept on the graph: its replays reuse it
+        _GRAPHS[path] = graph
     return _GRAPHS[path]
+
+
+def _prepared(task):
+    """Read and prepare the graph and walkable layer of ``task`` if this process has not yet; the CPU time it
+    took (0 when they were there).  A failure is left to the jobs, which report it."""
+    cpu = time.process_time()
+    try:
+        load_graph(task.graph)
+        if task.entry.walkable:
+            read_layer(task.entry.walkable)
+    except Exception:  # noqa: BLE001 - each job records the error
+        pass
+    return time.process_time() - cpu
 
 
 def _trace(entry):
@@ -201,8 +260,10 @@ def _one_blas_thread():
 
 
 def replay_task(task):
-    """Run every job of ``task`` (the function the workers call): a list of JobResult, one per job."""
+    """Run every job of ``task`` (the function the workers call): a :class:`TaskResult`."""
     _one_blas_thread()
+    cpu = time.process_time()
+    prepare = _prepared(task)
     out = []
     for index, run, seed in task.jobs:
         res = JobResult(index, task.entry.name, run.name, int(seed))
@@ -214,25 +275,114 @@ def replay_task(task):
             if not isinstance(exc, PedNavError):
                 LOG.warning("batch job %s failed:\n%s", res.key, traceback.format_exc())
         out.append(res)
-    return out
+    now = time.process_time()
+    return TaskResult(out, f"{socket.gethostname()}:{os.getpid()}", now - cpu, prepare, now)
 
 
 # ---------------------------------------------------------------- parent side
+def trace_size(path):
+    """Bytes of a trace file, or of all the files of a trace folder (0 when it is missing): the cost estimate
+    of reading it and of its replays (their steps grow with its duration)."""
+    p = Path(path)
+    try:
+        if p.is_dir():
+            return sum(f.stat().st_size for f in p.rglob("*") if f.is_file())
+        return p.stat().st_size
+    except OSError:
+        return 0
+
+
+def _particles(run):
+    from ..replay import ReplayConfig
+
+    return run.params.get("particles", ReplayConfig().particles)
+
+
 def plan_tasks(entries, runs, seeds, workers=1, trajectories=True):
-    """Tasks in job order: each trace's (run, seed) jobs, cut in chunks so that there are at least
-    about 4 tasks per worker when the traces alone are too few."""
-    jobs_per_trace = len(runs) * len(seeds)
-    chunks = max(1, min(jobs_per_trace, math.ceil(4 * workers / max(len(entries), 1))))
-    size = math.ceil(jobs_per_trace / chunks)
-    tasks, index = [], 0
+    """The tasks of a batch: per trace and graph, its (run, seed) jobs, cut in chunks so that no task holds
+    more than 1 / (4 × workers) of the batch's estimated work (a long trace at the end does not leave the
+    other workers idle; the trace is read again for each chunk).  Job indices follow the job order (trace,
+    run, seed, as given); the tasks come trace by trace."""
+    size = {e.name: trace_size(e.trace) for e in entries}
+    jobs_of, index = [], 0
     for entry in entries:
-        jobs = []
+        by_graph = {}
         for run in runs:
             for seed in seeds:
-                jobs.append((index, run, int(seed)))
+                by_graph.setdefault(run.edges or entry.edges, []).append((index, run, int(seed)))
                 index += 1
-        tasks += [Task(entry, tuple(jobs[i:i + size]), trajectories) for i in range(0, len(jobs), size)]
+        jobs_of += [(entry, graph, jobs) for graph, jobs in by_graph.items()]
+
+    def cost(entry, jobs):
+        return max(size[entry.name], 1) * sum(_particles(run) for _, run, _ in jobs) / 1e9
+
+    cap = sum(cost(e, jobs) for e, _, jobs in jobs_of) / (4 * max(int(workers), 1))
+    tasks = []
+    for entry, graph, jobs in jobs_of:
+        chunks = min(len(jobs), max(1, math.ceil(cost(entry, jobs) / cap - 1e-9))) if cap > 0 else 1
+        step = math.ceil(len(jobs) / chunks)
+        tasks += [Task(entry, tuple(part), trajectories, graph, cost(entry, part))
+                  for part in (jobs[i:i + step] for i in range(0, len(jobs), step))]
     return tasks
+
+
+class TaskQueue:
+    """The tasks grouped by graph, each group longest first, and which worker takes what next.
+
+    A worker keeps to the graphs it has (the largest of them left first); with none left it claims the
+    largest group no worker has; when every group left is another worker's, it takes the largest one's
+    longest task only if what is left there (estimated from the CPU time per unit of cost of the finished
+    tasks) is more than twice the time that graph's preparation took, otherwise it stays idle: preparing the
+    graph would cost more than sharing its last tasks saves."""
+
+    def __init__(self, tasks):
+        self.groups = {}  # graph → deque of tasks, longest first
+        for task in sorted(tasks, key=lambda t: -t.cost):  # stable: equal costs keep the plan's order
+            self.groups.setdefault(task.graph, deque()).append(task)
+        self.holders = {graph: set() for graph in self.groups}  # workers given a task on the graph
+        self.prepare_s = {}  # graph → CPU time its preparation took (the first worker's)
+        self._cost_done = self._replay_cpu = 0.0
+
+    def __len__(self):
+        return sum(map(len, self.groups.values()))
+
+    def clear(self):
+        for group in self.groups.values():
+            group.clear()
+
+    def left(self, graph):
+        return sum(t.cost for t in self.groups[graph])
+
+    def in_order(self):
+        """All the tasks, graph by graph (largest group first), each graph's longest first (for Dask)."""
+        while len(self):
+            yield self.take(None)
+
+    def _worth_sharing(self, graph):
+        prepare = self.prepare_s.get(graph)
+        if prepare is None or self._cost_done <= 0:
+            return True  # nothing measured yet: at the start, share
+        return self.left(graph) * self._replay_cpu / self._cost_done > 2 * prepare
+
+    def take(self, worker):
+        """The next task for ``worker`` (None: nothing for it)."""
+        left = [g for g, q in self.groups.items() if q]
+        own = [g for g in left if worker in self.holders[g]]
+        free = [g for g in left if not self.holders[g]]
+        shared = [g for g in left if self._worth_sharing(g)]
+        choice = own or free or shared
+        if not choice:
+            return None
+        graph = max(choice, key=self.left)
+        self.holders[graph].add(worker)
+        return self.groups[graph].popleft()
+
+    def finished(self, task, result):
+        """Learn from a finished task: its graph's preparation time, the CPU time per unit of cost."""
+        if result.prepare_s > 0 and task.graph not in self.prepare_s:
+            self.prepare_s[task.graph] = result.prepare_s
+        self._cost_done += task.cost
+        self._replay_cpu += max(result.cpu_s - result.prepare_s, 0.0)
 
 
 def default_workers():
@@ -261,33 +411,50 @@ def _python_executable():
 
 
 class _LocalPool:
-    """The tasks on a process pool: submit, wait for the next finished, cancel."""
+    """The tasks on worker processes, one single-process executor per worker so that each worker is given
+    its own tasks (:class:`TaskQueue`): submit, wait for the next finished, cancel."""
+
+    DEPTH = 2  # tasks given to a worker at a time: the next one is there when one ends
 
     def __init__(self, workers):
         ctx = multiprocessing.get_context("spawn")
         ctx.set_executable(_python_executable())
-        self.executor = ProcessPoolExecutor(max_workers=workers, mp_context=ctx)
-        self.window = 2 * workers  # tasks submitted at a time: a cancellation drops the rest at once
+        self.executors = [ProcessPoolExecutor(max_workers=1, mp_context=ctx) for _ in range(workers)]
+        self.slot_of = {}  # future → index of its executor
 
-    def submit(self, task):
-        return self.executor.submit(replay_task, task)
+    def fill(self, queue, pending):
+        """Give every worker tasks up to DEPTH; ``pending``: future → task."""
+        for slot, executor in enumerate(self.executors):
+            busy = sum(1 for f in pending if self.slot_of.get(f) == slot)
+            while busy < self.DEPTH:
+                task = queue.take(slot)
+                if task is None:
+                    break
+                fut = executor.submit(replay_task, task)
+                self.slot_of[fut] = slot
+                pending[fut] = task
+                busy += 1
 
     @staticmethod
     def finished(pending):
-        done, _ = wait(pending, return_when=FIRST_COMPLETED)
+        done, _ = wait(list(pending), return_when=FIRST_COMPLETED)
         return done
 
     @staticmethod
     def cancel(pending):
-        """Cancel the tasks not started; returns those still running."""
-        return {f for f in pending if not f.cancel()}
+        """Cancel the tasks not started; returns those still running (future → task)."""
+        return {f: t for f, t in pending.items() if not f.cancel()}
 
     def close(self):
-        self.executor.shutdown(wait=True, cancel_futures=True)
+        for executor in self.executors:
+            executor.shutdown(wait=False, cancel_futures=True)
+        for executor in self.executors:
+            executor.shutdown(wait=True)
 
 
 class _DaskPool:
-    """The same tasks on a ``dask.distributed`` cluster."""
+    """The same tasks on a ``dask.distributed`` cluster, all submitted at once in the queue's order (the
+    scheduler balances them over the cluster)."""
 
     def __init__(self, address):
         try:
@@ -299,15 +466,16 @@ class _DaskPool:
                              field="SCHEDULER") from exc
         self._wait = dask_wait
         self.batch = uuid.uuid4().hex[:12]
-        self.window = math.inf  # the scheduler balances the whole batch over the cluster
         try:
             self.client = Client(address, timeout=30)
         except (OSError, ValueError) as exc:
             raise InputError(f"cannot reach the Dask scheduler at {address!r}: {exc}", field="SCHEDULER") from exc
 
-    def submit(self, task):
-        # pure=False: tasks are never merged by Dask's key hashing; the key names the job for the dashboard
-        return self.client.submit(replay_task, task, pure=False, key=f"pednav-batch-{self.batch}-{task.jobs[0][0]}")
+    def fill(self, queue, pending):
+        for task in queue.in_order():
+            # pure=False: tasks are never merged by Dask's key hashing; the key names the job for the dashboard
+            fut = self.client.submit(replay_task, task, pure=False, key=f"pednav-batch-{self.batch}-{task.jobs[0][0]}")
+            pending[fut] = task
 
     def finished(self, pending):
         return self._wait(list(pending), return_when="FIRST_COMPLETED").done
@@ -315,7 +483,7 @@ class _DaskPool:
     def cancel(self, pending):
         """Cancel every pending task (a running one is abandoned: its result is not waited for)."""
         self.client.cancel(list(pending))
-        return set()
+        return {}
 
     def close(self):
         self.client.close()
@@ -330,9 +498,10 @@ def run_batch(entries, runs, seeds=(0,), workers=None, scheduler=None, writer=No
     """Replay every entry with every run and seed.
 
     ``entries``: ManifestEntry list; ``runs``: Run list; ``workers``: local processes (default: all cores;
-    1 still uses one worker process, so that a job never runs in the caller's process);
-    ``scheduler``: a ``dask.distributed`` address (``tcp://host:port``) instead of the local pool;
-    ``writer(result)``: called in the caller's process with each JobResult in job order;
+    1 still uses one worker process, so that a job never runs in the caller's process); it also sets the
+    tasks' size with a ``scheduler``: a ``dask.distributed`` address (``tcp://host:port``) instead of the
+    local pool; ``writer(result)``: called in the caller's process with each JobResult as it finishes (the
+    order varies with the number of workers; ``outcome.results`` is in job order);
     ``progress(fraction, message)`` may raise CancelledError (finished jobs are kept)."""
     if not entries:
         raise InputError("no trace to replay")
@@ -351,34 +520,29 @@ def run_batch(entries, runs, seeds=(0,), workers=None, scheduler=None, writer=No
         raise InputError(f"WORKERS must be ≥ 1 (got {workers})", field="WORKERS")
     tasks = plan_tasks(entries, runs, seeds, workers, trajectories)
     outcome = BatchOutcome(jobs=sum(len(t.jobs) for t in tasks))
-    start = time.perf_counter()
+    start, cpu = time.perf_counter(), time.process_time()
+    queue = TaskQueue(tasks)
     pool = _DaskPool(scheduler) if scheduler else _LocalPool(workers)
-    buffered, next_index = {}, 0
+    pending = {}  # future → task
     try:
-        queue, pending, task_of = deque(tasks), set(), {}
-
-        def refill():
-            while queue and len(pending) < pool.window:
-                task = queue.popleft()
-                fut = pool.submit(task)
-                task_of[fut] = task
-                pending.add(fut)
-
-        refill()
-        progress(0.0, f"{outcome.jobs} replays ({len(entries)} traces × {len(runs)} runs × {len(seeds)} seeds) "
-                      f"on {'Dask at ' + scheduler if scheduler else f'{workers} worker processes'}")
+        pool.fill(queue, pending)
+        progress(0.0, f"{outcome.jobs} replays ({len(entries)} traces × {len(runs)} runs × {len(seeds)} seeds, "
+                      f"{len(tasks)} tasks on {len(queue.groups)} graphs) on "
+                      f"{'Dask at ' + scheduler if scheduler else f'{workers} worker processes'}")
         while pending:
             for fut in pool.finished(pending):
-                pending.discard(fut)
+                task = pending.pop(fut)
                 try:
-                    results = fut.result()
+                    result = fut.result()
                 except Exception as exc:  # noqa: BLE001 - a worker died: its jobs are recorded as failed
-                    results = _failure(task_of[fut], f"worker failed: {type(exc).__name__}: {exc}")
+                    results = _failure(task, f"worker failed: {type(exc).__name__}: {exc}")
+                else:
+                    queue.finished(task, result)
+                    _account(outcome.workers.setdefault(result.worker, WorkerStats()), task, result)
+                    results = result.results
                 for res in results:
-                    buffered[res.index] = res
-            refill()
-            while next_index in buffered:
-                next_index = _emit(buffered.pop(next_index), outcome, writer) + 1
+                    _emit(res, outcome, writer)
+            pool.fill(queue, pending)
             try:
                 progress(outcome.done / outcome.jobs, None)
             except CancelledError:
@@ -388,17 +552,25 @@ def run_batch(entries, runs, seeds=(0,), workers=None, scheduler=None, writer=No
                 progress = no_progress
     finally:
         pool.close()
-    for index in sorted(buffered):  # after a cancellation: what finished beyond a gap
-        _emit(buffered[index], outcome, writer)
-    outcome.wall_s = time.perf_counter() - start
+    outcome.results.sort(key=lambda r: r.index)
+    outcome.wall_s, outcome.parent_cpu_s = time.perf_counter() - start, time.process_time() - cpu
     return outcome
+
+
+def _account(stats, task, result):
+    stats.tasks += 1
+    stats.jobs += len(task.jobs)
+    stats.cpu_s = max(stats.cpu_s, result.process_cpu_s)
+    stats.task_cpu_s += result.cpu_s
+    stats.prepare_s += result.prepare_s
+    stats.graphs.add(task.graph)
 
 
 def _emit(res, outcome, writer):
     outcome.done += 1
     outcome.failed += res.error is not None
     if writer is not None:
+        cpu = time.process_time()
         writer(res)
-    summary = JobResult(**{**res.__dict__, "trajectory": {}})
-    outcome.results.append(summary)
-    return res.index
+        outcome.writer_cpu_s += time.process_time() - cpu
+    outcome.results.append(JobResult(**{**res.__dict__, "trajectory": {}}))

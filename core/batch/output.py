@@ -4,7 +4,9 @@
 (PDR only) or surface (surface filter, when the trace has walkable polygons); a failed job is one row with
 its message in ``error`` and no method.  ``trajectories``: one point per (trace, run, seed, method, step).
 Coordinates are in the CRS of the first replay written (the graph's metric CRS); replays on a graph in
-another CRS are reprojected to it.  NaN is written as NULL.
+another CRS are reprojected to it.  NaN is written as NULL.  Trajectory points are written as the replays
+finish (their order varies with the number of workers; the key fields identify them); the summary, small,
+is written in job order (trace, run, seed as given) when the writer is closed.
 
 Writers: a GeoPackage through GDAL/OGR (``osgeo.ogr``, which core already uses to read vector files), or,
 for any other destination, a folder with ``summary.csv`` and ``trajectories.csv``.
@@ -88,16 +90,35 @@ def trajectory_rows(res, reproject):
                        zip(*keys, *values))
 
 
+class _SummaryInJobOrder:
+    """The summary rows of the results written so far, in job order (results arrive as they finish)."""
+
+    def __init__(self):
+        self._by_job = []
+
+    def add(self, res):
+        self._by_job.append((res.index, [{n: _clean(r.get(n), t) for n, t in SUMMARY_FIELDS}
+                                         for r in summary_rows(res)]))
+
+    def rows(self):
+        return [row for _, rows in sorted(self._by_job, key=lambda item: item[0]) for row in rows]
+
+
 class CollectingWriter:
-    """Keeps the rows in memory (the Processing algorithm writes them to its sinks at the end)."""
+    """Keeps the rows in memory: ``summary`` (in job order) and ``trajectories`` (as the replays finished)."""
 
     def __init__(self, trajectories=True):
-        self.summary, self.trajectories = [], []
+        self._summary = _SummaryInJobOrder()
+        self.trajectories = []
         self.reproject = _Reprojector()
         self.keep_trajectories = trajectories
 
+    @property
+    def summary(self):
+        return self._summary.rows()
+
     def __call__(self, res):
-        self.summary += [{n: _clean(r.get(n), t) for n, t in SUMMARY_FIELDS} for r in summary_rows(res)]
+        self._summary.add(res)
         if self.keep_trajectories:
             self.trajectories.extend(trajectory_rows(res, self.reproject))
 
@@ -106,7 +127,8 @@ class CollectingWriter:
 
 
 class CsvWriter:
-    """``summary.csv`` and ``trajectories.csv`` in a folder (written as results arrive)."""
+    """``summary.csv`` and ``trajectories.csv`` in a folder (trajectories written as results arrive, the
+    summary in job order at the end)."""
 
     def __init__(self, folder):
         self.folder = Path(folder)
@@ -117,23 +139,24 @@ class CsvWriter:
             for n in ("summary.csv", "trajectories.csv"))
         self._summary.writerow([n for n, _ in SUMMARY_FIELDS])
         self._traj.writerow([n for n, _ in TRAJECTORY_FIELDS])
+        self._rows = _SummaryInJobOrder()
         self.reproject = _Reprojector()
 
     def __call__(self, res):
-        self._summary.writerows(["" if (v := _clean(r.get(n), t)) is None else v for n, t in SUMMARY_FIELDS]
-                                for r in summary_rows(res))
+        self._rows.add(res)
         self._traj.writerows(["" if v is None else v for v in row]
                              for _, _, row in trajectory_rows(res, self.reproject))
 
     def close(self):
+        self._summary.writerows(["" if r[n] is None else r[n] for n, _ in SUMMARY_FIELDS] for r in self._rows.rows())
         self._files.close()
         (self.folder / "crs.wkt").write_text(str(self.reproject.crs or ""), encoding="utf-8")
         return self.folder
 
 
 class GpkgWriter:
-    """Layers ``summary`` (no geometry) and ``trajectories`` (points) of a GeoPackage, through OGR; rows are
-    written as they arrive, in transactions of a few thousand."""
+    """Layers ``summary`` (no geometry) and ``trajectories`` (points) of a GeoPackage, through OGR; trajectory
+    points are written as they arrive, in transactions of a few thousand, the summary in job order at the end."""
 
     OGR_TYPES = {int: "OFTInteger64", float: "OFTReal", str: "OFTString"}
 
@@ -150,6 +173,7 @@ class GpkgWriter:
             raise InputError("GDAL cannot create the GeoPackage", source=path)
         self.summary = self._layer("summary", SUMMARY_FIELDS, self.ogr.wkbNone, None)
         self.traj = None
+        self._rows = _SummaryInJobOrder()
         self.reproject = _Reprojector()
         self._pending = 0
         self.ds.StartTransaction()
@@ -191,14 +215,15 @@ class GpkgWriter:
         return self._layer("trajectories", TRAJECTORY_FIELDS, self.ogr.wkbPoint, srs)
 
     def __call__(self, res):
-        for r in summary_rows(res):
-            self._add(self.summary, [_clean(r.get(n), t) for n, t in SUMMARY_FIELDS])
+        self._rows.add(res)
         for x, y, row in trajectory_rows(res, self.reproject):
             if self.traj is None:
                 self.traj = self._trajectory_layer(self.reproject.crs)
             self._add(self.traj, row, (x, y) if math.isfinite(x) and math.isfinite(y) else None)
 
     def close(self):
+        for row in self._rows.rows():
+            self._add(self.summary, [row[n] for n, _ in SUMMARY_FIELDS])
         if self.traj is None:
             self.traj = self._trajectory_layer(self.reproject.crs)
         self.ds.CommitTransaction()

@@ -215,21 +215,15 @@ class BatchReplay(PedNavAlgorithm):
         runs = self.runs(parameters, context, graphs)
         seeds = parse_seeds(self.parameterAsString(parameters, self.SEEDS, context))
         scheduler = self.parameterAsString(parameters, self.SCHEDULER, context).strip() or None
-        summary = _StreamingSink(self, parameters, self.OUTPUT_SUMMARY, context, SUMMARY_FIELDS,
-                                 QgsWkbTypes.NoGeometry)
-        summary.open(None)
         want_traj = parameters.get(self.OUTPUT_TRAJECTORIES) is not None
         traj = _StreamingSink(self, parameters, self.OUTPUT_TRAJECTORIES, context, TRAJECTORY_FIELDS,
                               QgsWkbTypes.Point) if want_traj else None
         rows = CollectingWriter(trajectories=want_traj)
 
-        def write(res):
-            n_summary = len(rows.summary)
+        def write(res):  # as the replays finish: trajectories to their sink, failures to the log
             rows(res)
-            for row in rows.summary[n_summary:]:
-                summary.add([row.get(n) for n, _ in SUMMARY_FIELDS])
-                if row["error"]:
-                    feedback.pushWarning(f"{row['trace']} / {row['run']} / seed {row['seed']}: {row['error']}")
+            if res.error:
+                feedback.pushWarning(f"{res.trace} / {res.run} / seed {res.seed}: {res.error}")
             if traj is not None:
                 if traj.sink is None and rows.trajectories:
                     traj.open(rows.reproject.crs)
@@ -237,8 +231,13 @@ class BatchReplay(PedNavAlgorithm):
                     traj.add(values, (x, y))
                 rows.trajectories.clear()
 
+        summary = _StreamingSink(self, parameters, self.OUTPUT_SUMMARY, context, SUMMARY_FIELDS,
+                                 QgsWkbTypes.NoGeometry)
+        summary.open(None)  # before the batch: a destination it cannot write fails at once
         outcome = run_batch(entries, runs, seeds, self.parameterAsInt(parameters, self.WORKERS, context), scheduler,
                             write, progress_callback(feedback, 0, 95), trajectories=want_traj)
+        for row in rows.summary:  # in job order
+            summary.add([row.get(n) for n, _ in SUMMARY_FIELDS])
         summary.flush()
         outputs = {self.OUTPUT_SUMMARY: summary.dest}
         if traj is not None:
