@@ -13,12 +13,15 @@ from shapely.geometry import LineString
 
 from pednav.core.batch import (
     CollectingWriter,
+    ManifestEntry,
     make_run,
+    plan_tasks,
     read_manifest,
     read_runs,
     run_batch,
 )
 from pednav.core.batch.__main__ import main as batch_cli
+from pednav.core.batch.engine import Task, TaskQueue, TaskResult
 from pednav.core.errors import CancelledError, InputError
 from pednav.core.features import read_ogr
 from pednav.core.filter.synthetic import grid_graph
@@ -241,3 +244,78 @@ def test_processing_algorithm_takes_a_list_of_trace_files(dataset, two_workers, 
     for method, row in expected.items():
         assert [rows[("walk0", method)][k] for k in ("mean", "p75", "ipin_score")] == \
             [row[k] for k in ("mean", "p75", "ipin_score")]
+
+
+def _task(graph, cost, index):
+    return Task(entry=None, jobs=((index, None, 0),), graph=graph, cost=cost)
+
+
+def test_task_queue_graph_by_graph_longest_first():
+    queue = TaskQueue([_task("A", 1, 0), _task("B", 5, 1), _task("A", 4, 2), _task("A", 3, 3), _task("B", 2, 4)])
+    # worker 0 claims the group with the most work (A: 8 > B: 7), worker 1 the other; each its longest first
+    assert [(t.graph, t.cost) for t in (queue.take(0), queue.take(1), queue.take(0), queue.take(1))] == \
+        [("A", 4), ("B", 5), ("A", 3), ("B", 2)]
+    # B done: worker 1 shares A's last task (nothing measured yet to say it is not worth preparing A)
+    assert queue.take(1).cost == 1 and queue.take(0) is None and queue.take(1) is None
+    # Dask: one stream, graph by graph (the largest group first), each graph's longest first
+    order = TaskQueue([_task("A", 1, 0), _task("B", 5, 1), _task("A", 4, 2), _task("A", 3, 3), _task("B", 2, 4)])
+    assert [(t.graph, t.cost) for t in order.in_order()] == [("A", 4), ("A", 3), ("A", 1), ("B", 5), ("B", 2)]
+
+
+def test_task_queue_shares_a_graph_only_when_worth_its_preparation():
+    def queue_after_first_task(prepare_s):
+        tasks = [_task("A", 4, 0), _task("A", 3, 1), _task("A", 3, 2), _task("B", 1, 3)]
+        queue = TaskQueue(tasks)
+        first = queue.take(0)
+        queue.take(1)  # B, the only task there
+        # A's first task took 4 s of replays (1 s per unit of cost) and prepare_s to prepare A
+        queue.finished(first, TaskResult([], "w0", 4.0 + prepare_s, prepare_s, 5.0 + prepare_s))
+        return queue
+
+    cheap = queue_after_first_task(prepare_s=0.5)  # 6 s left on A > 2 × 0.5 s: worker 1 takes its share
+    assert cheap.take(1).graph == "A"
+    dear = queue_after_first_task(prepare_s=10.0)  # 6 s left on A < 2 × 10 s: worker 1 stays idle
+    assert dear.take(1) is None and dear.take(0).graph == "A"
+
+
+def test_plan_cuts_long_traces_into_chunks_and_tasks_by_graph(tmp_path):
+    def trace(name, size):
+        path = tmp_path / name
+        path.write_bytes(b"x" * size)
+        return ManifestEntry(name=name, trace=str(path), edges="a.gpkg")
+
+    entries = [trace("long", 8000)] + [trace(f"short{i}", 1000) for i in range(7)]
+    runs = [make_run("r", {"particles": 100})]
+    tasks = plan_tasks(entries, runs, seeds=[0, 1, 2, 3], workers=2)
+    # the long trace is half the work: cut so that no task holds more than 1/(4 × 2) of it where it can
+    assert [len(t.jobs) for t in tasks if t.entry.name == "long"] == [1, 1, 1, 1]
+    assert all(len(t.jobs) == 4 for t in tasks if t.entry.name != "long")
+    assert sorted(i for t in tasks for i, _, _ in t.jobs) == list(range(32))  # every job once, in job order
+    assert tasks[0].cost == pytest.approx(8000 * 100 / 1e9) and tasks[-1].cost == pytest.approx(4 * 1000 * 100 / 1e9)
+    # a run on its own graph: the trace's jobs are cut by graph, so that a task needs one graph
+    other = make_run("other", {"particles": 100}, edges="b.gpkg")
+    tasks = plan_tasks(entries[1:2], [runs[0], other], seeds=[0], workers=1)
+    assert sorted((t.graph, [i for i, _, _ in t.jobs]) for t in tasks) == [("a.gpkg", [0]), ("b.gpkg", [1])]
+
+
+def test_cpu_accounting_per_worker_and_graph(dataset, tmp_path):
+    """Two graphs (two files): one worker prepares each once; with two workers every task is accounted for
+    and the results are the same."""
+    (dataset / "edges_b.geojson").write_bytes((dataset / "edges.geojson").read_bytes())
+    manifest = tmp_path / "two_graphs.csv"
+    manifest.write_text(f"name,trace,edges\nwalk0,{dataset}/walks/walk0,{dataset}/edges.geojson\n"
+                        f"walk1,{dataset}/walks/walk1,{dataset}/edges_b.geojson\n", encoding="utf-8")
+    entries = read_manifest(manifest)
+    outcomes, writers = {}, {}
+    for workers in (1, 2):
+        writers[workers] = CollectingWriter()
+        outcomes[workers] = run_batch(entries, RUNS, SEEDS, workers=workers, writer=writers[workers])
+    one, two = outcomes[1], outcomes[2]
+    (only,) = one.workers.values()
+    assert only.graphs == {e.edges for e in entries} and only.jobs == one.jobs == 8
+    assert only.cpu_s >= only.task_cpu_s > only.prepare_s > 0  # since the process started ≥ in tasks ≥ preparing
+    assert one.parent_cpu_s >= one.writer_cpu_s > 0
+    assert len(two.workers) == 2 and sum(w.jobs for w in two.workers.values()) == two.jobs == 8
+    assert sum(w.tasks for w in two.workers.values()) == len(plan_tasks(entries, RUNS, SEEDS, 2))
+    assert [r.index for r in two.results] == list(range(8))  # job order, whatever order they finished in
+    assert comparable(writers[1]) == comparable(writers[2])

@@ -424,6 +424,7 @@ class _LocalPool:
 
     def fill(self, queue, pending):
         """Give every worker tasks up to DEPTH; ``pending``: future → task."""
+        self.slot_of = {f: slot for f, slot in self.slot_of.items() if f in pending}  # finished ones let go
         for slot, executor in enumerate(self.executors):
             busy = sum(1 for f in pending if self.slot_of.get(f) == slot)
             while busy < self.DEPTH:
@@ -446,10 +447,11 @@ class _LocalPool:
         return {f: t for f, t in pending.items() if not f.cancel()}
 
     def close(self):
+        """Drop the tasks not started, then wait for the running ones and for the processes to end."""
+        for fut in self.slot_of:
+            fut.cancel()
         for executor in self.executors:
-            executor.shutdown(wait=False, cancel_futures=True)
-        for executor in self.executors:
-            executor.shutdown(wait=True)
+            executor.shutdown(wait=True, cancel_futures=True)
 
 
 class _DaskPool:
