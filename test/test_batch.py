@@ -1,6 +1,7 @@
 """Batch replay (core.batch and pednav:batchreplay) on a small constructed dataset: a grid graph and walks
 simulated along it, written as PedNav CSV folders, plus an unreadable file and a walk far from the graph."""
 
+import csv
 import json
 from dataclasses import replace
 from pathlib import Path
@@ -319,3 +320,21 @@ def test_cpu_accounting_per_worker_and_graph(dataset, tmp_path):
     assert sum(w.tasks for w in two.workers.values()) == len(plan_tasks(entries, RUNS, SEEDS, 2))
     assert [r.index for r in two.results] == list(range(8))  # job order, whatever order they finished in
     assert comparable(writers[1]) == comparable(writers[2])
+
+
+def test_cli_takes_a_list_of_traces(dataset, two_workers, tmp_path):
+    out = tmp_path / "results"  # a folder: summary.csv, trajectories.csv
+    code = batch_cli([str(dataset / "walks" / "walk0"), str(dataset / "walks" / "broken.txt"), "--out", str(out),
+                      "--edges", str(dataset / "edges.geojson"), "--particles", "150", "--seeds", "3",
+                      "--workers", "1"])
+    assert code == 0
+    with open(out / "summary.csv", encoding="utf-8") as fh:
+        rows = {(r["trace"], r["method"]): r for r in csv.DictReader(fh)}
+    assert {trace for trace, _ in rows} == {"walk0", "broken.txt"}  # named relative to their common folder
+    assert "unknown trace format" in rows[("broken.txt", "")]["error"]  # listed: a failed replay, not skipped
+    expected = {r["method"]: r for r in two_workers[1].summary if r["trace"] == "walk0" and r["run"] == "default"
+                and r["seed"] == 3}
+    assert {m for t, m in rows if t == "walk0"} == set(expected) == {"graph", "pdr"}
+    for method, row in expected.items():
+        assert float(rows[("walk0", method)]["p75"]) == row["p75"]
+    assert batch_cli([str(dataset / "walks" / "walk0"), str(tmp_path / "nowhere"), "--out", str(out)]) == 2

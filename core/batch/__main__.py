@@ -1,5 +1,5 @@
-"""``python -m pednav.core.batch MANIFEST.csv|TRACE_FOLDER --out results.gpkg|folder [options]``: the batch
-replay without QGIS (see docs/batch.md)."""
+"""``python -m pednav.core.batch MANIFEST.csv|TRACE_FOLDER|TRACE... --out results.gpkg|folder [options]``: the
+batch replay without QGIS (see docs/batch.md)."""
 
 import argparse
 import json
@@ -7,8 +7,18 @@ import sys
 from pathlib import Path
 
 from ..errors import InputError
+from ..traces import is_trace_folder
 from .engine import default_workers, run_batch
-from .manifest import entries_for_traces, expand_grid, find_traces, make_run, read_manifest, read_runs, resolve_path
+from .manifest import (
+    entries_for_traces,
+    expand_grid,
+    find_traces,
+    is_manifest,
+    make_run,
+    read_manifest,
+    read_runs,
+    resolve_path,
+)
 from .output import CollectingWriter, open_writer
 
 
@@ -29,10 +39,29 @@ def _grid(items):
     return grid
 
 
+def _entries(sources, edges):
+    """The entries of the command line's traces: one manifest, one folder to search, or trace paths."""
+    first = Path(sources[0])
+    if len(sources) == 1 and is_manifest(first):
+        return read_manifest(first, default_edges=edges)
+    if len(sources) == 1 and first.is_dir() and not is_trace_folder(first):
+        paths, skipped = find_traces(first)
+        for _, reason in skipped:
+            print(f"not a trace, skipped: {reason}", file=sys.stderr)
+        if not paths:
+            raise InputError("no trace found in the folder", source=first)
+        return entries_for_traces(paths, first, edges)
+    missing = [s for s in sources if not Path(s).exists()]
+    if missing:
+        raise InputError("trace not found", source=missing[0])
+    return entries_for_traces(sources, None, edges)
+
+
 def parser():
     ap = argparse.ArgumentParser(prog="python -m pednav.core.batch", description=__doc__.splitlines()[0])
-    ap.add_argument("traces", help="manifest CSV (trace, edges, reference, walkable, start_x, start_y, start_level, "
-                                   "height, name) or a folder searched recursively for traces")
+    ap.add_argument("traces", nargs="+", help="a manifest CSV (trace, edges, reference, walkable, start_x, start_y, "
+                                              "start_level, height, name), or a folder searched recursively for "
+                                              "traces, or trace files and folders (each one trace)")
     ap.add_argument("--out", required=True, help="results.gpkg (GeoPackage) or a folder (summary.csv, "
                                                  "trajectories.csv)")
     ap.add_argument("--edges", help="graph edge layer for the traces whose manifest line has none "
@@ -55,14 +84,7 @@ def main(argv=None):
     args = parser().parse_args(argv)
     try:
         edges = resolve_path(args.edges, Path.cwd()) if args.edges else None
-        source = Path(args.traces)
-        if source.is_dir():
-            paths, skipped = find_traces(source)
-            for _, reason in skipped:
-                print(f"not a trace, skipped: {reason}", file=sys.stderr)
-            entries = entries_for_traces(paths, source, edges)
-        else:
-            entries = read_manifest(source, default_edges=edges)
+        entries = _entries(args.traces, edges)
         runs = read_runs(args.runs) if args.runs else \
             expand_grid(_grid(args.grid)) if args.grid else [make_run("default", {})]
         if args.particles:

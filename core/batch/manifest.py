@@ -126,6 +126,17 @@ def read_manifest(path, default_edges=None):
     return entries
 
 
+def is_manifest(path):
+    """Whether ``path`` is a manifest: a CSV file whose header names a ``trace`` column (a PedNav or per-sensor
+    CSV trace has none)."""
+    path = Path(path)
+    if not path.is_file() or path.suffix.lower() != ".csv":
+        return False
+    with open(path, newline="", encoding="utf-8-sig") as fh:
+        header = next(csv.reader(fh), [])
+    return "trace" in (h.strip() for h in header)
+
+
 def find_traces(folder):
     """Traces under ``folder`` (searched recursively, formats detected from the content), and the files
     that are not traces: (list of paths, list of (path, reason))."""
