@@ -18,7 +18,6 @@ barometric level changes, see :attr:`NavGraph.level_elevation`).
 from dataclasses import dataclass, field
 from typing import Optional
 
-import networkx as nx
 import numpy as np
 import shapely
 from shapely.geometry import LineString, Point
@@ -130,6 +129,8 @@ class NavGraph:
     def to_networkx(self, profile=None):
         """An undirected ``networkx.Graph``; with ``profile``, impassable edges are left out
         and the weight is that profile's cost, else the length."""
+        import networkx as nx
+
         g = nx.Graph()
         for i, nid in enumerate(self.node_id):
             g.add_node(int(nid), xy=tuple(self.node_xy[i]), level=float(self.node_level[i]),

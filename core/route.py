@@ -12,7 +12,6 @@ graph's ``edge_oneway``) are only travelled in their direction.
 
 from dataclasses import dataclass, field
 
-import networkx as nx
 import numpy as np
 import shapely
 from shapely.geometry import LineString, Point
@@ -86,6 +85,8 @@ def _attach(g, graph, costs, j, along, name):
 def _search(graph, costs, start, end, tolerance, start_level, end_level):
     """A* between the snapped points on the edges with finite ``costs``: (networkx graph, node path) or
     (graph, None) when they are not joined."""
+    import networkx as nx
+
     s_edge, s_along = _snap(graph, costs, start, start_level, tolerance, "start")
     e_edge, e_along = _snap(graph, costs, end, end_level, tolerance, "end")
     g = nx.DiGraph()

@@ -1,6 +1,7 @@
 """One qgis_process call stays cheap (issue 18 item 5): scripts/qgis-process starts QGIS once, and registering
 PedNav's algorithms imports none of the heavy modules only some algorithms need (skops, scikit-learn,
-matplotlib: seconds of every start before)."""
+matplotlib: seconds of every start before; networkx: 0.2 s, needed by the graph building, routing and graph
+filter's connectors only)."""
 
 import configparser
 import json
@@ -16,7 +17,7 @@ import pytest
 REPO = Path(__file__).resolve().parent.parent
 SCRIPT = REPO / "scripts" / "qgis-process"
 QGIS_PROCESS = Path("/usr/bin/qgis_process.bin")
-HEAVY = ("skops", "sklearn", "matplotlib")
+HEAVY = ("skops", "sklearn", "matplotlib", "networkx")
 
 
 def test_registering_the_algorithms_imports_no_heavy_module(plugin_parent):

@@ -11,7 +11,6 @@ nodes; extra nodes follow.  Adjacency node → incident segments is CSR
 from dataclasses import dataclass
 from functools import cached_property
 
-import networkx as nx
 import numpy as np
 from scipy.spatial import cKDTree
 
@@ -262,6 +261,8 @@ class GraphArrays:
     @cached_property
     def connectors(self):
         """:class:`Connectors` of the graph (computed once; the filter's stairs/lift transfers use them)."""
+        import networkx as nx
+
         vert = np.flatnonzero(self.vertical)
         if vert.size == 0:
             return Connectors(np.zeros(0, np.int64), np.zeros((0, 2)), np.zeros(0),

@@ -12,7 +12,6 @@ edges are those of the portal graph.  Same schema as the portal graph.
 
 import math
 
-import networkx as nx
 import numpy as np
 import shapely
 from shapely.geometry import MultiPoint, Point
@@ -35,6 +34,8 @@ from .common import (
 
 def skeleton(polygon, spacing=0.25, prune=1.0):
     """Medial-axis graph of a polygon: ``networkx.Graph`` of rounded (x, y) nodes with ``length`` weights."""
+    import networkx as nx
+
     polygon = polygon.simplify(spacing / 5)  # curved walls drawn with hundreds of vertices
     outline = shapely.segmentize(polygon.boundary, spacing)
     pts = shapely.get_coordinates(outline)
@@ -81,6 +82,8 @@ def _prune(g, prune, outline):
 
 def _chains(g):
     """Split a skeleton into chains between nodes of degree ≠ 2 (cycles get one break node)."""
+    import networkx as nx
+
     keys = {n for n in g if g.degree(n) != 2}
     for comp in nx.connected_components(g):
         if not keys & comp:
@@ -103,6 +106,8 @@ def _chains(g):
 
 def build_centerline_graph(scene_set, profiles, spacing=0.25, prune=1.0, progress=None):
     """Centerline graph of a scene set; returns ``(graph, extras, issues)`` like the portal graph."""
+    import networkx as nx
+
     progress = progress or no_progress
     if not (spacing > 0 and math.isfinite(spacing)):
         raise InputError(f"SPACING must be a positive number of metres, got {spacing}", field="SPACING")

@@ -9,7 +9,6 @@ Euclidean heuristic, after trying the straight segment.
 
 from dataclasses import dataclass, field
 
-import networkx as nx
 import numpy as np
 import shapely
 import shapely.ops
@@ -100,6 +99,8 @@ class ScenePaths:
         self._graphs = {}
 
     def _graph(self, k, fine):
+        import networkx as nx
+
         key = (k, fine)
         if key in self._graphs:
             return self._graphs[key]
@@ -148,6 +149,8 @@ class ScenePaths:
 
     def routes_from(self, a, targets):
         """{target: coordinates} of the shortest routes from terminal ``a`` (unreachable targets left out)."""
+        import networkx as nx
+
         out, hidden = {}, []
         for b in targets:
             if np.hypot(*(self.inner[a] - self.inner[b])) < 1e-9 or self.visible(a, b):
@@ -478,6 +481,8 @@ def vertical_edges_only(asm, scene_set, node_of, in_scene, issues):
 
 def report_levels(graph, issues):
     """Report levels whose graph falls apart into several components."""
+    import networkx as nx
+
     g = graph.to_networkx()
     for level in np.unique(graph.node_level):
         nodes = [int(n) for n, lv in zip(graph.node_id, graph.node_level) if lv == level]

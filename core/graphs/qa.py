@@ -16,7 +16,6 @@
 import html
 from dataclasses import dataclass
 
-import networkx as nx
 import numpy as np
 import shapely
 from shapely.geometry import Point
@@ -94,6 +93,8 @@ def map_problems(scene_set, graph, walls=None):
 
 def _parts(graph):
     """One ``part`` problem per connected part of a level's horizontal graph but its largest."""
+    import networkx as nx
+
     out = []
     horizontal = graph.edge_level_from == graph.edge_level_to
     row = graph.node_index()

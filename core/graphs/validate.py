@@ -10,7 +10,6 @@
 
 from dataclasses import dataclass, field
 
-import networkx as nx
 import numpy as np
 import shapely
 
@@ -31,6 +30,8 @@ class GraphCheck:
 
 def check_graph(graph, scene_set, walls=None, tolerance=0.01, profile=None):
     """Check ``graph`` (metric, as built from ``scene_set``); ``walls``: optional {level: polygon}."""
+    import networkx as nx
+
     out = GraphCheck()
     scenes = scene_set.scene_index()
     grown = {sid: grow(s.geometry, tolerance) for sid, s in scenes.items()}
