@@ -292,18 +292,15 @@ def trace_size(path):
         return 0
 
 
-def _particles(run):
-    from ..replay import ReplayConfig
-
-    return run.params.get("particles", ReplayConfig().particles)
-
-
 def plan_tasks(entries, runs, seeds, workers=1, trajectories=True):
     """The tasks of a batch: per trace and graph, its (run, seed) jobs, cut in chunks so that no task holds
     more than 1 / (4 × workers) of the batch's estimated work (a long trace at the end does not leave the
     other workers idle; the trace is read again for each chunk).  Job indices follow the job order (trace,
     run, seed, as given); the tasks come trace by trace."""
-    size = {e.name: trace_size(e.trace) for e in entries}
+    from ..replay import ReplayConfig
+
+    size = {e.trace: trace_size(e.trace) for e in entries}
+    particles = {r.name: r.params.get("particles", ReplayConfig().particles) for r in runs}
     jobs_of, index = [], 0
     for entry in entries:
         by_graph = {}
@@ -314,7 +311,7 @@ def plan_tasks(entries, runs, seeds, workers=1, trajectories=True):
         jobs_of += [(entry, graph, jobs) for graph, jobs in by_graph.items()]
 
     def cost(entry, jobs):
-        return max(size[entry.name], 1) * sum(_particles(run) for _, run, _ in jobs) / 1e9
+        return max(size[entry.trace], 1) * sum(particles[run.name] for _, run, _ in jobs) / 1e9
 
     cap = sum(cost(e, jobs) for e, _, jobs in jobs_of) / (4 * max(int(workers), 1))
     tasks = []
@@ -337,8 +334,10 @@ class TaskQueue:
 
     def __init__(self, tasks):
         self.groups = {}  # graph → deque of tasks, longest first
+        self._left = {}  # graph → estimated work of its tasks left
         for task in sorted(tasks, key=lambda t: -t.cost):  # stable: equal costs keep the plan's order
             self.groups.setdefault(task.graph, deque()).append(task)
+            self._left[task.graph] = self._left.get(task.graph, 0.0) + task.cost
         self.holders = {graph: set() for graph in self.groups}  # workers given a task on the graph
         self.prepare_s = {}  # graph → CPU time its preparation took (the first worker's)
         self._cost_done = self._replay_cpu = 0.0
@@ -347,11 +346,13 @@ class TaskQueue:
         return sum(map(len, self.groups.values()))
 
     def clear(self):
-        for group in self.groups.values():
+        for graph, group in self.groups.items():
             group.clear()
+            self._left[graph] = 0.0
 
     def left(self, graph):
-        return sum(t.cost for t in self.groups[graph])
+        """Estimated work of the graph's tasks not taken yet."""
+        return self._left[graph]
 
     def in_order(self):
         """All the tasks, graph by graph (largest group first), each graph's longest first (for Dask)."""
@@ -375,7 +376,9 @@ class TaskQueue:
             return None
         graph = max(choice, key=self.left)
         self.holders[graph].add(worker)
-        return self.groups[graph].popleft()
+        task = self.groups[graph].popleft()
+        self._left[graph] -= task.cost
+        return task
 
     def finished(self, task, result):
         """Learn from a finished task: its graph's preparation time, the CPU time per unit of cost."""
