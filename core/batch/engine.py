@@ -458,8 +458,9 @@ class _LocalPool:
 
 
 class _DaskPool:
-    """The same tasks on a ``dask.distributed`` cluster, all submitted at once in the queue's order (the
-    scheduler balances them over the cluster)."""
+    """The same tasks on a ``dask.distributed`` cluster, all submitted at once in the queue's order, each with a
+    preferred worker: the queue's order cut in shares of the work proportional to the workers' threads, so that
+    a worker gets whole graphs where it can (a loose restriction: Dask's work stealing still evens them out)."""
 
     def __init__(self, address):
         try:
@@ -477,9 +478,21 @@ class _DaskPool:
             raise InputError(f"cannot reach the Dask scheduler at {address!r}: {exc}", field="SCHEDULER") from exc
 
     def fill(self, queue, pending):
-        for task in queue.in_order():
+        tasks = list(queue.in_order())
+        workers = {a: w.get("nthreads", 1) for a, w in self.client.scheduler_info().get("workers", {}).items()}
+        addresses = sorted(workers)
+        ends = np.cumsum([workers[a] for a in addresses], dtype=float)  # the workers' shares, in thread counts
+        total = sum(t.cost for t in tasks) or 1.0
+        done = 0.0
+        for task in tasks:
+            preferred = None
+            if addresses:
+                share = (done + task.cost / 2) / total * ends[-1]
+                preferred = [addresses[min(int(np.searchsorted(ends, share, side="right")), len(addresses) - 1)]]
+            done += task.cost
             # pure=False: tasks are never merged by Dask's key hashing; the key names the job for the dashboard
-            fut = self.client.submit(replay_task, task, pure=False, key=f"pednav-batch-{self.batch}-{task.jobs[0][0]}")
+            fut = self.client.submit(replay_task, task, pure=False, key=f"pednav-batch-{self.batch}-{task.jobs[0][0]}",
+                                     workers=preferred, allow_other_workers=True)
             pending[fut] = task
 
     def finished(self, pending):
