@@ -3,6 +3,9 @@ simulated along it, written as PedNav CSV folders, plus an unreadable file and a
 
 import csv
 import json
+import multiprocessing
+import os
+import signal
 from dataclasses import replace
 from pathlib import Path
 
@@ -338,3 +341,25 @@ def test_cli_takes_a_list_of_traces(dataset, two_workers, tmp_path):
     for method, row in expected.items():
         assert float(rows[("walk0", method)]["p75"]) == row["p75"]
     assert batch_cli([str(dataset / "walks" / "walk0"), str(tmp_path / "nowhere"), "--out", str(out)]) == 2
+
+
+def test_a_worker_that_dies_is_replaced_and_the_batch_goes_on(dataset):
+    """A worker process killed (as the kernel's out-of-memory killer would) after the first task: the tasks it
+    held are failed replays with the message, a new worker replays the rest."""
+    walk0 = read_manifest(dataset / "manifest.csv")[0]
+    entries = [replace(walk0, name=f"copy{i}") for i in range(5)]  # 5 tasks, one worker holding 2 at a time
+    killed = []
+
+    def progress(fraction, message=None):
+        if fraction > 0 and not killed:
+            killed.extend(p.pid for p in multiprocessing.active_children())
+            for pid in killed:
+                os.kill(pid, signal.SIGKILL)
+
+    writer = CollectingWriter()
+    outcome = run_batch(entries, RUNS, SEEDS, workers=1, writer=writer, progress=progress)
+    assert killed and outcome.done == outcome.jobs == 5 * len(RUNS) * len(SEEDS)
+    failed = {r["trace"] for r in writer.summary if r["error"]}
+    assert 1 <= len(failed) <= 2  # the tasks the killed worker held
+    assert all(r["error"].startswith("worker failed: BrokenProcessPool") for r in writer.summary if r["error"])
+    assert len({r["trace"] for r in writer.summary if not r["error"]}) == 5 - len(failed)

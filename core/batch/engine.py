@@ -24,6 +24,7 @@ import traceback
 import uuid
 from collections import OrderedDict, deque
 from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
+from concurrent.futures.process import BrokenProcessPool
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Optional
@@ -420,21 +421,33 @@ class _LocalPool:
     DEPTH = 2  # tasks given to a worker at a time: the next one is there when one ends
 
     def __init__(self, workers):
-        ctx = multiprocessing.get_context("spawn")
-        ctx.set_executable(_python_executable())
-        self.executors = [ProcessPoolExecutor(max_workers=1, mp_context=ctx) for _ in range(workers)]
+        self.context = multiprocessing.get_context("spawn")
+        self.context.set_executable(_python_executable())
+        self.executors = [self._executor() for _ in range(workers)]
         self.slot_of = {}  # future → index of its executor
+
+    def _executor(self):
+        return ProcessPoolExecutor(max_workers=1, mp_context=self.context)
+
+    def _submit(self, slot, task):
+        """``task`` on worker ``slot``; a worker process that died (its tasks are failed) is replaced."""
+        try:
+            return self.executors[slot].submit(replay_task, task)
+        except BrokenProcessPool:
+            self.executors[slot].shutdown(wait=True)
+            self.executors[slot] = self._executor()
+            return self.executors[slot].submit(replay_task, task)
 
     def fill(self, queue, pending):
         """Give every worker tasks up to DEPTH; ``pending``: future → task."""
         self.slot_of = {f: slot for f, slot in self.slot_of.items() if f in pending}  # finished ones let go
-        for slot, executor in enumerate(self.executors):
+        for slot in range(len(self.executors)):
             busy = sum(1 for f in pending if self.slot_of.get(f) == slot)
             while busy < self.DEPTH:
                 task = queue.take(slot)
                 if task is None:
                     break
-                fut = executor.submit(replay_task, task)
+                fut = self._submit(slot, task)
                 self.slot_of[fut] = slot
                 pending[fut] = task
                 busy += 1
