@@ -198,7 +198,10 @@ def test_cli_writes_a_geopackage(dataset, two_workers, tmp_path):
     code = batch_cli([str(dataset / "manifest.csv"), "--out", str(out), "--workers", "2", "--runs", str(runs),
                       "--seeds", "3", "--report", str(tmp_path / "report.html")])
     assert code == 0
-    summary = {(f.attributes["trace"], f.attributes["method"]): f.attributes for f in read_ogr(out, "summary")}
+    features = read_ogr(out, "summary")
+    traces = [f.attributes["trace"] for f in features]
+    assert list(dict.fromkeys(traces)) == ["walk0", "walk1", "broken", "far"]  # in job order, however they finished
+    summary = {(f.attributes["trace"], f.attributes["method"]): f.attributes for f in features}
     expected = {(r["trace"], r["method"]): r for r in two_workers[1].summary
                 if r["run"] == "default" and r["seed"] == 3}
     assert summary.keys() == expected.keys()
