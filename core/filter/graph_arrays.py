@@ -18,7 +18,6 @@ from functools import cached_property
 from operator import attrgetter
 from typing import NamedTuple
 
-import networkx as nx
 import numpy as np
 from scipy.spatial import cKDTree
 
@@ -249,6 +248,8 @@ class GraphArrays:
     @cached_property
     def connectors(self):
         """:class:`Connectors` of the graph (computed once; the filter's stairs/lift transfers use them)."""
+        import networkx as nx
+
         s, nodes = self.segments, self.nodes
         vert = np.flatnonzero(s.vertical)
         if vert.size == 0:
