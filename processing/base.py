@@ -77,7 +77,6 @@ class PedNavAlgorithm(QgsProcessingAlgorithm):
     DISPLAY_NAME = ""
     GROUP = ""
     GROUP_ID = ""
-    HELP = ""  # a plain help, for an algorithm that declares no help parts (HELP_PARTS)
     DOES = ""
     GIVE = ()
     GET = ()
@@ -131,9 +130,7 @@ class PedNavAlgorithm(QgsProcessingAlgorithm):
         return parts
 
     def shortHelpString(self):
-        """The help parts as HTML for the help panel, as plain text for ``qgis_process help``; else ``HELP``."""
-        if not self.DOES:
-            return self.tr(self.HELP)
+        """The help parts as HTML for the help panel, as plain text for ``qgis_process help``."""
         if QgsApplication.platform() == "qgis_process":  # its help prints the short description (DOES) just above
             return "\n" + render_help(self.help_parts()[1:], as_html=False)
         return render_help(self.help_parts())

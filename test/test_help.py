@@ -10,8 +10,6 @@ import pytest
 
 SCRIPT = Path(__file__).resolve().parent.parent / "scripts" / "qgis-process"
 
-#: Algorithms whose help is still one plain HELP (being rewritten elsewhere; see processing/base.py).
-PLAIN_HELP = {"pednav:replay", "pednav:batchreplay"}
 #: Algorithms whose advanced labels are core/filter/params.py's PARAMETER_HELP (checked there, not here).
 FILTER_PARAMETER_ALGS = {"pednav:replay"}
 #: The help before METHOD, as qgis_process prints it, stays under this many characters: about 300 words, one
@@ -41,12 +39,9 @@ def test_every_algorithm_says_what_it_does_takes_and_gives(provider):
 
     for alg in algorithms(provider):
         assert alg.helpUrl().startswith("https://") and "/docs/" in alg.helpUrl(), alg.id()
-        if alg.id() in PLAIN_HELP and not alg.DOES:
-            assert alg.HELP and alg.shortHelpString() == alg.HELP, alg.id()
-            continue
         assert alg.DOES and alg.GIVE and alg.GET, f"{alg.id()}: DOES, GIVE and GET are all needed"
         assert isinstance(alg.GIVE, tuple) and isinstance(alg.GET, tuple), alg.id()
-        assert not alg.HELP, f"{alg.id()}: a plain HELP beside the help parts is never shown"
+        assert not hasattr(alg, "HELP"), f"{alg.id()}: a plain HELP beside the help parts is never shown"
         assert alg.shortDescription() == alg.DOES
         user_part = [p for p in alg.help_parts() if p[0] != "Method and thesis references"]
         text = render_help(user_part, as_html=False)

@@ -121,29 +121,35 @@ class BatchReplay(PedNavAlgorithm):
     GROUP = "Navigation"
     GROUP_ID = "navigation"
     TAGS = ("batch", "replay", "evaluation", "parallel", "dask", "particle filter", "comparison")
-    HELP = (
-        "Replays many walks with several runs (filter settings, graphs) and seeds, on all cores, and compares "
-        "them: the same replay as pednav:replay (graph particle filter, PDR only and, with walkable polygons, "
-        "the surface filter), in worker processes that need no QGIS.\n\n"
-        "TRACES: a folder searched recursively for traces (formats recognised from their content), or "
-        "TRACE_FILES: a list of trace files or folders (names relative to the folder holding them all), or "
-        "MANIFEST: a CSV with one trace per line (columns trace, edges, reference, walkable, start_x, start_y, "
-        "start_level, height, name; see docs/batch.md).\n"
-        "EDGES: one or more graph edge layers saved in files (GeoPackage, GeoJSON): the graph of the traces "
-        "whose manifest line has none; with several, every run is made on each graph (instead of the manifest's).\n"
-        "WALKABLE (optional): walkable polygons with a 'level' field (surface-filter baseline).\n"
-        "RUNS (optional): a CSV or JSON table, one run per row: 'name' and filter parameters (the fields of "
-        "pednav:replay's advanced parameters, lower case, e.g. p_uturn, particles, branch_proposal); default: "
-        "one run with the defaults. PARTICLES: for the runs that do not set it. SEEDS: '0, 1, 2' or '0-9'.\n"
-        "WORKERS: worker processes (default: all cores). SCHEDULER (optional): the address of a Dask "
-        "cluster (tcp://host:port) to send the replays to instead; its workers need PedNav's core, the traces "
-        "and graphs on the same paths, and pip install \"dask[distributed]\".\n\n"
-        "Outputs: OUTPUT_SUMMARY, one row per trace, run, seed and method (graph, pdr, surface): mean, median, "
-        "RMSE, p75, p95, max of the error (m), wrong floors, IPIN score, wall and CPU time, or the failure "
-        "message of a replay that failed (the batch goes on); OUTPUT_TRAJECTORIES, one point per step of each "
-        "replay; OUTPUT_REPORT, an HTML comparison (box plots per run across traces, ranking, worst traces). "
-        "Cancelling keeps the replays finished so far."
+    DOES = ("Replays many walks with several runs (filter settings, graphs) and seeds, on all cores, and compares "
+            "them: the replay of Replay a walk, in worker processes that need no QGIS.")
+    GIVE = (
+        "The walks, one of: Trace folder (searched recursively; formats recognised from their content); Trace "
+        "files (files or folders, names relative to the folder holding them all); Manifest: a CSV with one trace "
+        "per line (columns trace, edges, reference, walkable, start_x, start_y, start_level, height, name; "
+        "docs/batch.md).",
+        "Graph edges: one or more edge layers saved in files (GeoPackage, GeoJSON): the graph of the traces whose "
+        "manifest line has none; with several, every run is made on each graph (instead of the manifest's).",
+        "Walkable polygons (optional, with a 'level' field): the surface-filter baseline.",
+        "Runs (optional): a CSV or JSON table, one run per row: 'name' and filter parameters (Replay a walk's "
+        "advanced parameters, lower case, e.g. p_uturn, particles, branch_proposal); default: one run with the "
+        "defaults. Particles: for the runs that do not set it. Seeds: '0, 1, 2' or '0-9'.",
+        "Worker processes (default: all cores). Dask scheduler (optional, tcp://host:port): a cluster to send the "
+        "replays to instead; its workers need PedNav's core, the traces and graphs on the same paths, and pip "
+        "install \"dask[distributed]\".",
     )
+    GET = (
+        "Summary: one row per trace, run, seed and method (graph, pdr, surface): mean, median, RMSE, p75, p95, max "
+        "of the error (m), wrong floors, IPIN score, wall and CPU time, or the failure message of a replay that "
+        "failed (the batch goes on).",
+        "Trajectories: one point per step of each replay.",
+        "Comparison report (optional): HTML with box plots per run across traces, the ranking and the worst "
+        "traces.",
+    )
+    NOTES = ("Cancelling keeps the replays finished so far; a replay that fails is reported in the summary and the "
+             "batch goes on.",)
+    METHOD = ("The same replay as Replay a walk (graph particle filter, PDR only and, with walkable polygons, the "
+              "surface filter; thesis §V.3, §V.2.4).")
 
     def initAlgorithm(self, config=None):
         self.addParameter(QgsProcessingParameterFile(self.TRACES, self.tr("Trace folder (searched recursively)"),

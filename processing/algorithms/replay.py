@@ -63,57 +63,60 @@ class Replay(TraceInputs, PedNavAlgorithm):
     GROUP = "Navigation"
     GROUP_ID = "navigation"
     TAGS = ("particle filter", "pdr", "map matching", "replay", "trajectory", "evaluation")
-    HELP = (
-        "Replays a recorded walk on a navigation graph with the map-aided particle filter of the thesis "
-        "(§V.3): PDR steps propagate particles along the graph edges; the PDR heading (E. 126), accepted "
-        "GNSS fixes (E. 129) and the barometer weight them. The PDR-only track and, when walkable polygons "
-        "are given, a surface particle filter that kills particles crossing walls (§V.2.4) are computed on "
-        "the same inputs as baselines.\n\n"
-        "TRACE / TRACE_FOLDER: a trace file or folder any PedNav reader loads (IPIN logfile, Microsoft "
-        "competition file, an HCU-style per-sensor CSV folder, PedNav CSV, GPX; docs/formats.md).\n"
-        "EDGES (optional): the edge layer of a PedNav graph (portal, centerline or mesh); without it the "
-        "replay is the PDR baseline (and the surface filter with WALKABLE), with the same outputs, report "
-        "and evaluation. An optional edge field floor_elevation (m) gives the map's storey heights: "
-        "barometric level changes are then counted against them.\n"
-        "REFERENCE (optional): a file with reference positions, put on the trace's clock (default: the trace's "
-        "own, e.g. IPIN POSI): a dense ground-truth table (time E N [height], e.g. GroundTruthZero2Four.csv; any "
-        "separator, time unit told from the range) or any trace file carrying a reference; levels from the "
-        "trace's own landmarks. REFERENCE_CRS: the CRS of reference positions that name none. FLOOR_MAP / "
-        "FLOOR_INFO: a Microsoft trace's geojson_map.json / floor_info.json (default: found beside the trace or "
-        "one folder up).\n"
-        "Start, in this order: START (optional point) with START_SIGMA (its uncertainty, m; default the "
-        "filter's init_sigma); else the reference at the start time (σ: init_sigma, the graph's edges lie "
-        "off the walker's path); else the first GNSS fix near the first step that passes the "
-        "GNSS test and reports its accuracy (σ = that accuracy; 0 satellites in use or no accuracy: never a "
-        "start). START_TIME (optional, s on the trace clock; default the first landmark's time of a landmark "
-        "reference such as IPIN POSI; a dense track starts at the first step): steps "
-        "before it (e.g. the phone's calibration motions) are not integrated. START_LEVEL (optional) "
-        "overrides the start level; else the reference's level when absolute, else the graph's level at the "
-        "start when all edges near it are on one level (levels derived from heights, e.g. HCU waypoints, "
-        "are relative and are then shifted onto the map's numbering).\n"
-        "WALKABLE (optional): walkable polygons with a 'level' field, for the surface-filter baseline.\n"
-        "HEIGHT: walker height (m) for the step length. PARTICLES: number of particles (default 2000). "
-        "SEED: same inputs and seed give the same output.\n"
-        "Advanced: every filter parameter (U-turn probability, βmax, σk, graph noise, heading drift, "
-        "GNSS thresholds...), defaults as in docs/filter.md; BRANCH_PROPOSAL: the branch a particle takes "
-        "at a node, 'heading' (in proportion to how well it fits the PDR heading, default) or 'uniform' "
-        "(the thesis' Figure 80); FILTER_MODEL: 'graph' (default: particles on the graph edges), 'map' (with WALKABLE: "
-        "particles move freely inside the walkable polygons, killed at walls, weighted by their distance to the "
-        "graph, the graph as a prior; better on the simulated walks on real maps and the Microsoft mall, worse on "
-        "the HCU walk and the sample campus: docs/filter.md), 'auto' (map with WALKABLE, else graph).\n\n"
-        "POI resets (§V.3.5, optional): POIS, a POI layer from pednav:extractpois, with MODEL, a motion model "
-        "from pednav:trainmotionmodel; the filter is re-initialised at the POI a detection names within "
-        "POI_RADIUS (R, m) of its estimate. CORNERS: where corner (Co) events come from: classifier "
-        "(default: the model's Co class); turns of the PDR heading, matched only to a map corner of the same "
-        "angle and side (they find the corners of real walks, but on the HCU floor plans resets at those "
-        "corners made the replay worse, the map's corners lying 2–6 m from where walkers turn; docs/motion.md, "
-        "Corners); both. With CORNERS=turns, POIS alone (no MODEL) gives corner resets only.\n"
-        "Outputs: OUTPUT_TRAJECTORY, one point per step with time (s, trace clock), weighted position and "
-        "spread, best-edge position and edge, level, k, β, α, heading offset, Neff, resampled / recovered "
-        "flags, GNSS use and the indicators of its quality test, PDR and reference positions and the "
-        "errors (m) when a reference is given; OUTPUT_LINES, the filtered, PDR, surface and reference "
-        "tracks as lines with their error statistics (optional); OUTPUT_REPORT, an HTML report with plots. "
-        "Without EDGES the trajectory holds the PDR positions and the filter fields are NULL."
+    DOES = ("Replays a recorded walk on a navigation graph with the map-aided particle filter, compared with dead "
+            "reckoning and, with walkable polygons, a surface filter: trajectories, errors and a report.")
+    GIVE = (
+        "Trace: a file (TRACE) or a folder (TRACE_FOLDER) in any format PedNav reads (docs/formats.md).",
+        "Reference file (optional; default: the trace's own, e.g. IPIN POSI): a ground-truth table (time E N "
+        "[height]) or a trace carrying a reference; Reference CRS: its CRS when it names none. Floor map / info: "
+        "for Microsoft traces (default: found beside the trace).",
+        "Graph edges (optional): a PedNav graph's edge layer (without it, only the baselines); an edge field "
+        "floor_elevation (m) gives the storey heights.",
+        "Start point (with its σ), start time (earlier steps left out), start level: optional; else the reference "
+        "or the first good GNSS fix gives the start (see Method).",
+        "Walkable polygons (optional, with a 'level' field): for the surface-filter baseline.",
+        "Walker height (m), particles (default 2000), random seed (same seed, same output).",
+        "Advanced: the filter parameters (docs/filter.md); the branch taken at graph nodes (heading, default, or "
+        "uniform); the filter model: graph (default), map (particles inside the walkable polygons; better on some "
+        "maps only) or auto (map with walkable polygons).",
+        "POI resets (optional): a POI layer (Extract POIs) and a motion model (Train motion model): the filter "
+        "restarts at the POI a detection names within R of its estimate. Corners from: classifier (default), "
+        "turns (no model: corner resets only) or both.",
+    )
+    GET = (
+        "Filtered trajectory: a point per step: time (s, trace clock), position and spread, level, the filter's "
+        "state, GNSS use, PDR and reference positions, errors (m) (without graph edges: the PDR positions).",
+        "Optional: trajectory lines (filtered, PDR, surface, reference, with their error statistics), an HTML "
+        "report, the POI detections.",
+    )
+    METHOD = (
+        "The filter (thesis §V.3): PDR steps propagate particles along the graph edges; the PDR heading (E. 126), "
+        "accepted GNSS fixes (E. 129) and the barometer weight them. Baselines on the same inputs: the PDR-only "
+        "track and the surface filter, which kills particles crossing walls (§V.2.4).",
+        "Inputs: traces from IPIN logfiles, Microsoft competition files, HCU-style per-sensor CSV folders, PedNav "
+        "CSV, GPX. A reference table (e.g. GroundTruthZero2Four.csv: any separator, the time unit told from the "
+        "range) is put on the trace's clock, its levels from the trace's own landmarks. Floor map / info: a "
+        "Microsoft trace's geojson_map.json / floor_info.json, found beside the trace or one folder up. "
+        "Barometric level changes are counted against the edges' floor_elevation when given.",
+        "Start, in this order: the start point (σ default: the filter's init_sigma); else the reference at the "
+        "start time (σ init_sigma: the graph's edges lie off the walker's path); else the first GNSS fix near the "
+        "first step that passes the GNSS test and states its accuracy (σ = that accuracy; 0 satellites in use or "
+        "no accuracy: never a start). Start time default: the first landmark's time of a landmark reference such "
+        "as IPIN POSI (a dense track starts at the first step); steps before it, e.g. the phone's calibration "
+        "motions, are not integrated. Start level: else the reference's level when absolute, else the graph's "
+        "level at the start when all edges near it are on one level (levels derived from heights, e.g. HCU "
+        "waypoints, are relative and are then shifted onto the map's numbering).",
+        "Branch taken at graph nodes: heading, in proportion to how well the branch fits the PDR heading (a "
+        "PedNav addition); uniform, the thesis' Figure 80.",
+        "Filter model map (or auto with walkable polygons): particles move freely inside the walkable polygons, "
+        "killed at walls, weighted by their distance to the graph, the graph as a prior; better on the simulated "
+        "walks on real maps and the Microsoft mall, worse on the HCU walk and the sample campus (docs/filter.md).",
+        "POI resets (§V.3.5): turns of the PDR heading are matched only to a map corner of the same angle and "
+        "side; they find the corners of real walks, but on the HCU floor plans resets at those corners made the "
+        "replay worse, the map's corners lying 2–6 m from where walkers turn (docs/motion.md, Corners).",
+        "Filtered trajectory: the weighted position and spread, the best-edge position and edge, k, β, α, heading "
+        "offset, Neff, resampled / recovered flags, GNSS use and the indicators of its quality test; without "
+        "graph edges the filter fields are NULL.",
     )
 
     def initAlgorithm(self, config=None):
