@@ -32,6 +32,7 @@ from .log import get_logger
 from .parameters import NON_NEGATIVE, POSITIVE, OneOf, Range, param, settings
 from .pdr import PdrParams
 from .progress import no_progress, sub_progress
+from .sizes import check_particle_size
 from .start import Start, check_start_level, choose_start, fix_accuracy, start_level_on_map, start_time_of, steps_from
 from .trace import dead_reckon
 
@@ -246,6 +247,7 @@ def run_replay(trace, graph, config=None, reference=None, start=None, observer=N
         check_overlap(ref, steps.t, f"trace '{name}' ({len(steps)} steps)")
     t0 = start_time_of(ref, start_time)
     steps = steps_from(steps, t0)
+    check_particle_size(config.particles, len(steps), (graph is not None) + (walkable is not None))
     progress(0.0, f"{len(steps)} steps")
     start = tuple(start) if start is not None else None
     given_level = float(start[2]) if start is not None and len(start) > 2 and start[2] is not None else \

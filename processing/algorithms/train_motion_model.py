@@ -15,6 +15,7 @@ from qgis.core import (
 from ...core.errors import InputError
 from ...core.motion import CLASSIFIER_NAMES, SELECTOR_NAMES
 from ...core.motion.datasets import GROUPINGS, load_many
+from ...core.sizes import check_tree_count
 from ..base import PedNavAlgorithm, progress_callback
 
 GROUPING_NAMES = ["auto", *GROUPINGS]
@@ -118,6 +119,7 @@ class TrainMotionModel(PedNavAlgorithm):
         from ...core.motion.model import save_model  # scikit-learn and skops: imported when a model is trained
         from ...core.motion.training import split_unseen, train_model
 
+        check_tree_count(self.parameterAsDouble(parameters, self.TREES, context))  # before any data is read
         labels = self.parameterAsFile(parameters, self.LABELS, context) or None
         train, notes = load_many(self.parameterAsString(parameters, self.TRAINING, context), labels)
         if not train:
