@@ -18,6 +18,7 @@ the same keys.  Every run of every trace is replayed once per seed.
 """
 
 import csv
+import io
 import itertools
 import json
 import math
@@ -29,6 +30,7 @@ from typing import Optional
 import numpy as np
 
 from ..errors import InputError
+from ..traces.common import read_text
 
 MANIFEST_COLUMNS = ("name", "trace", "edges", "reference", "walkable", "start_x", "start_y", "start_level",
                     "height")
@@ -87,7 +89,7 @@ def read_manifest(path, default_edges=None):
     if not path.is_file():
         raise InputError("manifest file not found", source=path)
     base = path.parent
-    with open(path, newline="", encoding="utf-8-sig") as fh:
+    with io.StringIO(read_text(path), newline="") as fh:  # binary refused, BOM dropped
         reader = csv.DictReader(fh)
         header = [h.strip() for h in reader.fieldnames or []]
         unknown = [h for h in header if h not in MANIFEST_COLUMNS]
@@ -234,14 +236,14 @@ def read_runs(path):
     base = path.parent
     if path.suffix.lower() == ".json":
         try:
-            items = json.loads(path.read_text(encoding="utf-8"))
+            items = json.loads(read_text(path))
         except json.JSONDecodeError as exc:
             raise InputError(f"not valid JSON: {exc}", source=path, line=exc.lineno) from exc
         if not isinstance(items, list) or not all(isinstance(i, dict) for i in items):
             raise InputError("expected a JSON list of objects {\"name\": ..., parameter: value}", source=path)
         rows = [(i + 1, dict(item)) for i, item in enumerate(items)]
     else:
-        with open(path, newline="", encoding="utf-8-sig") as fh:
+        with io.StringIO(read_text(path), newline="") as fh:  # binary refused, BOM dropped
             rows = [(line, {k.strip(): v.strip() for k, v in r.items() if k is not None and v and v.strip()})
                     for line, r in enumerate(csv.DictReader(fh), start=2)]
     runs = []

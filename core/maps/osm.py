@@ -18,6 +18,7 @@ The file is read by GDAL's OSM driver with PedNav's ``resources/osmconf.ini``
 
 import re
 from dataclasses import dataclass
+from pathlib import Path
 from typing import Optional
 
 import numpy as np
@@ -96,7 +97,15 @@ class Flight:
 
 
 def read_osm(path):
-    """The ``points``, ``lines`` and ``multipolygons`` layers of an .osm/.pbf file (GDAL, PedNav osmconf)."""
+    """The ``points``, ``lines`` and ``multipolygons`` layers of an .osm/.pbf file (GDAL, PedNav osmconf).
+    An OSM XML file cut short (no closing ``</osm>``) is refused: GDAL would read the part before the cut."""
+    with open(path, "rb") as fh:
+        head = fh.read(64).lstrip(b"\xef\xbb\xbf \t\r\n")
+        fh.seek(max(0, Path(path).stat().st_size - 64))
+        tail = fh.read().rstrip()
+    if head.startswith(b"<") and not tail.endswith(b"</osm>"):
+        raise InputError("the OSM XML ends before its closing </osm>: a truncated file (an interrupted download?)",
+                         source=path)
     return {name: read_ogr(path, name) for name in ("points", "lines", "multipolygons")}
 
 

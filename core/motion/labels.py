@@ -76,6 +76,8 @@ def read_labels_csv(path):
             raise InputError(f"{where}: field 'trace_id' is empty")
         check_segment(seg, where)
         out.append(seg)
+    if not out:
+        raise InputError(f"{path}: no label line after the header (expected trace_id,t_start,t_end,class rows)")
     return out
 
 

@@ -14,7 +14,7 @@ from pathlib import Path
 from ..errors import InputError
 from ..trace import Reference, TraceIssue
 from . import gpx, hcu, ipin, msilc, oxford, pednav_csv, reference
-from .common import common_clock, read_text, resample
+from .common import common_clock, cut_short_issues, read_text, resample
 from .pednav_csv import write_pednav_csv
 from .reference import attach_reference, load_reference
 from .registry import one_of
@@ -80,11 +80,13 @@ def load_trace(path, format=None, **options):
                                                                     and reader.sniff(_head(path))):
         path = path.parent  # a file of a trace folder: the folder is the trace
     try:
-        return reader.read(path, **options)
+        trace = reader.read(path, **options)
     except TypeError as exc:
         if "unexpected keyword" in str(exc):
             raise InputError(f"option not understood by the {fmt} reader: {exc}", source=path) from exc
         raise
+    trace.issues += cut_short_issues(trace)
+    return trace
 
 
 def open_trace(path, reference=None, reference_crs=None, floor_geojson=None, floor_info=None,

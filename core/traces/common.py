@@ -472,6 +472,32 @@ def check_clocks(trace, sources):
                              f"sensors' {lo:.6g}–{hi:.6g} s{hint}", source=source, field=field)
 
 
+#: A sensor that starts later or ends earlier than the others by more than this share of their span (and
+#: CUT_SHORT_MIN_S) is reported: a file truncated by an interrupted copy, or a sensor that stopped.  Every real
+#: trace of ../shared/data and the sample walks stays within 0.1 % (docs/formats.md).
+CUT_SHORT_SHARE = 0.1
+CUT_SHORT_MIN_S = 5.0
+
+
+def cut_short_issues(trace):
+    """``cut_short`` issues for each sensor covering clearly less of the trace than the others do."""
+    spans = {name: (s.t[0], s.t[-1]) for name in trace.SENSORS if (s := getattr(trace, name)) is not None
+             and len(s) > 1}
+    issues = []
+    for name, (lo, hi) in spans.items():
+        others = [span for other, span in spans.items() if other != name]
+        if not others:
+            break
+        first, last = min(o[0] for o in others), max(o[1] for o in others)
+        margin = max(CUT_SHORT_MIN_S, CUT_SHORT_SHARE * (last - first))
+        for gap, what in ((last - hi, f"end at {hi:.6g} s, {last - hi:.3g} s before"),
+                          (lo - first, f"start at {lo:.6g} s, {lo - first:.3g} s after")):
+            if gap > margin:
+                issues.append(TraceIssue("cut_short", name, f"{name} samples {what} the other sensors' "
+                                         f"({first:.6g}–{last:.6g} s): a truncated file, or a sensor that stopped?"))
+    return issues
+
+
 def common_clock(trace, rate=None):
     """A uniform time grid over the accelerometer span (its median rate unless ``rate``)."""
     if trace.acc is None or len(trace.acc) < 2:

@@ -191,8 +191,8 @@ class BatchReplay(PedNavAlgorithm):
         if files:
             return entries_for_traces(files, None, edges, walkable, height)
         paths, skipped = find_traces(folder)
-        for path, _reason in skipped:
-            feedback.pushInfo(f"not a trace, skipped: {path}")
+        for path, reason in skipped:
+            feedback.pushWarning(f"not a trace, skipped: {path} ({reason})")
         if not paths:
             raise InputError("no trace found in the folder", source=folder)
         return entries_for_traces(paths, folder, edges, walkable, height)
