@@ -37,7 +37,7 @@ from qgis.PyQt.QtCore import QCoreApplication, QDateTime, Qt, QVariant
 from qgis.PyQt.QtGui import QIcon
 
 from ..core.crs import check_coordinates_fit
-from ..core.errors import CancelledError, PedNavError
+from ..core.errors import CancelledError, InputError, PedNavError
 from ..core.features import Feature, FeatureSet
 from ..core.log import get_logger
 from ..plugin.metadata import plugin_metadata
@@ -238,11 +238,30 @@ def feature_set(source, name=None, feedback=None):
     return out
 
 
+#: The geometry types of a layer of points, lines or polygons (single or multi).
+GEOMETRY_KINDS = {"point": ("Point", "MultiPoint"), "line": ("LineString", "MultiLineString"),
+                  "polygon": ("Polygon", "MultiPolygon")}
+
+
+def check_geometry_kind(fs, parameter, kind):
+    """Refuse a layer whose geometries are not all of ``kind`` ("point", "line", "polygon"), naming ``parameter``
+    and the first wrong feature.  (QGIS checks a layer parameter's geometry type only for a layer already loaded,
+    not for a path given to qgis_process or processing.run.)"""
+    wrong = [f for f in fs.features if f.geometry is not None and not f.geometry.is_empty
+             and f.geometry.geom_type not in GEOMETRY_KINDS[kind]]
+    if wrong:
+        raise InputError(f"{len(wrong)} of {len(fs.features)} feature(s) are not {kind}s (feature {wrong[0].fid} "
+                         f"is a {wrong[0].geometry.geom_type}); expected a {kind} layer", source=parameter)
+    return fs
+
+
 def repaired_polygons(fs, parameter, feedback):
-    """``fs`` with every invalid polygon (e.g. self-intersecting) repaired by ``make_valid``, and those with no
-    area left dropped; all of them named in one warning (``parameter``, feature id, why)."""
+    """``fs`` (which must hold polygons) with every invalid polygon (e.g. self-intersecting) repaired by
+    ``make_valid``, and those with no area left dropped; all of them named in one warning (``parameter``, feature
+    id, why)."""
     from ..core.maps.scenes import repair_polygon
 
+    check_geometry_kind(fs, parameter, "polygon")
     issues, kept = [], []
     for f in fs.features:
         geometry = f.geometry

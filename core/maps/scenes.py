@@ -9,6 +9,7 @@ convert to and from the public layers (fields :data:`SCENE_FIELDS`,
 :data:`PORTAL_FIELDS`, in the source CRS).
 """
 
+import math
 from dataclasses import dataclass, field
 from typing import Optional
 
@@ -335,12 +336,39 @@ def _split(text):
     return [t.strip() for t in str(text).split(";") if t.strip()] if text else []
 
 
+def check_portals_near_scenes(frame, scenes_fs, portals_fs, portals_crs):
+    """Refuse portals lying, all of them, farther from the scenes than the scenes are wide (and 1 km): one of
+    the two layers has a wrong CRS (e.g. UTM coordinates labelled Web Mercator), which reprojection cannot
+    mend.  Compared on the layers' extents in ``frame``'s metres."""
+    def extent(fs):
+        geoms = [f.geometry for f in fs if f.geometry is not None and not f.geometry.is_empty]
+        if not geoms:
+            return None
+        x0, y0, x1, y1 = shapely.total_bounds(geoms)
+        x, y = frame.to_metric(np.array([x0, x1]), np.array([y0, y1]))
+        return shapely.box(min(x), min(y), max(x), max(y))
+
+    scenes, portals = extent(scenes_fs), extent(portals_fs)
+    if scenes is None or portals is None:
+        return
+    x0, y0, x1, y1 = scenes.bounds
+    width, gap = math.hypot(x1 - x0, y1 - y0), scenes.distance(portals)
+    if gap > max(1000.0, width):
+        names = [parse_crs(crs).name if crs else "no CRS" for crs in (portals_crs, scenes_fs.crs)]
+        raise InputError(f"every portal lies at least {gap:,.0f} m from the scenes ({width:,.0f} m across): is the "
+                         f"CRS of one of the layers wrong? (portals: {names[0]}, scenes: {names[1]})",
+                         source=portals_fs.name)
+
+
 def scene_set_from_features(scenes_fs, portals_fs):
     """Rebuild a :class:`SceneSet` (metric frame) from scene and portal layers in the public schema.
 
-    Missing fields or CRS raise ``InputError``; invalid polygons are repaired and reported."""
+    Missing fields or CRS raise ``InputError`` (an empty portal layer is a map without doors); invalid polygons
+    are repaired and reported."""
     for fs, need in ((scenes_fs, ("scene_id", "kind", "level")), (portals_fs, ("portal_id", "kind", "level"))):
         if not len(fs):
+            if fs is portals_fs:
+                continue  # a map without doors (one hall: the Microsoft mall): scenes only
             raise InputError("layer has no feature", source=fs.name)
         missing = [k for k in need if k not in fs.features[0].attributes]
         if missing:
@@ -352,6 +380,7 @@ def scene_set_from_features(scenes_fs, portals_fs):
         portals_fs, moved = reproject_features(portals_fs, scenes_fs.crs, f"layer '{portals_fs.name}'")
     geoms = [f.geometry for f in scenes_fs] + [f.geometry for f in portals_fs]
     frame = LocalFrame.for_geometries(scenes_fs.crs, geoms, what=f"layer '{scenes_fs.name}'")
+    check_portals_near_scenes(frame, scenes_fs, portals_fs, source_crs)
     out = SceneSet(frame)
     if moved:
         out.issues.append(MapIssue("reprojected", f"{moved} portal(s) reprojected from "

@@ -12,7 +12,15 @@ from qgis.core import (
 from ...core.features import Feature, FeatureSet
 from ...core.graphs.qa import map_problems, render_problems_html
 from ..base import PedNavAlgorithm, write_features
-from ._maps_io import add_graph_inputs, add_scene_inputs, output_crs, read_graph, read_scene_set, reproject
+from ._maps_io import (
+    add_graph_inputs,
+    add_scene_inputs,
+    output_crs,
+    read_graph,
+    read_scene_set,
+    report_issues,
+    reproject,
+)
 
 PROBLEM_FIELDS = [("fid", int), ("level", float), ("kind", str), ("ref", str), ("reason", str)]
 
@@ -49,6 +57,7 @@ class CheckGraph(PedNavAlgorithm):
 
     def process(self, parameters, context, feedback):
         scene_set = read_scene_set(self, parameters, context, feedback)
+        report_issues(feedback, scene_set.issues)  # e.g. repaired_polygon: a scene used as repaired
         graph, frame, _ = read_graph(self, parameters, context, feedback, frame=scene_set.frame)
         problems = map_problems(scene_set, graph)
         kinds = {}

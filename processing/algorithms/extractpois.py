@@ -5,7 +5,15 @@ from qgis.core import QgsProcessingParameterFeatureSink, QgsProcessingParameterN
 from ...core.pois import CORNER_MERGE as DEFAULT_CORNER_MERGE
 from ...core.pois import POI_FIELDS, extract_pois, poi_features
 from ..base import PedNavAlgorithm, write_features
-from ._maps_io import add_graph_inputs, add_scene_inputs, output_crs, read_graph, read_scene_set, reproject
+from ._maps_io import (
+    add_graph_inputs,
+    add_scene_inputs,
+    output_crs,
+    read_graph,
+    read_scene_set,
+    report_issues,
+    reproject,
+)
 
 MAX_CORNER_MERGE = 50.0  # m: corners farther apart than a long corridor are not one place (1e12 merged them all)
 
@@ -54,6 +62,7 @@ class ExtractPois(PedNavAlgorithm):
 
     def process(self, parameters, context, feedback):
         scene_set = read_scene_set(self, parameters, context, feedback)
+        report_issues(feedback, scene_set.issues)  # e.g. repaired_polygon: a scene used as repaired
         graph, frame, _ = read_graph(self, parameters, context, feedback, frame=scene_set.frame)
         pois = extract_pois(scene_set, graph, self.parameterAsDouble(parameters, self.CORNER_ANGLE, context),
                             self.parameterAsDouble(parameters, self.CORNER_MERGE, context))

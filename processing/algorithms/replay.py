@@ -240,7 +240,7 @@ class Replay(TraceInputs, PedNavAlgorithm):
     def process(self, parameters, context, feedback):
         trace = self.read_trace(parameters, context, feedback, need_reference_crs=True)
         edges_src = self.parameterAsSource(parameters, self.EDGES, context)
-        edges = feature_set(edges_src, feedback=feedback) if edges_src is not None else None
+        edges = feature_set(edges_src, self.EDGES, feedback) if edges_src is not None else None
         graph = metric_graph(NavGraph.from_edge_features(edges)) if edges is not None else None  # once per replay
         config = self.config(parameters, context)
         crs = graph.crs if graph is not None else replay_crs(trace, trace.reference)

@@ -18,7 +18,7 @@ from ...core.crs import LocalFrame
 from ...core.simulate import SimParams, route_parts_from_features, simulate_walk
 from ...core.traces import write_pednav_csv
 from ...core.traces.summary import REFERENCE_FIELDS, reference_features
-from ..base import REPLACE, PedNavAlgorithm, check_cancelled, feature_set, write_features
+from ..base import REPLACE, PedNavAlgorithm, check_cancelled, check_geometry_kind, feature_set, write_features
 
 DEFAULTS = SimParams()
 NUMBERS = (  # parameter, SimParams field, label, min, max
@@ -89,7 +89,7 @@ class SimulateWalk(PedNavAlgorithm):
 
     def process(self, parameters, context, feedback):
         source = self.parameterAsSource(parameters, self.INPUT, context)
-        route = feature_set(source, "route", feedback)
+        route = check_geometry_kind(feature_set(source, "route", feedback), self.INPUT, "line")
         frame = LocalFrame.for_geometries(route.crs, [f.geometry for f in route], what="route layer")
         for f in route:
             f.geometry = frame.geometry_to_metric(f.geometry)
