@@ -1,6 +1,7 @@
 """The trace inputs of pednav:importtrace, pednav:pdr and pednav:replay, defined once: a trace file
-*or* folder, a reference file, the CRS of a reference that names none, and the Microsoft competition's
-floor map and floor info; read with :func:`pednav.core.traces.open_trace`.
+*or* folder (also the trace of pednav:detectpois and pednav:labelsegments), a reference file, the CRS of a
+reference that names none, and the Microsoft competition's floor map and floor info; read with
+:func:`pednav.core.traces.open_trace`.
 
 A folder is a valid trace, but QGIS 3.22 has no widget that picks a file or a folder, and its file
 parameter refuses a folder ("Incorrect parameter value"). So the trace is two optional parameters, a
@@ -52,12 +53,18 @@ class TraceInputs:
         self.addParameter(QgsProcessingParameterNumber(self.START_LEVEL, self.tr("Start level"), double,
                                                        optional=True))
 
-    def add_trace_parameters(self, reference_help="Reference file (optional)"):
+    def add_trace_file_or_folder(self):
+        """The trace as a file parameter and a folder parameter (exactly one to give; a folder typed as the file
+        is let through by ``checkParameterValues``)."""
         self.addParameter(QgsProcessingParameterFile(
             self.TRACE, self.tr("Trace file (or give a trace folder below)"), optional=True))
         self.addParameter(QgsProcessingParameterFile(
             self.trace_folder_name, self.tr("Trace folder (per-sensor CSV files), instead of a file"),
             QgsProcessingParameterFile.Folder, optional=True))
+
+    def add_trace_parameters(self, reference_help="Reference file (optional)"):
+        """The trace (file or folder), its reference, the reference's CRS and the Microsoft floor files."""
+        self.add_trace_file_or_folder()
         self.addParameter(QgsProcessingParameterFile(REFERENCE, self.tr(reference_help), optional=True))
         self.addParameter(QgsProcessingParameterCrs(
             REFERENCE_CRS, self.tr("Reference CRS (where the reference names none)"), optional=True))

@@ -25,14 +25,23 @@ from ...core.motion.detection import (
     trace_positions,
 )
 from ...core.motion.model import load_model
-from ..base import PedNavAlgorithm, crs_to_wkt, feature_set, progress_callback, write_features
+from ..base import (
+    PedNavAlgorithm,
+    check_geometry_kind,
+    crs_to_wkt,
+    feature_set,
+    progress_callback,
+    write_features,
+)
+from ..trace_inputs import TraceInputs
 
 POSITION_SOURCES = ["auto", "reference", "pdr"]
 
 
 def poi_database(source, metric_crs, feedback=None):
     """The POI layer (poi_id, type, level, source, x, y) as a POIDatabase in ``metric_crs``."""
-    return POIDatabase.from_feature_set(feature_set(source, feedback=feedback), metric_crs)
+    return POIDatabase.from_feature_set(check_geometry_kind(feature_set(source, "POIS", feedback), "POIS", "point"),
+                                        metric_crs)
 
 
 def detection_features(rows, metric_crs, out_crs):
@@ -45,8 +54,11 @@ def detection_features(rows, metric_crs, out_crs):
             for i, (attrs, xy) in enumerate(detection_records(rows, to_out))]
 
 
-class DetectPois(PedNavAlgorithm):
-    INPUT = "INPUT"
+MAX_CONFIRM = 1000  # windows to confirm a detection (the default is 3)
+
+
+class DetectPois(TraceInputs, PedNavAlgorithm):
+    INPUT = TRACE = "INPUT"
     MODEL = "MODEL"
     POIS = "POIS"
     POSITIONS = "POSITIONS"
@@ -77,7 +89,8 @@ class DetectPois(PedNavAlgorithm):
         "angle) is within 35° of it, turning to the same side (fields arm_a / arm_b) when the direction of "
         "travel is known. classifier: the model's Co class (it found no corner on the real walks: "
         "docs/motion.md, Corners); both: the two, a classifier corner near a turn being that turn.\n\n"
-        "INPUT: a trace file or folder. MODEL: a .skops model from pednav:trainmotionmodel (the trace must carry "
+        "INPUT: a trace file (or INPUT_FOLDER: a trace folder). MODEL: a .skops model from pednav:trainmotionmodel "
+        "(the trace must carry "
         "the model's sensors); optional with CORNERS=turns (corners only). POIS: the POI layer (fields poi_id, "
         "type Co/US/DS/E/Do, level, source, x, y; corners angle, arm_a, arm_b, as pednav:extractpois writes).\n"
         "POSITIONS: where to search: the trace's reference, a point-launched PDR track from the first GNSS "
@@ -91,7 +104,7 @@ class DetectPois(PedNavAlgorithm):
 
     def initAlgorithm(self, config=None):
         d = DetectionParams()
-        self.addParameter(QgsProcessingParameterFile(self.INPUT, self.tr("Trace file or folder")))
+        self.add_trace_file_or_folder()
         self.addParameter(QgsProcessingParameterFile(self.MODEL, self.tr("Motion model (optional with corners "
                                                                          "from turns)"), extension="skops",
                                                      optional=True))
@@ -104,7 +117,8 @@ class DetectPois(PedNavAlgorithm):
                 (self.RHO_BAND, "ρ rejection band", d.rho_band, QgsProcessingParameterNumber.Double),
                 (self.HOP, "Hop between windows (s)", d.hop_s, QgsProcessingParameterNumber.Double),
                 (self.CONFIRM, "Windows to confirm", d.confirm, QgsProcessingParameterNumber.Integer)):
-            self.addParameter(QgsProcessingParameterNumber(name, self.tr(label), kind, value, minValue=0))
+            limit = {"maxValue": MAX_CONFIRM} if name == self.CONFIRM else {}  # an Integer beyond 2^31 reads as 0
+            self.addParameter(QgsProcessingParameterNumber(name, self.tr(label), kind, value, minValue=0, **limit))
         self.addParameter(QgsProcessingParameterEnum(self.CORNERS, self.tr("Corners from"), list(CORNER_SOURCES),
                                                      defaultValue=CORNER_SOURCES.index(d.corners)))
         self.addParameter(QgsProcessingParameterFeatureSink(self.OUTPUT_DETECTIONS, self.tr("POI detections"),
@@ -113,7 +127,7 @@ class DetectPois(PedNavAlgorithm):
     def process(self, parameters, context, feedback):
         from ...core.traces import load_trace
 
-        trace = load_trace(self.parameterAsFile(parameters, self.INPUT, context))
+        trace = load_trace(self.trace_path(parameters, context))
         model_path = self.parameterAsFile(parameters, self.MODEL, context)
         params = DetectionParams(hop_s=self.parameterAsDouble(parameters, self.HOP, context),
                                  rho_band=self.parameterAsDouble(parameters, self.RHO_BAND, context),

@@ -4,7 +4,6 @@ from qgis.core import (
     QgsProcessing,
     QgsProcessingParameterFeatureSink,
     QgsProcessingParameterFeatureSource,
-    QgsProcessingParameterFile,
     QgsProcessingParameterFileDestination,
     QgsProcessingParameterNumber,
     QgsWkbTypes,
@@ -14,13 +13,14 @@ from ...core.errors import InputError
 from ...core.features import Feature
 from ...core.motion.labels import LabelParams, derive_labels, write_labels_csv
 from ..base import PedNavAlgorithm, feature_set, repaired_polygons, write_features
+from ..trace_inputs import TraceInputs
 
 TABLE_FIELDS = [("trace_id", str), ("t_start", float), ("t_end", float), ("class", str), ("simulated", bool),
                 ("source", str), ("reason", str)]
 
 
-class LabelSegments(PedNavAlgorithm):
-    INPUT = "INPUT"
+class LabelSegments(TraceInputs, PedNavAlgorithm):
+    INPUT = TRACE = "INPUT"
     BUILDINGS = "BUILDINGS"
     DOORS = "DOORS"
     TURN_DEG = "TURN_DEG"
@@ -45,7 +45,7 @@ class LabelSegments(PedNavAlgorithm):
         "changes, told apart by the barometric vertical speed (> 0.6 m/s: lift) and the horizontal speed "
         "(lift < 0.3 m/s); Do_Entry / Do_Exit where the reference crosses a BUILDINGS outline within "
         "DOOR_TOLERANCE m of a DOORS feature (3.5 s centred on the crossing).\n\n"
-        "INPUT: a trace file or folder with a reference (any format pednav reads).\n"
+        "INPUT: a trace file (or INPUT_FOLDER: a trace folder) with a reference (any format pednav reads).\n"
         "BUILDINGS (optional): building outline polygons. DOORS (optional): door points/lines/polygons; a layer "
         "with a 'type' field (e.g. the POI layer) contributes only its 'Do' features.\n\n"
         "OUTPUT: the labels CSV (trace_id,t_start,t_end,class,simulated,source), the input of "
@@ -54,8 +54,7 @@ class LabelSegments(PedNavAlgorithm):
     )
 
     def initAlgorithm(self, config=None):
-        self.addParameter(QgsProcessingParameterFile(self.INPUT, self.tr("Trace file or folder"),
-                                                     behavior=QgsProcessingParameterFile.File))
+        self.add_trace_file_or_folder()
         self.addParameter(QgsProcessingParameterFeatureSource(
             self.BUILDINGS, self.tr("Building outlines"), [QgsProcessing.TypeVectorPolygon], optional=True))
         self.addParameter(QgsProcessingParameterFeatureSource(
@@ -85,7 +84,7 @@ class LabelSegments(PedNavAlgorithm):
     def process(self, parameters, context, feedback):
         from ...core.traces import load_trace
 
-        path = self.parameterAsFile(parameters, self.INPUT, context)
+        path = self.trace_path(parameters, context)
         trace = load_trace(path)
         params = LabelParams(turn_deg=self.parameterAsDouble(parameters, self.TURN_DEG, context),
                              straight_deg=self.parameterAsDouble(parameters, self.STRAIGHT_DEG, context),
