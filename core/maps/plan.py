@@ -74,15 +74,18 @@ def _normalise(value):
     return re.sub(r"\s+", "_", str(value).strip().lower())
 
 
+#: The ROLE_MAP key of every value not mapped otherwise, and of no value (e.g. ``floor=hall;*=obstacle``).
+OTHER_VALUES = "*"
+
+
 def role_of(value, roles):
-    """The role of a type value (None when unknown)."""
+    """The role of a type value (None when unknown; the ``*`` entry's role when given)."""
     if value is None:
-        return None
+        return roles.get(OTHER_VALUES)
     key = _normalise(value)
     if key in roles:
         return roles[key]
-    main = key.split(".")[0]
-    return roles.get(main)
+    return roles.get(key.split(".")[0], roles.get(OTHER_VALUES))
 
 
 def scenes_from_plan(units, type_field, roles=None, level=None, level_field=None, level_map=None,
@@ -149,7 +152,7 @@ def scenes_from_plan(units, type_field, roles=None, level=None, level_field=None
     progress(0.4, "obstacles and doors")
     if no_geom:
         out.issues.append(MapIssue("no_geometry", f"{no_geom} feature(s) without geometry skipped"))
-    for value in sorted(set(roles or {}) - values_seen - {v.split(".")[0] for v in values_seen}):
+    for value in sorted(set(roles or {}) - values_seen - {v.split(".")[0] for v in values_seen} - {OTHER_VALUES}):
         out.issues.append(MapIssue("unused_role", f"ROLE_MAP entry '{value}' matches no feature's {type_field} "
                                    f"(values: {', '.join(sorted(values_seen)[:20]) or 'none'})"))
     for value, n in sorted(unknown.items()):
