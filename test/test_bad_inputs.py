@@ -1,35 +1,64 @@
-"""The bad-input sweep of issue 15 as tests: every case of bench/bad_inputs.py (the issue's tracebacks, hangs
-and silent inputs) run in-process through its algorithm must give a clean QgsProcessingException naming the
-file / line / field / feature (or, for a usable but suspicious input, a warning), no traceback, no output file
-left behind and the inputs byte-identical."""
+"""The bad-input sweep of issue 15 as tests: a representative subset of bench/bad_inputs.py's cases (the first
+of each category × algorithm × expectation, and every case the issue names) run in-process through its
+algorithm must give a clean QgsProcessingException naming the file / line / field / feature (or, for a usable
+but suspicious input, a warning; for a variant to accept, a finished run), no traceback, no output file left
+behind and the inputs byte-identical.  The bench runs every case through scripts/qgis-process."""
 
 import pytest
 from pyproj import CRS
 
-from pednav.bench.bad_inputs import CASES, run_case
+from pednav.bench.bad_inputs import CASES, execute_qgis_process, provider_algorithms, run_case
 from pednav.core.crs import check_coordinates_fit
 from pednav.core.errors import InputError
 from pednav.core.levels import storey_level
 from pednav.processing.algorithms.importosm import parse_levels_param
 
+ISSUE_CASES = ("trace-json-list-importtrace", "timestamp-1e9-pdr", "acc-in-ms-pdr", "evaluate-text-time",
+               "labelsegments-self-intersecting-buildings", "replay-self-intersecting-walkable",
+               "png-named-csv-as-labels", "centerline-spacing-0.001", "mesh-cell-0.05", "simulate-10000-km",
+               "plan-lonlat-labelled-utm", "plan-utm-labelled-4326", "cad-layer-roles-match-no-layer",
+               "osm-level-tag-garbage", "acc-x1e300-pdr", "timestamps-duplicated-pdr", "timestamps-equal-pdr",
+               "rows-shuffled-pdr", "no-accelerometer-pdr", "header-only-acc-pdr", "reference-inf-pdr",
+               "reference-1e308-replay", "standing-still-pdr", "corner-merge-1e12", "pois-as-nodes",
+               "model-method-node-detectpois", "model-pickle-replay", "replay-particles-max", "train-trees-1e308")
 
-@pytest.mark.parametrize("case", CASES, ids=[c.name for c in CASES])
+
+def _representative(cases):
+    seen, chosen = set(), []
+    for case in cases:
+        key = (case.category, case.alg, case.expect)
+        if key not in seen or case.name in ISSUE_CASES:
+            seen.add(key)
+            chosen.append(case)
+    return chosen
+
+
+SUBSET = _representative(CASES)
+
+
+@pytest.mark.parametrize("case", SUBSET, ids=[c.name for c in SUBSET])
 def test_bad_input_is_refused_or_warned_cleanly(provider, tmp_path, case):
     outcome = run_case(case, tmp_path)
     assert outcome.verdict == "clean", (f"{case.name} ({case.alg}): {outcome.verdict}, expected {case.expect} "
                                         f"matching {case.match!r}; got: {outcome.message}")
 
 
+def test_the_sweep_covers_every_algorithm_of_the_provider(provider):
+    assert {c.alg for c in CASES} == set(provider_algorithms())
+    assert len({c.name for c in CASES}) == len(CASES)
+
+
+@pytest.mark.parametrize("name", ["trace-json-list-pdr", "no-accelerometer-importtrace"])
+def test_a_case_through_qgis_process(provider, tmp_path, name):
+    """The bench's own path: the case run by scripts/qgis-process (a refusal, then a warning)."""
+    case = next(c for c in CASES if c.name == name)
+    outcome = run_case(case, tmp_path, execute_qgis_process)
+    assert outcome.verdict == "clean", f"{name}: {outcome.verdict}: {outcome.message}"
+
+
 def test_the_sweep_covers_the_issue_list():
     names = {c.name for c in CASES}
-    for expected in ("trace-json-list-importtrace", "timestamp-1e9-pdr", "acc-in-ms-pdr", "evaluate-text-time",
-                     "labelsegments-self-intersecting-buildings", "replay-self-intersecting-walkable",
-                     "png-named-csv-as-labels", "centerline-spacing-0.001", "mesh-cell-0.05", "simulate-10000-km",
-                     "plan-lonlat-labelled-utm", "plan-utm-labelled-4326", "cad-layer-roles-match-no-layer",
-                     "osm-level-tag-garbage", "acc-x1e300-pdr", "timestamps-duplicated-pdr", "timestamps-equal-pdr",
-                     "rows-shuffled-pdr", "no-accelerometer-pdr", "header-only-acc-pdr", "reference-inf-pdr",
-                     "reference-1e308-replay", "standing-still-pdr", "corner-merge-1e12", "pois-as-nodes"):
-        assert expected in names
+    assert set(ISSUE_CASES) <= names, set(ISSUE_CASES) - names
 
 
 UTM = CRS.from_epsg(32632)
