@@ -1,8 +1,9 @@
 """The bad-input sweep of issue 15 as tests: a representative subset of bench/bad_inputs.py's cases (the first
-of each category × algorithm × expectation, and every case the issue names) run in-process through its
-algorithm must give a clean QgsProcessingException naming the file / line / field / feature (or, for a usable
-but suspicious input, a warning; for a variant to accept, a finished run), no traceback, no output file left
-behind and the inputs byte-identical.  The bench runs every case through scripts/qgis-process."""
+of each category × algorithm × expectation, every case the issue names and every case fixed here) run
+in-process through its algorithm must give a clean QgsProcessingException naming the file / line / field /
+feature (or, for a usable but suspicious input, a warning; for a variant to accept, a finished run), no
+traceback, no output file left behind and the inputs byte-identical.  The bench runs every case through
+scripts/qgis-process."""
 
 import pytest
 from pyproj import CRS
@@ -22,12 +23,25 @@ ISSUE_CASES = ("trace-json-list-importtrace", "timestamp-1e9-pdr", "acc-in-ms-pd
                "reference-1e308-replay", "standing-still-pdr", "corner-merge-1e12", "pois-as-nodes",
                "model-method-node-detectpois", "model-pickle-replay", "replay-particles-max", "train-trees-1e308")
 
+# The cases that failed on main fa91e96 (crash, hang, silent, wrong message: docs/data_safety.md), each fixed here.
+FIXED_CASES = ("acc-truncated-importtrace", "acc-truncated-pdr", "acc-truncated-replay", "model-png-detectpois",
+               "model-empty-detectpois", "model-pickle-detectpois", "model-truncated-detectpois",
+               "model-method-node-detectpois", "model-operator-func-node-detectpois", "osm-truncated",
+               "buildportalgraph-portals-utm-labelled-3857", "buildcenterlinegraph-portals-utm-labelled-3857",
+               "buildmeshgraph-portals-utm-labelled-3857", "buildmeshgraph-cell-1e308",
+               "checkgraph-self-intersecting-scene", "extractpois-self-intersecting-scene", "simulate-polygon-route",
+               "labelsegments-points-as-buildings", "detectpois-hop-0", "detectpois-radius-1e308",
+               "detectpois-confirm-1e308", "detectpois-lines-as-pois", "detectpois-pois-utm-labelled-4326",
+               "replay-particles-max", "replay-polygons-as-edges", "replay-lines-as-walkable", "batch-png-among-traces",
+               "batch-manifest-png", "batch-runs-png", "batch-particles-max", "train-trees-1e308",
+               "train-labels-header-only")
+
 
 def _representative(cases):
     seen, chosen = set(), []
     for case in cases:
         key = (case.category, case.alg, case.expect)
-        if key not in seen or case.name in ISSUE_CASES:
+        if key not in seen or case.name in ISSUE_CASES + FIXED_CASES:
             seen.add(key)
             chosen.append(case)
     return chosen
@@ -58,7 +72,7 @@ def test_a_case_through_qgis_process(provider, tmp_path, name):
 
 def test_the_sweep_covers_the_issue_list():
     names = {c.name for c in CASES}
-    assert set(ISSUE_CASES) <= names, set(ISSUE_CASES) - names
+    assert set(ISSUE_CASES + FIXED_CASES) <= names, set(ISSUE_CASES + FIXED_CASES) - names
 
 
 UTM = CRS.from_epsg(32632)
