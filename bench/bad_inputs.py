@@ -845,7 +845,11 @@ def _labelsegments(**layers):
 
 
 def _detect(**extra):
-    return lambda folder: {**trace_params("detectpois", folder, walk(folder)), **extra}
+    def build(folder):
+        params = trace_params("detectpois", folder, walk(folder))
+        params.update({k: (v(folder) if callable(v) else v) for k, v in extra.items()})
+        return params
+    return build
 
 
 def _replay(**extra):
@@ -1152,6 +1156,21 @@ def cli_arguments(params):
     return args
 
 
+def qgis_process_errors(stderr):
+    """The error messages qgis_process printed: ``ERROR:<TAB>message`` and the tab-indented lines after it (GDAL's
+    and QGIS's own ``ERROR: Status …`` log lines, without the tab, are not messages of the run)."""
+    errors, inside = [], False
+    for line in stderr.splitlines():
+        if line.startswith("ERROR:\t"):
+            errors.append(line[7:])
+            inside = True
+        elif inside and line.startswith("\t"):
+            errors.append(line[1:])
+        else:
+            inside = False
+    return errors
+
+
 def execute_qgis_process(alg, params, limit):
     """Run through ``scripts/qgis-process run`` (a subprocess killed, with its children, after ``limit`` s)."""
     import os
@@ -1173,7 +1192,7 @@ def execute_qgis_process(alg, params, limit):
     result.seconds = time.perf_counter() - start
     result.log = stdout + stderr
     result.warnings = [line.split("\t", 1)[-1] for line in result.log.splitlines() if line.startswith("WARNING")]
-    errors = [line.split("\t", 1)[-1] for line in stderr.splitlines() if line.startswith("ERROR:")]
+    errors = qgis_process_errors(stderr)
     if process.returncode and not result.timed_out:
         if errors:
             result.error = "\n".join(errors)
