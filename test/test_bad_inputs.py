@@ -148,3 +148,26 @@ def test_pdr_logs_the_oxford_ground_truth_step_count(run_alg, data_dir, tmp_path
                           "OUTPUT_STEPS": str(tmp_path / "s.gpkg"), "OUTPUT_TRACK": str(tmp_path / "t.gpkg")}, Log())
     assert res["STEP_COUNT"] == 328
     assert "ground-truth step count 326: 328 steps detected, +0.61 %" in Log.infos
+
+
+def test_role_map_star_and_a_map_without_doors(run_alg, tmp_path):
+    """The Microsoft mall's shape: a floor typed 'floor', a shop with no type. ROLE_MAP 'floor=hall;*=obstacle'
+    cuts the shop out of the floor (one hall, no portal), and that map without doors builds a centerline graph."""
+    from osgeo import ogr
+
+    from pednav.bench.bad_inputs import polygon_wkt, write_layer
+    from pednav.core.features import read_ogr
+
+    mall = write_layer(tmp_path / "mall.gpkg", ogr.wkbPolygon, "EPSG:32632", [("type", str)],
+                       [(polygon_wkt([(0, 0), (40, 0), (40, 20), (0, 20)]), {"type": "floor"}),
+                        (polygon_wkt([(10, 5), (20, 5), (20, 15), (10, 15)]), {})])
+    res = run_alg("importplan", {"INPUT": [mall], "TYPE_FIELD": "type", "ROLE_MAP": "floor=hall;*=obstacle",
+                                 "LEVEL": 0, "OUTPUT_SCENES": str(tmp_path / "scenes.gpkg"),
+                                 "OUTPUT_PORTALS": str(tmp_path / "portals.gpkg")})
+    scenes = read_ogr(res["OUTPUT_SCENES"])
+    assert [f.attributes["kind"] for f in scenes] == ["hall"]
+    assert scenes.features[0].geometry.area == pytest.approx(800 - 100, rel=1e-6)
+    graph = run_alg("buildcenterlinegraph", {"SCENES": res["OUTPUT_SCENES"], "PORTALS": res["OUTPUT_PORTALS"],
+                                             "OUTPUT_NODES": str(tmp_path / "nodes.gpkg"),
+                                             "OUTPUT_EDGES": str(tmp_path / "edges.gpkg")})
+    assert len(read_ogr(graph["OUTPUT_EDGES"])) > 0
