@@ -569,7 +569,10 @@ _MODEL_CACHE = {}
 def valid_model():
     """A valid model file, trained once per process by pednav:trainmotionmodel on the sample walks (2 trees)."""
     if "path" not in _MODEL_CACHE:
+        import atexit
+
         folder = Path(tempfile.mkdtemp(prefix="pednav-bad-inputs-model-"))
+        atexit.register(shutil.rmtree, folder, True)
         res = run("trainmotionmodel", {"TRAINING": str(WALK), "VALIDATION": str(OTHER_WALK), "TREES": 2,
                                        "EVALUATE_ALL": False,
                                        "OUTPUT_MODEL": str(folder / "valid.skops"),
