@@ -25,14 +25,23 @@ from ...core.motion.detection import (
     trace_positions,
 )
 from ...core.motion.model import load_model
-from ..base import PedNavAlgorithm, crs_to_wkt, feature_set, progress_callback, write_features
+from ..base import (
+    PedNavAlgorithm,
+    check_geometry_kind,
+    crs_to_wkt,
+    feature_set,
+    progress_callback,
+    write_features,
+)
+from ..trace_inputs import TraceInputs
 
 POSITION_SOURCES = ["auto", "reference", "pdr"]
 
 
 def poi_database(source, metric_crs, feedback=None):
     """The POI layer (poi_id, type, level, source, x, y) as a POIDatabase in ``metric_crs``."""
-    return POIDatabase.from_feature_set(feature_set(source, feedback=feedback), metric_crs)
+    return POIDatabase.from_feature_set(check_geometry_kind(feature_set(source, "POIS", feedback), "POIS", "point"),
+                                        metric_crs)
 
 
 def detection_features(rows, metric_crs, out_crs):
@@ -45,8 +54,11 @@ def detection_features(rows, metric_crs, out_crs):
             for i, (attrs, xy) in enumerate(detection_records(rows, to_out))]
 
 
-class DetectPois(PedNavAlgorithm):
-    INPUT = "INPUT"
+MAX_CONFIRM = 1000  # windows to confirm a detection (the default is 3)
+
+
+class DetectPois(TraceInputs, PedNavAlgorithm):
+    INPUT = TRACE = "INPUT"
     MODEL = "MODEL"
     POIS = "POIS"
     POSITIONS = "POSITIONS"
@@ -66,7 +78,7 @@ class DetectPois(PedNavAlgorithm):
             "signal and the POI layer, over the whole trace and without the particle filter: to see what the POI "
             "resets of a replay would use, false positives included.")
     GIVE = (
-        "Trace file or folder (INPUT).",
+        "Trace: a file (INPUT) or a folder (INPUT_FOLDER).",
         "Motion model: a .skops model from Train motion model (the trace must carry the model's sensors); optional "
         "when corners come from turns (corners only).",
         "POI layer: from Extract POIs from the map (fields poi_id, type Co/US/DS/E/Do, level, source, x, y; for "
@@ -99,7 +111,7 @@ class DetectPois(PedNavAlgorithm):
 
     def initAlgorithm(self, config=None):
         d = DetectionParams()
-        self.addParameter(QgsProcessingParameterFile(self.INPUT, self.tr("Trace file or folder")))
+        self.add_trace_file_or_folder()
         self.addParameter(QgsProcessingParameterFile(self.MODEL, self.tr("Motion model (optional with corners "
                                                                          "from turns)"), extension="skops",
                                                      optional=True))
@@ -112,7 +124,8 @@ class DetectPois(PedNavAlgorithm):
                 (self.RHO_BAND, "Window-length tolerance ρ (±)", d.rho_band, QgsProcessingParameterNumber.Double),
                 (self.HOP, "Hop between windows (s)", d.hop_s, QgsProcessingParameterNumber.Double),
                 (self.CONFIRM, "Windows to confirm", d.confirm, QgsProcessingParameterNumber.Integer)):
-            self.addParameter(QgsProcessingParameterNumber(name, self.tr(label), kind, value, minValue=0))
+            limit = {"maxValue": MAX_CONFIRM} if name == self.CONFIRM else {}  # an Integer beyond 2^31 reads as 0
+            self.addParameter(QgsProcessingParameterNumber(name, self.tr(label), kind, value, minValue=0, **limit))
         self.addParameter(QgsProcessingParameterEnum(self.CORNERS, self.tr("Corners from"), list(CORNER_SOURCES),
                                                      defaultValue=CORNER_SOURCES.index(d.corners)))
         self.addParameter(QgsProcessingParameterFeatureSink(self.OUTPUT_DETECTIONS, self.tr("POI detections"),
@@ -121,7 +134,7 @@ class DetectPois(PedNavAlgorithm):
     def process(self, parameters, context, feedback):
         from ...core.traces import load_trace
 
-        trace = load_trace(self.parameterAsFile(parameters, self.INPUT, context))
+        trace = load_trace(self.trace_path(parameters, context))
         model_path = self.parameterAsFile(parameters, self.MODEL, context)
         params = DetectionParams(hop_s=self.parameterAsDouble(parameters, self.HOP, context),
                                  rho_band=self.parameterAsDouble(parameters, self.RHO_BAND, context),

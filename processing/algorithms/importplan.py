@@ -41,7 +41,8 @@ class ImportPlan(PedNavAlgorithm):
         "Floor-plan layer(s): the plan layer, or one layer per floor (e.g. PlanEG, Plan1OG, Plan4OG: imported "
         "together, so that stairs and lifts join the floors).",
         "Type field: the field with the type (default Type).",
-        "Role map (optional): overrides of the roles below, e.g. Gallery=corridor;Balcony=ignore.",
+        "Role map (optional): overrides of the roles below, e.g. Gallery=corridor;Balcony=ignore; '*=role' gives that "
+        "role to every other value and to no value (the Microsoft mall map: ROLE_MAP=floor=hall;*=obstacle).",
         "Level of the plan, or Level field: a per-feature level (a number, or an IMDF level_id looked up in the "
         "Level table layer's id → ordinal); without either, each layer's level is the storey its file or layer "
         "name gives (EG / GF → 0, 1OG / 1.OG → 1, UG → −1, 2UG → −2, F1 → 0, B1 → −1).",

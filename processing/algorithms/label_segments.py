@@ -4,7 +4,6 @@ from qgis.core import (
     QgsProcessing,
     QgsProcessingParameterFeatureSink,
     QgsProcessingParameterFeatureSource,
-    QgsProcessingParameterFile,
     QgsProcessingParameterFileDestination,
     QgsProcessingParameterNumber,
     QgsWkbTypes,
@@ -14,13 +13,14 @@ from ...core.errors import InputError
 from ...core.features import Feature
 from ...core.motion.labels import LabelParams, derive_labels, write_labels_csv
 from ..base import PedNavAlgorithm, feature_set, repaired_polygons, write_features
+from ..trace_inputs import TraceInputs
 
 TABLE_FIELDS = [("trace_id", str), ("t_start", float), ("t_end", float), ("class", str), ("simulated", bool),
                 ("source", str), ("reason", str)]
 
 
-class LabelSegments(PedNavAlgorithm):
-    INPUT = "INPUT"
+class LabelSegments(TraceInputs, PedNavAlgorithm):
+    INPUT = TRACE = "INPUT"
     BUILDINGS = "BUILDINGS"
     DOORS = "DOORS"
     TURN_DEG = "TURN_DEG"
@@ -39,7 +39,7 @@ class LabelSegments(PedNavAlgorithm):
             "from its reference trajectory and the map, instead of labelling by hand: training data for Train "
             "motion model.")
     GIVE = (
-        "Trace file or folder (INPUT): with a reference, in any format PedNav reads.",
+        "Trace: a file (INPUT) or a folder (INPUT_FOLDER), with a reference, in any format PedNav reads.",
         "Building outlines (optional): polygons, for door entries and exits.",
         "Doors (optional): door points/lines/polygons; a layer with a 'type' field (e.g. the POI layer) "
         "contributes only its 'Do' features.",
@@ -63,8 +63,7 @@ class LabelSegments(PedNavAlgorithm):
     )
 
     def initAlgorithm(self, config=None):
-        self.addParameter(QgsProcessingParameterFile(self.INPUT, self.tr("Trace file or folder"),
-                                                     behavior=QgsProcessingParameterFile.File))
+        self.add_trace_file_or_folder()
         self.addParameter(QgsProcessingParameterFeatureSource(
             self.BUILDINGS, self.tr("Building outlines"), [QgsProcessing.TypeVectorPolygon], optional=True))
         self.addParameter(QgsProcessingParameterFeatureSource(
@@ -94,7 +93,7 @@ class LabelSegments(PedNavAlgorithm):
     def process(self, parameters, context, feedback):
         from ...core.traces import load_trace
 
-        path = self.parameterAsFile(parameters, self.INPUT, context)
+        path = self.trace_path(parameters, context)
         trace = load_trace(path)
         params = LabelParams(turn_deg=self.parameterAsDouble(parameters, self.TURN_DEG, context),
                              straight_deg=self.parameterAsDouble(parameters, self.STRAIGHT_DEG, context),
