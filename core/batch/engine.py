@@ -534,21 +534,8 @@ def run_batch(entries, runs, seeds=(0,), workers=None, scheduler=None, writer=No
     local pool; ``writer(result)``: called in the caller's process with each JobResult as it finishes (the
     order varies with the number of workers; ``outcome.results`` is in job order);
     ``progress(fraction, message)`` may raise CancelledError (finished jobs are kept)."""
-    if not entries:
-        raise InputError("no trace to replay")
-    if not runs:
-        raise InputError("no run to make")
-    seeds = [int(s) for s in seeds]
-    if not seeds:
-        raise InputError("no seed given")
-    missing = [e.name for e in entries if not e.edges and any(r.edges is None for r in runs)]
-    if missing:
-        raise InputError(f"no graph (edges) for trace(s) {', '.join(missing[:5])}: give one in the manifest, "
-                         "the runs or the batch", field="edges")
+    seeds, workers = _checked_batch(entries, runs, seeds, workers)
     progress = progress or no_progress
-    workers = int(workers or default_workers())
-    if workers < 1:
-        raise InputError(f"WORKERS must be ≥ 1 (got {workers})", field="WORKERS")
     tasks = plan_tasks(entries, runs, seeds, workers, trajectories)
     outcome = BatchOutcome(jobs=sum(len(t.jobs) for t in tasks))
     start, cpu = time.perf_counter(), time.process_time()
@@ -562,16 +549,7 @@ def run_batch(entries, runs, seeds=(0,), workers=None, scheduler=None, writer=No
                       f"{'Dask at ' + scheduler if scheduler else f'{workers} worker processes'}")
         while pending:
             for fut in pool.finished(pending):
-                task = pending.pop(fut)
-                try:
-                    result = fut.result()
-                except Exception as exc:  # noqa: BLE001 - a worker died: its jobs are recorded as failed
-                    results = _failure(task, f"worker failed: {type(exc).__name__}: {exc}")
-                else:
-                    queue.finished(task, result)
-                    _account(outcome.workers.setdefault(result.worker, WorkerStats()), task, result)
-                    results = result.results
-                for res in results:
+                for res in _task_results(fut, pending.pop(fut), queue, outcome):
                     _emit(res, outcome, writer)
             pool.fill(queue, pending)
             try:
@@ -586,6 +564,36 @@ def run_batch(entries, runs, seeds=(0,), workers=None, scheduler=None, writer=No
     outcome.results.sort(key=lambda r: r.index)
     outcome.wall_s, outcome.parent_cpu_s = time.perf_counter() - start, time.process_time() - cpu
     return outcome
+
+
+def _checked_batch(entries, runs, seeds, workers):
+    """(seeds as ints, the number of workers) once the batch is known to be possible; else InputError."""
+    if not entries:
+        raise InputError("no trace to replay")
+    if not runs:
+        raise InputError("no run to make")
+    seeds = [int(s) for s in seeds]
+    if not seeds:
+        raise InputError("no seed given")
+    missing = [e.name for e in entries if not e.edges and any(r.edges is None for r in runs)]
+    if missing:
+        raise InputError(f"no graph (edges) for trace(s) {', '.join(missing[:5])}: give one in the manifest, "
+                         "the runs or the batch", field="edges")
+    workers = int(workers or default_workers())
+    if workers < 1:
+        raise InputError(f"WORKERS must be ≥ 1 (got {workers})", field="WORKERS")
+    return seeds, workers
+
+
+def _task_results(fut, task, queue, outcome):
+    """The JobResults of a finished task (failed ones when its worker died), its work accounted."""
+    try:
+        result = fut.result()
+    except Exception as exc:  # noqa: BLE001 - a worker died: its jobs are recorded as failed
+        return _failure(task, f"worker failed: {type(exc).__name__}: {exc}")
+    queue.finished(task, result)
+    _account(outcome.workers.setdefault(result.worker, WorkerStats()), task, result)
+    return result.results
 
 
 def _account(stats, task, result):
