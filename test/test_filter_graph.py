@@ -228,6 +228,8 @@ def test_lift_ride_without_steps_moves_particles_up():
 class TruthObserver:
     """Says "you are here" once, at a given step (a perfect POI detection)."""
 
+    keep_consistent = False
+
     def __init__(self, step, xy):
         self.step, self.xy, self.calls = step, xy, []
 

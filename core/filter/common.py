@@ -208,3 +208,33 @@ class StepRecords:
     def set(self, i, **values):
         for name, value in values.items():
             self.fields[name][i] = value
+
+
+class StepRecorder:
+    """Per-step records of a filter run (cf. filterpy's ``Saver``): the estimates and diagnostics of every step
+    (:class:`StepRecords`) and the positions and weights of a fixed subsample of ``cloud_size`` particles."""
+
+    def __init__(self, n_steps, n_particles, cloud_size, origin):
+        cloud_size = min(cloud_size, n_particles)
+        self.slots = np.random.default_rng(0).choice(n_particles, cloud_size, replace=False)  # fixed slots
+        self.records = StepRecords(n_steps, cloud_size)
+        self.n_particles = n_particles
+        self.origin = origin
+
+    def record_cloud(self, i, x, y, w):
+        """The subsample's positions (relative to ``origin``) and weights at step i."""
+        f = self.records.fields
+        f["cloud_xy"][i, :, 0] = x.take(self.slots)
+        f["cloud_xy"][i, :, 1] = y.take(self.slots)
+        f["cloud_w"][i] = w.take(self.slots)
+
+    def record(self, i, **values):
+        """The step's estimates and diagnostics (:class:`StepRecords` fields)."""
+        self.records.set(i, **values)
+
+    def fields(self):
+        """The records: cloud positions in map coordinates, cloud weights × Np (1 = an average particle)."""
+        f = self.records.fields
+        f["cloud_xy"] += self.origin
+        f["cloud_w"] *= self.n_particles
+        return f

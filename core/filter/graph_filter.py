@@ -14,6 +14,8 @@ log weights, renormalised at every step), positions are computed relative to the
 node crossings are handled on the overrunning particles only.
 """
 
+from typing import NamedTuple
+
 import numpy as np
 from scipy.spatial import cKDTree
 
@@ -22,7 +24,7 @@ from ..log import get_logger
 from ..progress import no_progress
 from .common import (
     GAUSS16,
-    StepRecords,
+    StepRecorder,
     count_hypotheses,
     normalise_log,
     random_fields,
@@ -72,6 +74,8 @@ class GraphParticleFilter:
         # shifted log weight below which a weight divided by the sum (≤ Np) would be denormal (see _normalise)
         self._log_flush = F32(np.log(TINY32) + np.log(self.n) + 1.0)
         self.conn = arrays.connectors  # cached on the graph arrays: built once per graph, not per run
+        self._log_vanish = np.log(params.vanish_likelihood) if params.vanish_likelihood > 0 else -np.inf
+        self._prior_logw = None  # the log weights before the last update (see recover)
 
     # ----------------------------------------------------------- init / reset
     def nearest_distance(self, x, y, level=np.nan):
@@ -264,23 +268,46 @@ class GraphParticleFilter:
         """:meth:`_choose` with per-candidate weights, over the ragged list of the nodes' *bundles* of alike
         leaving segments (:meth:`GraphArrays._bundle`; flat arrays: cost ∝ the bundles, not particles × max
         degree).  A bundle is drawn ∝ its weight × its members (less the arrival segment) by the Gumbel-max
-        trick (argmax of log weight + Gumbel noise: exact, in the log domain, so a heading fitting no way on
-        still draws among the least bad ones; no cumulated sum, no search), then a member uniformly.
-        ``vertical``: whether the barometric weighting applies to any of the nodes."""
+        trick (:meth:`_gumbel_pick`: exact, in the log domain, so a heading fitting no way on still draws among
+        the least bad ones), then a member uniformly.  ``vertical``: whether the barometric weighting applies to
+        any of the nodes."""
         g = self.g
-        m = len(node)
+        owner, offs, ends, pos, logw, arrival_entry = self._bundle_entries(node, end)
+        if guided:
+            logw += self._heading_log_weights(idx, owner, pos)
+        if vertical:  # stairs/lift bundles leading away from the particle's barometric target level
+            toward = self.target[idx].take(owner)
+            toward *= g.bundle_level_dir.take(pos)
+            np.add(logw, self._log_wrong_weight, out=logw, where=toward <= g.bundle_away_below.take(pos))
+        pick, top = self._gumbel_pick(logw, owner, offs, ends)
+        bundle = pos.take(pick)
+        count = g.bundle_count.take(bundle)
+        if end is not None:
+            at_arrival = pick == arrival_entry
+            count -= at_arrival
+        j = (self.rng.random(len(node)) * count).astype(np.int64)  # uniform in [0, members): the member's rank
+        if end is not None:  # skip the arrival segment's rank in its bundle
+            own = at_arrival.nonzero()[0]
+            j[own] += j[own] >= g.end_rank[end[own]]
+        return np.where(top > -np.inf, g.bundle_members[np.minimum(g.bundle_start.take(bundle) + j,
+                                                                   len(g.bundle_members) - 1)], -1)
+
+    def _bundle_entries(self, node, end):
+        """The flat (particle, bundle) entries of the nodes' bundles: (owner: the particle's rank, offs and ends:
+        each particle's first and past-the-last entry, pos: the bundle ids, logw: log of the members that are a
+        way on, arrival_entry: each particle's entry of its arrival bundle, None without ``end``)."""
+        g = self.g
         deg = g.bundle_degree[node]  # ≥ 1: a node is reached through one of its segments
         ends = np.cumsum(deg)
         offs = ends - deg
         total = int(ends[-1])
-        # per flat (particle, bundle) entry: its particle's rank (a cumulated sum of start flags: 4× cheaper than
-        # np.repeat over runs of ~7 entries)
-        owner = np.zeros(total, dtype=np.int64)
+        owner = np.zeros(total, dtype=np.int64)  # a cumulated sum of start flags (cheaper than np.repeat)
         owner[offs[1:]] = 1
         np.cumsum(owner, out=owner)
         pos = (g.bundle_ptr[node] - offs).take(owner)
         pos += self._ramp(total)  # bundle ids
         logw = g.bundle_log_count.take(pos)
+        arrival_entry = None
         if end is not None:  # the arrival segment is not a way on: one member less in its bundle
             arrival = g.end_bundle[end]  # (−1 for a self-loop's end B: the loop stays a way on)
             arrival_entry = offs + arrival  # (for −1, an entry of the previous particle: never picked for this one)
@@ -288,23 +315,29 @@ class GraphParticleFilter:
             logw[slot] = g.bundle_log_count_less1.take(pos.take(slot))
         if g.has_oneway:  # nobody enters an escalator / moving walkway against its motion (a dead end: turn back)
             logw[g.bundle_against.take(pos)] = -np.inf
-        if guided:  # heading model: leaving azimuth of each bundle vs the particle's aim θ_PDR − β − γ
-            heading, sigma2 = self._aim
-            aim = F32(heading) - self.beta[idx]
-            aim -= self.gamma[idx]
-            np.mod(aim, F32(TWO_PI), out=aim)
-            leave_var = g.bundle_leave_var.take(pos, axis=0)  # [0, 2π), −2σθ²
-            w = aim.take(owner)
-            w -= leave_var[:, 0]  # in (−2π, 2π)
-            np.abs(w, out=w)
-            np.minimum(w, F32(TWO_PI) - w, out=w)  # |residual| wrapped to [0, π]
-            w *= w
-            w /= leave_var[:, 1] - F32(2.0 * sigma2)  # log heading likelihood
-            logw += w
-        if vertical:  # stairs/lift bundles leading away from the particle's barometric target level
-            toward = self.target[idx].take(owner)
-            toward *= g.bundle_level_dir.take(pos)
-            np.add(logw, self._log_wrong_weight, out=logw, where=toward <= g.bundle_away_below.take(pos))
+        return owner, offs, ends, pos, logw, arrival_entry
+
+    def _heading_log_weights(self, idx, owner, pos):
+        """Log heading likelihood −r²/(2(σθ² + σ²)) of leaving along each bundle entry, r the bundle's leaving
+        azimuth minus the particle's aim θ_PDR − β − γ (E. 126 at the node)."""
+        g = self.g
+        heading, sigma2 = self._aim
+        aim = F32(heading) - self.beta[idx]
+        aim -= self.gamma[idx]
+        np.mod(aim, F32(TWO_PI), out=aim)
+        leave_var = g.bundle_leave_var.take(pos, axis=0)  # [0, 2π), −2σθ²
+        w = aim.take(owner)
+        w -= leave_var[:, 0]  # in (−2π, 2π)
+        np.abs(w, out=w)
+        np.minimum(w, F32(TWO_PI) - w, out=w)  # |residual| wrapped to [0, π]
+        w *= w
+        w /= leave_var[:, 1] - F32(2.0 * sigma2)
+        return w
+
+    def _gumbel_pick(self, logw, owner, offs, ends):
+        """(entry drawn per particle ∝ exp(logw) among its entries, its key's maximum: −∞ for a dead end) by the
+        Gumbel-max trick: argmax of log weight + Gumbel noise (no cumulated sum, no search)."""
+        total = len(logw)
         # Gumbel noise −log(−log U), U in [0, 1 − 2⁻²⁴] (never 1: no NaN key beside a −∞ log weight), raised to
         # float32's tiniest normal (U = 0 would give the key −∞: a particle's only way on would look a dead end)
         gumbel = self.rng.random(total, dtype=F32)
@@ -315,21 +348,11 @@ class GraphParticleFilter:
         key = logw - gumbel
         top = np.maximum.reduceat(key, offs)
         pick = np.flatnonzero(key == top.take(owner))
-        if pick.size != m:  # a dead end (every key −∞) or a tie: the first maximum of each particle
-            first = np.full(m, total)
+        if pick.size != len(offs):  # a dead end (every key −∞) or a tie: the first maximum of each particle
+            first = np.full(len(offs), total)
             np.minimum.at(first, owner.take(pick), pick)
             pick = np.minimum(first, ends - 1)
-        bundle = pos.take(pick)
-        count = g.bundle_count.take(bundle)
-        if end is not None:
-            at_arrival = pick == arrival_entry
-            count -= at_arrival
-        j = (self.rng.random(m) * count).astype(np.int64)  # uniform in [0, members): the member's rank
-        if end is not None:  # skip the arrival segment's rank in its bundle
-            own = at_arrival.nonzero()[0]
-            j[own] += j[own] >= g.end_rank[end[own]]
-        return np.where(top > -np.inf, g.bundle_members[np.minimum(g.bundle_start.take(bundle) + j,
-                                                                   len(g.bundle_members) - 1)], -1)
+        return pick, top
 
     def _transitions(self, du):
         """Carry every particle whose DU left its segment along its chain of through nodes and over the
@@ -532,7 +555,8 @@ class GraphParticleFilter:
 
     # -------------------------------------------------------------- estimates
     def estimate(self, w, x, y, level):
-        """Weighted estimates of one step (see :class:`StepRecords`); ``x``, ``y`` relative to the origin."""
+        """Weighted estimates of one step (see :class:`~pednav.core.filter.common.StepRecords`); ``x``, ``y``
+        relative to the origin."""
         g = self.g
         ox, oy = g.origin
         xy = x.base[:2] if x.base is not None and x.base is y.base else np.stack([x, y])  # (2, n)
@@ -603,23 +627,52 @@ class GraphParticleFilter:
     def run(self, steps, start_xy, start_level=np.nan, gnss=None, observer=None, cloud_size=200,
             progress=None, use_levels=None, start_sigma=None):
         """Filter every step of ``steps`` from ``start_xy`` (σ ``start_sigma``, default ``init_sigma``);
-        returns :class:`StepRecords` fields.
+        returns :class:`~pednav.core.filter.common.StepRecords` fields.
 
         ``gnss`` is a :class:`~pednav.core.filter.common.GnssObservations` in the graph CRS;
         ``observer`` follows :class:`~pednav.core.filter.observations.Observer`.
 
-        Recovery: a full re-spread when the weights vanish or the cloud is lost (``lost_window``), and the
-        augmented-MCL injection (:meth:`_inject`) of a share max(0, 1 − w_fast/w_slow) of the particles, w_fast and
-        w_slow the short- and long-term averages of the step evidence Σω·L (``recovery_fast``, ``recovery_slow``),
-        and every ``respread_every`` steps a light re-spread (:meth:`_respread`): a cloud that is confidently wrong
-        (good likelihood in a parallel corridor) holds the alternative as a small hypothesis, which takes the
-        mass when the walk separates the two (a corridor end, a turn), before the cloud's likelihood vanishes."""
+        Per step: :meth:`predict`, :meth:`apply_observations` (POI resets), :meth:`update`, :meth:`recover`
+        when the :class:`EvidenceMonitor` says the cloud is lost, :meth:`estimate`, :meth:`resample`,
+        :meth:`augment` (augmented MCL injection and the periodic light re-spread: a cloud that is confidently
+        wrong, good likelihood in a parallel corridor, holds the alternative as a small hypothesis, which takes
+        the mass when the walk separates the two), and the :class:`StepRecorder`."""
         progress = progress or no_progress
-        n_steps = len(steps)
-        if n_steps == 0:
+        inputs = self._step_inputs(steps, use_levels)
+        n_steps = len(inputs.t)
+        fix_at = gnss.at_steps(inputs.t) if gnss is not None else np.full(n_steps, -1)
+        self.initialise(float(start_xy[0]), float(start_xy[1]), start_level, start_sigma)
+        recorder = StepRecorder(n_steps, self.n, cloud_size, self.g.origin)
+        monitor = EvidenceMonitor(self.p)
+        last = {"x": float(start_xy[0]), "y": float(start_xy[1]), "level": start_level}
+        for i in range(n_steps):
+            sig = sigma_heading_pdr(inputs.t[i], inputs.t[0], inputs.sigma1, inputs.sigma_max)
+            pos = self.predict(inputs.length[i], inputs.heading[i], sig, inputs.level_change[i])
+            n_obs, pos = self.apply_observations(observer, i, inputs.t[i], pos)
+            fi = int(fix_at[i])
+            fix = (gnss.x[fi], gnss.y[fi], gnss.sigma[fi]) if fi >= 0 else None
+            w, log_evidence, best = self.update(inputs.heading[i], sig, pos, fix)
+            recovered = monitor.lost(log_evidence, best)
+            if recovered:
+                w, pos = self.recover(last, inputs.level_change[i], inputs.heading[i], sig, fix)
+            neff = float(1.0 / (w @ w))
+            est = self.estimate(w, *pos[:3])
+            recorder.record_cloud(i, pos[0], pos[1], w)
+            hypotheses = count_hypotheses(pos[0], pos[1], self.g.level_index(pos[2]) if self.use_levels else 0, w)
+            resampled = self.resample(w, neff)
+            injected, resampled = self.augment(monitor.injection_share(recovered), w, resampled, est, i)
+            recorder.record(i, likelihood=float(np.exp(log_evidence)), neff=neff, resampled=resampled,
+                            recovered=recovered, observations=n_obs, gnss_fix=fi, hypotheses=hypotheses,
+                            injected=injected, **est)
+            last = est
+            progress((i + 1) / n_steps)
+        return recorder.fields()
+
+    def _step_inputs(self, steps, use_levels):
+        """The checked per-step inputs of a run (:class:`StepInputs`); sets :attr:`use_levels` (default: whether
+        the steps carry a barometer)."""
+        if len(steps) == 0:
             raise InputError("the trace has no detected step: nothing to filter")
-        t = np.asarray(steps.t, dtype=float)
-        length = np.nan_to_num(np.asarray(steps.length, dtype=float), nan=0.0)
         heading = np.asarray(steps.heading, dtype=float)
         if not np.isfinite(heading).all():
             raise InputError(f"{int((~np.isfinite(heading)).sum())} step heading(s) are not finite",
@@ -627,91 +680,138 @@ class GraphParticleFilter:
         level_change = np.nan_to_num(np.asarray(steps.level_change, dtype=float), nan=0.0)
         has_baro = np.isfinite(np.asarray(steps.height, dtype=float)).any() or np.any(level_change != 0)
         self.use_levels = has_baro if use_levels is None else bool(use_levels)
-        sigma1 = steps.sigma_heading if self.p.sigma_heading_drift_deg < 0 else np.radians(
-            self.p.sigma_heading_drift_deg)
-        sigma_max = np.radians(self.p.sigma_heading_max_deg)
-        fix_at = gnss.at_steps(t) if gnss is not None else np.full(n_steps, -1)
-        self.initialise(float(start_xy[0]), float(start_xy[1]), start_level, start_sigma)
-        cloud_size = min(cloud_size, self.n)
-        cloud = np.random.default_rng(0).choice(self.n, cloud_size, replace=False)  # fixed subsample slots
-        rec = StepRecords(n_steps, cloud_size)
-        cloud_xy = rec.fields["cloud_xy"]
-        origin = self.g.origin
-        vanish = np.log(self.p.vanish_likelihood) if self.p.vanish_likelihood > 0 else -np.inf
-        last = {"x": float(start_xy[0]), "y": float(start_xy[1]), "level": start_level}
-        history, window = [], max(int(self.p.lost_window), 1)
-        lost_log = np.log(self.p.lost_likelihood) if self.p.lost_likelihood > 0 else -np.inf
-        w_slow = w_fast = None  # long- and short-term averages of the step evidence Σω·L (augmented MCL)
-        level_of = self.g.level_index
-        respread_every = max(int(self.p.respread_every), 1)
-        for i in range(n_steps):
-            sig = sigma_heading_pdr(t[i], t[0], sigma1, sigma_max)
-            self.propagate(length[i], heading[i], sig)
-            x, y, lv, rows = self._positions()
-            if self.use_levels:
-                self.apply_level_change(level_change[i])
-                if self.transfer_vertically(x, y, lv):
-                    x, y, lv, rows = self._positions()
-            n_obs = 0
-            if observer is not None:
-                w, _ = normalise_log(self.logw)
-                lvl = float(self._snap_level(np.array([w @ lv]))[0])
-                xy = (float(w @ x) + origin[0], float(w @ y) + origin[1])
-                keep = bool(getattr(observer, "keep_consistent", False))  # POIObserver: see reset_at
-                for ob in observer.observe(i, float(t[i]), xy, lvl) or ():
-                    if self.reset_at(ob.x, ob.y, ob.radius, ob.level, keep):
-                        n_obs += 1
-                    else:
-                        LOG.info("step %d: observation %s has no graph edge within %.1f m; ignored",
-                                 i, ob.source, ob.radius)
-                if n_obs:
-                    x, y, lv, rows = self._positions()
-            fi = int(fix_at[i])
-            fix = (gnss.x[fi], gnss.y[fi], gnss.sigma[fi]) if fi >= 0 else None
-            ll = self.log_likelihood(heading[i], sig, x, y, lv, rows, fix)
-            saved_logw = self.logw
-            w, m = self._normalise(ll)  # m = log Σ ω·L (the weights summed to 1)
-            history.append(m)
-            lost = len(history) >= window and sum(history[-window:]) < window * lost_log
-            recovered = bool(ll.max() < vanish or lost)
-            evidence = float(np.exp(m))
-            if w_slow is None:
-                w_slow = w_fast = evidence
-            w_slow += self.p.recovery_slow * (evidence - w_slow)
-            w_fast += self.p.recovery_fast * (evidence - w_fast)
-            if recovered:  # the particles contradict the measurements: re-spread around the last estimate
-                history.clear()
-                w_slow = w_fast = None
-                self.logw = saved_logw
-                radius = self.p.recovery_radius
-                level = last["level"]  # moved by this step's barometric change (a lift ride must not be lost)
-                if self.use_levels and np.isfinite(level) and level_change[i] != 0:
-                    level = float(snap_level_change(np.array([level]), level_change[i], self.g.levels)[0])
-                if not self.reset_at(last["x"], last["y"], radius, level):
-                    radius = self.nearest_distance(last["x"], last["y"], level) + PLACE_CELL
-                    self.reset_at(last["x"], last["y"], radius, level)
-                x, y, lv, rows = self._positions()
-                ll = self.log_likelihood(heading[i], sig, x, y, lv, rows, fix)
-                if ll.max() < vanish:
-                    ll = np.zeros(self.n, dtype=F32)
-                w, _ = self._normalise(ll)
-            neff = float(1.0 / (w @ w))
-            est = self.estimate(w, x, y, lv)
-            cloud_xy[i, :, 0] = x.take(cloud)  # relative to the origin until the end
-            cloud_xy[i, :, 1] = y.take(cloud)
-            rec.fields["cloud_w"][i] = w.take(cloud)
-            hypotheses = count_hypotheses(x, y, level_of(lv) if self.use_levels else 0, w)
-            resampled = neff < self.p.resample_threshold * self.n
-            if resampled:
-                self._resample_to_uniform(w, CARRIED)
-            share = 0.0 if recovered or w_slow <= 0 else 1.0 - w_fast / w_slow
-            injected, resampled = self._inject(share, w, resampled, est)
-            if (i + 1) % respread_every == 0:  # keep alternatives alive: a hypothesis the resampler killed returns
-                injected += self._respread(est)
-            rec.set(i, likelihood=evidence, neff=neff, resampled=resampled, recovered=recovered,
-                    observations=n_obs, gnss_fix=fi, hypotheses=hypotheses, injected=injected, **est)
-            last = est
-            progress((i + 1) / n_steps)
-        cloud_xy += origin
-        rec.fields["cloud_w"] *= self.n
-        return rec.fields
+        p = self.p
+        sigma1 = steps.sigma_heading if p.sigma_heading_drift_deg < 0 else np.radians(p.sigma_heading_drift_deg)
+        return StepInputs(np.asarray(steps.t, dtype=float),
+                          np.nan_to_num(np.asarray(steps.length, dtype=float), nan=0.0), heading, level_change,
+                          sigma1, np.radians(p.sigma_heading_max_deg))
+
+    # ------------------------------------------------------------ the steps of run
+    def predict(self, step_length, heading, sigma_pdr, level_change):
+        """Propagation of one step (§V.3.2, E. 117–124; :meth:`propagate`), then the barometric level change
+        (each particle's target level moves by ``level_change`` levels) and the transfer through stairs/lifts
+        of the particles off their target level (:meth:`transfer_vertically`).  Returns the positions
+        (x, y, level, rows) of :meth:`GraphArrays.local_positions`."""
+        self.propagate(step_length, heading, sigma_pdr)
+        pos = self._positions()
+        if self.use_levels:
+            self.apply_level_change(level_change)
+            if self.transfer_vertically(*pos[:3]):
+                pos = self._positions()
+        return pos
+
+    def apply_observations(self, observer, step, t, pos):
+        """Position observations of ``observer`` at this step (POI resets, §V.3.5): each one re-initialises the
+        particles around it (:meth:`reset_at`, with the observer's ``keep_consistent``).  Returns (observations
+        applied, positions)."""
+        if observer is None:
+            return 0, pos
+        x, y, lv, _ = pos
+        w, _ = normalise_log(self.logw)
+        level = float(self._snap_level(np.array([w @ lv]))[0])
+        xy = (float(w @ x) + self.g.origin[0], float(w @ y) + self.g.origin[1])
+        keep = bool(observer.keep_consistent)
+        applied = 0
+        for ob in observer.observe(step, float(t), xy, level) or ():
+            if self.reset_at(ob.x, ob.y, ob.radius, ob.level, keep):
+                applied += 1
+            else:
+                LOG.info("step %d: observation %s has no graph edge within %.1f m; ignored", step, ob.source, ob.radius)
+        return applied, (self._positions() if applied else pos)
+
+    def update(self, heading, sigma_pdr, pos, fix=None):
+        """Weight update by the step's observations (§V.3.3): ω ← ω·L with L the product of the heading
+        likelihood (E. 126), the GNSS likelihood of ``fix`` (E. 129–130) and the barometric level likelihood
+        (:meth:`log_likelihood`), normalised.  Returns (weights, log Σ ω·L, the largest log L)."""
+        ll = self.log_likelihood(heading, sigma_pdr, *pos, fix)
+        self._prior_logw = self.logw  # the weights before the update, for recover
+        w, log_evidence = self._normalise(ll)
+        return w, log_evidence, float(ll.max())
+
+    def recover(self, last, level_change, heading, sigma_pdr, fix=None):
+        """Recovery of a lost cloud (§V.3.4; the weights vanished or the evidence stayed low, see
+        :class:`EvidenceMonitor`): the update is undone, every particle re-spread on the graph within
+        ``recovery_radius`` of the ``last`` estimate (on its level moved by this step's ``level_change``, so that
+        a lift ride is not lost; the nearest edge's distance when none is in reach) and updated again (with
+        uniform weights if the likelihood vanishes there too).  Returns (weights, positions)."""
+        self.logw = self._prior_logw
+        radius = self.p.recovery_radius
+        level = last["level"]
+        if self.use_levels and np.isfinite(level) and level_change != 0:
+            level = float(snap_level_change(np.array([level]), level_change, self.g.levels)[0])
+        if not self.reset_at(last["x"], last["y"], radius, level):
+            radius = self.nearest_distance(last["x"], last["y"], level) + PLACE_CELL
+            self.reset_at(last["x"], last["y"], radius, level)
+        pos = self._positions()
+        ll = self.log_likelihood(heading, sigma_pdr, *pos, fix)
+        if ll.max() < self._log_vanish:
+            ll = np.zeros(self.n, dtype=F32)
+        w, _ = self._normalise(ll)
+        return w, pos
+
+    def resample(self, w, neff):
+        """Systematic resampling when N_eff = 1 / Σ ω² < ``resample_threshold``·Np (§V.3.4, E. 131); returns
+        whether it resampled."""
+        resampled = neff < self.p.resample_threshold * self.n
+        if resampled:
+            self._resample_to_uniform(w, CARRIED)
+        return resampled
+
+    def augment(self, share, w, resampled, estimate, step):
+        """Augmented MCL (Probabilistic Robotics §8.3.5): a Binomial(Np, ``share``) number of particles injected
+        around the ``estimate`` (:meth:`_inject`), and every ``respread_every`` steps the light re-spread
+        (:meth:`_respread`).  Returns (particles injected or re-spread, resampled)."""
+        injected, resampled = self._inject(share, w, resampled, estimate)
+        if (step + 1) % max(int(self.p.respread_every), 1) == 0:
+            injected += self._respread(estimate)
+        return injected, resampled
+
+
+class StepInputs(NamedTuple):
+    """The per-step inputs of :meth:`GraphParticleFilter.run`: times (s), step lengths (m; NaN → 0), PDR headings
+    (rad), level changes (NaN → 0), σθ_PDR(t1) (rad/√s) and its cap (rad)."""
+
+    t: np.ndarray
+    length: np.ndarray
+    heading: np.ndarray
+    level_change: np.ndarray
+    sigma1: float
+    sigma_max: float
+
+
+class EvidenceMonitor:
+    """The step evidence Σω·L of a run, watched for recovery (§V.3.4, and augmented MCL, Probabilistic Robotics
+    §8.3.5): the cloud is lost when no particle's likelihood exceeds ``vanish_likelihood`` or when the geometric
+    mean of the evidence over ``lost_window`` steps falls below ``lost_likelihood``; w_fast and w_slow are its
+    short- and long-term averages (``recovery_fast``, ``recovery_slow``), and 1 − w_fast/w_slow the share of
+    particles to inject."""
+
+    def __init__(self, params):
+        self.window = max(int(params.lost_window), 1)
+        self.lost_log = np.log(params.lost_likelihood) if params.lost_likelihood > 0 else -np.inf
+        self.vanish = np.log(params.vanish_likelihood) if params.vanish_likelihood > 0 else -np.inf
+        self.fast, self.slow = params.recovery_fast, params.recovery_slow
+        self.clear()
+
+    def clear(self):
+        self.history = []
+        self.w_slow = self.w_fast = None
+
+    def lost(self, log_evidence, best_log_likelihood):
+        """Add a step (log Σ ω·L, the largest log L); whether the cloud is lost (the averages then restart)."""
+        self.history.append(log_evidence)
+        window = self.window
+        lost = len(self.history) >= window and sum(self.history[-window:]) < window * self.lost_log
+        evidence = float(np.exp(log_evidence))
+        if self.w_slow is None:
+            self.w_slow = self.w_fast = evidence
+        self.w_slow += self.slow * (evidence - self.w_slow)
+        self.w_fast += self.fast * (evidence - self.w_fast)
+        if best_log_likelihood < self.vanish or lost:
+            self.clear()
+            return True
+        return False
+
+    def injection_share(self, recovered):
+        """max(0, 1 − w_fast/w_slow), 0 on a step that recovered."""
+        return 0.0 if recovered or self.w_slow <= 0 else 1.0 - self.w_fast / self.w_slow

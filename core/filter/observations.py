@@ -27,7 +27,14 @@ class Observer(Protocol):
 
     ``estimate_xy`` is the propagated weighted mean position (metric), and
     ``level`` the propagated level estimate.  Returns the observations that
-    apply at this step (usually none)."""
+    apply at this step (usually none).
+
+    ``keep_consistent``: whether a reset keeps the particles already within
+    its radius in proportion to their weight (the observation's indicator
+    likelihood) instead of re-drawing them all (see
+    :meth:`~pednav.core.filter.graph_filter.GraphParticleFilter.reset_at`)."""
+
+    keep_consistent: bool
 
     def observe(self, step_index: int, t: float, estimate_xy: Sequence[float],
                 level: float) -> List[PositionObservation]:
