@@ -142,3 +142,34 @@ def test_a_recovery_at_a_level_change_keeps_the_change():
         steps, (x0 + 1, y0), 0.0)
     assert out["recovered"][12]
     assert np.all(out["level"][:12] == 0.0) and np.all(out["level"][12:] == 1.0)
+
+
+def lift_ride_on_a_wrong_level(seed):
+    """The walker rides a lift 1 → 4 at x = 30 m and walks north on level 4; the filter was told level 0 (a start
+    mid-stairs, levels by waypoint heights): level 0's corridor runs on below to another lift 0 ↔ 4, 15 m further
+    (the HCU Zero2four failure, docs/filter.md).  Returns (records, truth, steps before the ride)."""
+    from pednav.core.trace import Steps
+
+    lines = [[(X0, Y0), (X0 + 30, Y0)], [(X0 + 30, Y0), (X0 + 30, Y0)], [(X0 + 30, Y0), (X0 + 30, Y0 + 30)],
+             [(X0 - 5, Y0), (X0 + 42, Y0)], [(X0 + 42, Y0), (X0 + 42, Y0)], [(X0 + 42, Y0), (X0 + 90, Y0)]]
+    flt = filter_on(lines, seed=seed, kinds=["corridor", "elevator", "corridor"] * 2,
+                    levels=[1.0, (1.0, 4.0), 4.0, 0.0, (0.0, 4.0), 4.0], crs="EPSG:32632")
+    a, ta, _ = walk([(X0, Y0), (X0 + 29.5, Y0)], heading_noise=np.radians(2), rng=np.random.default_rng(seed))
+    b, tb, _ = walk([(X0 + 30, Y0), (X0 + 30, Y0 + 25)], heading_noise=np.radians(2), t0=a.t[-1] + 40,
+                    rng=np.random.default_rng(seed + 1))
+    change = np.zeros(len(a) + len(b))
+    change[len(a)] = 3  # the barometer: three storeys up (from level 0 the map's next level that way is 4)
+    steps = Steps(t=np.r_[a.t, b.t], length=np.r_[a.length, b.length], frequency=np.r_[a.frequency, b.frequency],
+                  heading=np.r_[a.heading, b.heading], height=np.zeros(len(change)), level_change=change,
+                  sigma_heading=np.radians(1.0))
+    return flt.run(steps, (X0, Y0), 0.0), np.vstack([ta, tb]), len(a)
+
+
+@pytest.mark.parametrize("seed", [1, 2, 3])
+def test_lift_ride_from_a_wrong_level_follows_the_barometer_where_the_walker_is(seed):
+    """A level change only a tail of the cloud can follow (through a lift 15 m ahead) must not hand that tail
+    the whole weight: the rest of the mass is re-drawn around the cloud on the barometer's level."""
+    rec, truth, ride = lift_ride_on_a_wrong_level(seed)
+    error = np.hypot(rec["x"] - truth[:, 0], rec["y"] - truth[:, 1])
+    assert (rec["level"][ride:] == 4).all()
+    assert error[ride:ride + 10].mean() < 1.5  # before: 4.2–4.4 m (the cloud spread over 10 m around the estimate)

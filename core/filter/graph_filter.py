@@ -695,10 +695,63 @@ class GraphParticleFilter:
         self.propagate(step_length, heading, sigma_pdr)
         pos = self._positions()
         if self.use_levels:
+            w, _ = normalise_log(self.logw) if level_change != 0 else (None, None)
             self.apply_level_change(level_change)
+            if level_change != 0 and self.follow_level_change(w, pos):
+                pos = self._positions()
             if self.transfer_vertically(*pos[:3]):
                 pos = self._positions()
         return pos
+
+    def follow_level_change(self, w, pos):
+        """The barometer's level change as an observation (its indicator likelihood, as a ``keep_consistent`` POI
+        reset): the walker is on stairs or in a lift that reaches the new level.  The cloud is resampled by ``w``
+        (its k and γ statistics kept); the particles then within ``level_deadzone`` + ``level_sigma`` of their new
+        target level (on the stairs) stay, the others (a share 1 − m of the weight) go to the target-level ends of
+        the stairs/lifts that reach it, each end drawn in proportion to N(end; μ, s² + 1 m²), μ and s the cloud's
+        mean and spread (positions ``pos`` before the change): the walker rode the lift next to where the cloud
+        was, not one that a tail of the cloud could reach (``transfer_vertically`` would take a particle through
+        any stairs/lift within ``vertical_transfer_radius``).  Returns whether it moved any particle."""
+        ends = self._level_change_ends(w, pos)
+        if ends is None:
+            return False
+        keep = systematic_resample(w, self.rng)
+        for name in STATE:
+            setattr(self, name, getattr(self, name).take(keep))
+        self.logw = np.full(self.n, -np.log(self.n), dtype=F32)
+        level = pos[2].take(keep)
+        fresh = np.flatnonzero(np.abs(level - self.target) > self.p.level_deadzone + self.p.level_sigma)
+        if fresh.size == 0:
+            return True
+        node, p = ends
+        at = node[np.minimum(np.searchsorted(np.cumsum(p), self.rng.random(fresh.size) * p.sum(), side="right"),
+                             len(node) - 1)]
+        new = self._choose(at, None, fresh, guided=False)
+        ok = new >= 0
+        fresh, at, new = fresh[ok], at[ok], new[ok]
+        from_a = self.g.seg_a[new] == at
+        self.seg[fresh] = new
+        self.delta[fresh] = np.where(from_a, 1.0, -1.0)
+        self.dp[fresh] = np.where(from_a, 0.0, self.g.length32[new])
+        return True
+
+    def _level_change_ends(self, w, pos):
+        """(nodes, weights) of the stairs/lift ends on the cloud's new target level (the nodes some stairs/lift
+        reaches there), each weighted by N(node; μ, s² + 1 m²), μ and s the cloud's mean and spread (of ``pos``);
+        None when none is within 3 s + ``recovery_radius`` of μ."""
+        conn, g = self.conn, self.g
+        if conn.node.size == 0 or g.levels.size == 0:
+            return None
+        x, y, _, _ = pos
+        mx, my = float(w @ x), float(w @ y)
+        var = float(w @ ((x - mx) ** 2 + (y - my) ** 2)) + 1.0
+        node = np.unique(conn.reach[:, g.level_index(np.array([float(w @ self.target)]))[0]])
+        node = node[node >= 0]
+        d2 = ((g.node_xy[node] - g.origin - (mx, my)) ** 2).sum(axis=1)
+        near = d2 <= (3.0 * np.sqrt(var) + self.p.recovery_radius) ** 2
+        if not near.any():
+            return None
+        return node[near], np.exp(-0.5 * (d2[near] - d2[near].min()) / var)
 
     def apply_observations(self, observer, step, t, pos):
         """Position observations of ``observer`` at this step (POI resets, §V.3.5): each one re-initialises the
