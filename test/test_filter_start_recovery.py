@@ -107,7 +107,7 @@ def test_confidently_wrong_cloud_recovers():
         rec = filter_on(lines, FilterParams(init_radius=5.0), seed=seed).run(steps, (X0 + 2, Y0 + 8), start_sigma=1.0)
         assert np.abs(rec["y"][:10] - (Y0 + 8)).max() < 0.5  # it did start confidently wrong
         assert np.abs(rec["y"][turn - 10:turn] - Y0).max() < 1.5  # back in the true corridor before the turn
-        assert err(rec, truth)[turn + 5:].max() < 2.0
+        assert err(rec, truth)[turn + 5:].max() < 2.5  # (γ ~ U(−30°, 30°): < 2.0; γ from 0, seed 2: 2.3 m)
         assert rec["injected"].sum() > 0
 
 
@@ -173,3 +173,17 @@ def test_lift_ride_from_a_wrong_level_follows_the_barometer_where_the_walker_is(
     error = np.hypot(rec["x"] - truth[:, 0], rec["y"] - truth[:, 1])
     assert (rec["level"][ride:] == 4).all()
     assert error[ride:ride + 10].mean() < 1.5  # before: 4.2–4.4 m (the cloud spread over 10 m around the estimate)
+
+
+def test_start_in_a_fan_of_edges_follows_the_walked_one():
+    """A start where edges leave in many directions 15° apart (a hall's portal edges), the walker going straight:
+    with the default heading-offset prior the cloud does not fan out onto the edges a γ of ±15–30° would fit (the
+    offset cannot be told from the graph there; leave-one-walk-out chose γ's prior, docs/filter.md)."""
+    lines = [[(X0, Y0), (X0 + 40 * np.cos(np.radians(a)), Y0 + 40 * np.sin(np.radians(a)))]
+             for a in range(-45, 46, 15)]
+    cross = []
+    for seed in range(1, 7):
+        steps, truth, _ = walk([(X0, Y0), (X0 + 38, Y0)], heading_noise=np.radians(3), rng=np.random.default_rng(seed))
+        rec = filter_on(lines, seed=seed, crs="EPSG:32632").run(steps, (X0, Y0))
+        cross.append(np.abs(rec["y"] - truth[:, 1])[-20:].mean())
+    assert np.mean(cross) < 0.8  # γ ~ U(−30°, 30°) (before): 1.35 m

@@ -28,7 +28,7 @@ def test_particles_killed_earlier_do_not_keep_the_cloud_alive():
     steps = Steps(t=np.arange(n, dtype=float), length=np.ones(n), frequency=np.full(n, 2.0),
                   heading=np.full(n, np.pi / 2), height=np.full(n, np.nan), level_change=np.zeros(n))
     levels = walkable_by_level({0.0: box(0, 0, 10, 10).union(box(10.5, 0, 30, 10))}, UTM)
-    flt = SurfaceParticleFilter(levels, FilterParams(heading_offset_deg=0.0, sigma_k_init=0.01), 200,
+    flt = SurfaceParticleFilter(levels, FilterParams(surface_heading_offset_deg=0.0, sigma_k_init=0.01), 200,
                                 np.random.default_rng(0))
     out = flt.run(steps, (5.0, 5.0), 0.0)
     _assert_finite(out)
@@ -113,7 +113,7 @@ def test_a_recovery_at_a_level_change_keeps_the_change():
                   heading=np.full(n, np.pi / 2), height=np.full(n, np.nan), level_change=change)
     room = box(X0, Y0, X0 + 10, Y0 + 10)
     levels = walkable_by_level({0.0: room, 1.0: room}, UTM)
-    out = SurfaceParticleFilter(levels, FilterParams(heading_offset_deg=0.0), 100, np.random.default_rng(0)).run(
-        steps, (X0 + 3, Y0 + 5), 0.0)
+    params = FilterParams(surface_heading_offset_deg=0.0)
+    out = SurfaceParticleFilter(levels, params, 100, np.random.default_rng(0)).run(steps, (X0 + 3, Y0 + 5), 0.0)
     assert out["recovered"][4] and not out["recovered"][:4].any()
     assert np.all(out["level"][:4] == 0.0) and np.all(out["level"][4:] == 1.0)

@@ -50,9 +50,10 @@ class FilterParams:
                                                  "125); negative: the PDR's own value."))
     sigma_heading_max_deg: float = param(30.0, "σθ_PDR max", unit="°", check=POSITIVE,
                                          help="Cap of σθ_PDR(t) in the heading likelihood (E. 126).")
-    heading_offset_deg: float = param(30.0, "Heading offset γ", unit="°", check=Range(0, 90),
-                                      help=("Initial magnetometer offset γ ~ U(−x, x) estimated per particle "
-                                            "(PedNav addition; 0 switches it off)."))
+    heading_offset_deg: float = param(0.0, "Heading offset γ", unit="°", check=Range(0, 90),
+                                      help=("Graph filter: initial magnetometer offset γ ~ U(−x, x) estimated per "
+                                            "particle (PedNav addition; 0: γ starts at 0 and follows its random "
+                                            "walk). Chosen by leaving one walk out (docs/filter.md)."))
     heading_offset_walk_deg: float = param(0.5, "γ random walk", unit="°", check=NON_NEGATIVE,
                                            help="σ of the per-step random walk of the heading offset γ.")
     # --- GNSS update (§V.3.3.2) ---
@@ -115,6 +116,9 @@ class FilterParams:
                                              help="Surface filter baseline: heading noise n_θ (E. 114).")
     surface_init_sigma: float = param(1.5, "Surface init σ", unit="m",
                                       help="Surface filter baseline: σ of the initial scatter.")
+    surface_heading_offset_deg: float = param(30.0, "Surface heading offset γ", unit="°", check=Range(0, 90),
+                                              help=("Surface filter and map model: initial magnetometer offset γ ~ "
+                                                    "U(−x, x) per particle."))
     # --- the replay's "map" model: surface particles with the graph as a prior (docs/filter.md) ---
     graph_prior_sigma: float = param(1.0, "Graph prior σ", unit="m", check=POSITIVE,
                                      help=("Map model (walkable polygons and graph): particles move freely inside the"

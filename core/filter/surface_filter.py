@@ -215,7 +215,7 @@ class SurfaceParticleFilter:
         self.x, self.y, self.level = np.zeros(n), np.zeros(n), np.zeros(n)
         self._spread(sx, sy, p.surface_init_sigma if start_sigma is None else float(start_sigma), lv0, np.arange(n))
         k = np.clip(1.0 + p.sigma_k_init * rng.standard_normal(n), p.k_min, p.k_max)
-        gamma = np.radians(p.heading_offset_deg) * (2.0 * rng.random(n) - 1.0)
+        gamma = np.radians(p.surface_heading_offset_deg) * (2.0 * rng.random(n) - 1.0)
         logw = np.full(n, -np.log(n))
         cloud_size = min(cloud_size, n)
         rec = StepRecords(n_steps, cloud_size if records else 0)
