@@ -159,16 +159,17 @@ def lift_ride_on_a_wrong_level(seed):
                     rng=np.random.default_rng(seed + 1))
     change = np.zeros(len(a) + len(b))
     change[len(a)] = 3  # the barometer: three storeys up (from level 0 the map's next level that way is 4)
+    ride = {"t_change": float(b.t[0]), "mode": "elevator", "levels": 3}  # the PDR's vertical segment
     steps = Steps(t=np.r_[a.t, b.t], length=np.r_[a.length, b.length], frequency=np.r_[a.frequency, b.frequency],
                   heading=np.r_[a.heading, b.heading], height=np.zeros(len(change)), level_change=change,
-                  sigma_heading=np.radians(1.0))
+                  sigma_heading=np.radians(1.0), meta={"vertical_segments": [ride]})
     return flt.run(steps, (X0, Y0), 0.0), np.vstack([ta, tb]), len(a)
 
 
 @pytest.mark.parametrize("seed", [1, 2, 3])
 def test_lift_ride_from_a_wrong_level_follows_the_barometer_where_the_walker_is(seed):
-    """A level change only a tail of the cloud can follow (through a lift 15 m ahead) must not hand that tail
-    the whole weight: the rest of the mass is re-drawn around the cloud on the barometer's level."""
+    """A lift ride only a tail of the cloud can follow (through another lift 10.5 m ahead) must not hand that tail
+    the whole weight: the rest of the mass goes to the doors on the new level of the lifts beside the cloud."""
     rec, truth, ride = lift_ride_on_a_wrong_level(seed)
     error = np.hypot(rec["x"] - truth[:, 0], rec["y"] - truth[:, 1])
     assert (rec["level"][ride:] == 4).all()

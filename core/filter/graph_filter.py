@@ -647,7 +647,7 @@ class GraphParticleFilter:
         last = {"x": float(start_xy[0]), "y": float(start_xy[1]), "level": start_level}
         for i in range(n_steps):
             sig = sigma_heading_pdr(inputs.t[i], inputs.t[0], inputs.sigma1, inputs.sigma_max)
-            pos = self.predict(inputs.length[i], inputs.heading[i], sig, inputs.level_change[i])
+            pos = self.predict(inputs.length[i], inputs.heading[i], sig, inputs.level_change[i], inputs.ride[i])
             n_obs, pos = self.apply_observations(observer, i, inputs.t[i], pos)
             fi = int(fix_at[i])
             fix = (gnss.x[fi], gnss.y[fi], gnss.sigma[fi]) if fi >= 0 else None
@@ -682,36 +682,42 @@ class GraphParticleFilter:
         self.use_levels = has_baro if use_levels is None else bool(use_levels)
         p = self.p
         sigma1 = steps.sigma_heading if p.sigma_heading_drift_deg < 0 else np.radians(p.sigma_heading_drift_deg)
-        return StepInputs(np.asarray(steps.t, dtype=float),
-                          np.nan_to_num(np.asarray(steps.length, dtype=float), nan=0.0), heading, level_change,
-                          sigma1, np.radians(p.sigma_heading_max_deg))
+        t = np.asarray(steps.t, dtype=float)
+        ride = np.zeros(len(t), dtype=bool)  # a segment's change goes to the first step at or after its half-way
+        for seg in steps.meta.get("vertical_segments", ()):  # (core.pdr.vertical.level_changes_at_steps)
+            if seg.get("mode") == "elevator":
+                ride[min(int(np.searchsorted(t, seg["t_change"])), len(t) - 1)] = True
+        return StepInputs(t, np.nan_to_num(np.asarray(steps.length, dtype=float), nan=0.0), heading, level_change,
+                          sigma1, np.radians(p.sigma_heading_max_deg), ride & (level_change != 0))
 
     # ------------------------------------------------------------ the steps of run
-    def predict(self, step_length, heading, sigma_pdr, level_change):
+    def predict(self, step_length, heading, sigma_pdr, level_change, ride=False):
         """Propagation of one step (§V.3.2, E. 117–124; :meth:`propagate`), then the barometric level change
-        (each particle's target level moves by ``level_change`` levels) and the transfer through stairs/lifts
-        of the particles off their target level (:meth:`transfer_vertically`).  Returns the positions
-        (x, y, level, rows) of :meth:`GraphArrays.local_positions`."""
+        (each particle's target level moves by ``level_change`` levels; a lift ``ride``: see
+        :meth:`follow_level_change`) and the transfer through stairs/lifts of the particles off their target level
+        (:meth:`transfer_vertically`).  Returns the positions (x, y, level, rows) of
+        :meth:`GraphArrays.local_positions`."""
         self.propagate(step_length, heading, sigma_pdr)
         pos = self._positions()
         if self.use_levels:
-            w, _ = normalise_log(self.logw) if level_change != 0 else (None, None)
+            w, _ = normalise_log(self.logw) if ride else (None, None)
             self.apply_level_change(level_change)
-            if level_change != 0 and self.follow_level_change(w, pos):
+            if ride and self.follow_level_change(w, pos):
                 pos = self._positions()
             if self.transfer_vertically(*pos[:3]):
                 pos = self._positions()
         return pos
 
     def follow_level_change(self, w, pos):
-        """The barometer's level change as an observation (its indicator likelihood, as a ``keep_consistent`` POI
-        reset): the walker is on stairs or in a lift that reaches the new level.  The cloud is resampled by ``w``
-        (its k and γ statistics kept); the particles then within ``level_deadzone`` + ``level_sigma`` of their new
-        target level (on the stairs) stay, the others (a share 1 − m of the weight) go to the target-level ends of
-        the stairs/lifts that reach it, each end drawn in proportion to N(end; μ, s² + 1 m²), μ and s the cloud's
-        mean and spread (positions ``pos`` before the change): the walker rode the lift next to where the cloud
-        was, not one that a tail of the cloud could reach (``transfer_vertically`` would take a particle through
-        any stairs/lift within ``vertical_transfer_radius``).  Returns whether it moved any particle."""
+        """A lift ride (a level change the PDR classed "elevator") as an observation (its indicator likelihood, as
+        a ``keep_consistent`` POI reset): the walker stood in a lift that reaches the new level.  The cloud is
+        resampled by ``w`` (its k and γ statistics kept); the particles then within ``level_deadzone`` +
+        ``level_sigma`` of their new target level stay, the others (a share 1 − m of the weight) go to the
+        target-level ends of the stairs/lifts that reach it, each end drawn in proportion to N(end; μ, s² + 1 m²),
+        μ and s the cloud's mean and spread (positions ``pos`` before the ride): the walker rode the lift next to
+        where the cloud was, not one that a tail of the cloud could reach (``transfer_vertically`` takes a
+        particle through any stairs/lift within ``vertical_transfer_radius``).  Returns whether it moved any
+        particle."""
         ends = self._level_change_ends(w, pos)
         if ends is None:
             return False
@@ -822,7 +828,8 @@ class GraphParticleFilter:
 
 class StepInputs(NamedTuple):
     """The per-step inputs of :meth:`GraphParticleFilter.run`: times (s), step lengths (m; NaN → 0), PDR headings
-    (rad), level changes (NaN → 0), σθ_PDR(t1) (rad/√s) and its cap (rad)."""
+    (rad), level changes (NaN → 0), σθ_PDR(t1) (rad/√s) and its cap (rad), and which level changes are lift
+    rides."""
 
     t: np.ndarray
     length: np.ndarray
@@ -830,6 +837,7 @@ class StepInputs(NamedTuple):
     level_change: np.ndarray
     sigma1: float
     sigma_max: float
+    ride: np.ndarray  # bool: the step's level change is a lift ride (the PDR's "elevator" vertical segments)
 
 
 class EvidenceMonitor:
