@@ -685,7 +685,7 @@ class GraphParticleFilter:
         t = np.asarray(steps.t, dtype=float)
         ride = np.zeros(len(t), dtype=bool)  # a segment's change goes to the first step at or after its half-way
         for seg in steps.meta.get("vertical_segments", ()):  # (core.pdr.vertical.level_changes_at_steps)
-            if seg.get("mode") == "elevator":
+            if seg.get("mode") == "elevator" and "t_change" in seg:
                 ride[min(int(np.searchsorted(t, seg["t_change"])), len(t) - 1)] = True
         return StepInputs(t, np.nan_to_num(np.asarray(steps.length, dtype=float), nan=0.0), heading, level_change,
                           sigma1, np.radians(p.sigma_heading_max_deg), ride & (level_change != 0))
