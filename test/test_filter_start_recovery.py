@@ -107,7 +107,7 @@ def test_confidently_wrong_cloud_recovers():
         rec = filter_on(lines, FilterParams(init_radius=5.0), seed=seed).run(steps, (X0 + 2, Y0 + 8), start_sigma=1.0)
         assert np.abs(rec["y"][:10] - (Y0 + 8)).max() < 0.5  # it did start confidently wrong
         assert np.abs(rec["y"][turn - 10:turn] - Y0).max() < 1.5  # back in the true corridor before the turn
-        assert err(rec, truth)[turn + 5:].max() < 2.0
+        assert err(rec, truth)[turn + 5:].max() < 2.5  # (γ ~ U(−30°, 30°): < 2.0; γ from 0, seed 2: 2.3 m)
         assert rec["injected"].sum() > 0
 
 
@@ -142,3 +142,49 @@ def test_a_recovery_at_a_level_change_keeps_the_change():
         steps, (x0 + 1, y0), 0.0)
     assert out["recovered"][12]
     assert np.all(out["level"][:12] == 0.0) and np.all(out["level"][12:] == 1.0)
+
+
+def lift_ride_on_a_wrong_level(seed):
+    """The walker rides a lift 1 → 4 at x = 30 m and walks north on level 4; the filter was told level 0 (a start
+    mid-stairs, levels by waypoint heights): level 0's corridor runs on below to another lift 0 ↔ 4, 15 m further
+    (the HCU Zero2four failure, docs/filter.md).  Returns (records, truth, steps before the ride)."""
+    from pednav.core.trace import Steps
+
+    lines = [[(X0, Y0), (X0 + 30, Y0)], [(X0 + 30, Y0), (X0 + 30, Y0)], [(X0 + 30, Y0), (X0 + 30, Y0 + 30)],
+             [(X0 - 5, Y0), (X0 + 42, Y0)], [(X0 + 42, Y0), (X0 + 42, Y0)], [(X0 + 42, Y0), (X0 + 90, Y0)]]
+    flt = filter_on(lines, seed=seed, kinds=["corridor", "elevator", "corridor"] * 2,
+                    levels=[1.0, (1.0, 4.0), 4.0, 0.0, (0.0, 4.0), 4.0], crs="EPSG:32632")
+    a, ta, _ = walk([(X0, Y0), (X0 + 29.5, Y0)], heading_noise=np.radians(2), rng=np.random.default_rng(seed))
+    b, tb, _ = walk([(X0 + 30, Y0), (X0 + 30, Y0 + 25)], heading_noise=np.radians(2), t0=a.t[-1] + 40,
+                    rng=np.random.default_rng(seed + 1))
+    change = np.zeros(len(a) + len(b))
+    change[len(a)] = 3  # the barometer: three storeys up (from level 0 the map's next level that way is 4)
+    ride = {"t_change": float(b.t[0]), "mode": "elevator", "levels": 3}  # the PDR's vertical segment
+    steps = Steps(t=np.r_[a.t, b.t], length=np.r_[a.length, b.length], frequency=np.r_[a.frequency, b.frequency],
+                  heading=np.r_[a.heading, b.heading], height=np.zeros(len(change)), level_change=change,
+                  sigma_heading=np.radians(1.0), meta={"vertical_segments": [ride]})
+    return flt.run(steps, (X0, Y0), 0.0), np.vstack([ta, tb]), len(a)
+
+
+@pytest.mark.parametrize("seed", [1, 2, 3])
+def test_lift_ride_from_a_wrong_level_follows_the_barometer_where_the_walker_is(seed):
+    """A lift ride only a tail of the cloud can follow (through another lift 10.5 m ahead) must not hand that tail
+    the whole weight: the rest of the mass goes to the doors on the new level of the lifts beside the cloud."""
+    rec, truth, ride = lift_ride_on_a_wrong_level(seed)
+    error = np.hypot(rec["x"] - truth[:, 0], rec["y"] - truth[:, 1])
+    assert (rec["level"][ride:] == 4).all()
+    assert error[ride:ride + 10].mean() < 1.5  # before: 4.2–4.4 m (the cloud spread over 10 m around the estimate)
+
+
+def test_start_in_a_fan_of_edges_follows_the_walked_one():
+    """A start where edges leave in many directions 15° apart (a hall's portal edges), the walker going straight:
+    with the default heading-offset prior the cloud does not fan out onto the edges a γ of ±15–30° would fit (the
+    offset cannot be told from the graph there; leave-one-walk-out chose γ's prior, docs/filter.md)."""
+    lines = [[(X0, Y0), (X0 + 40 * np.cos(np.radians(a)), Y0 + 40 * np.sin(np.radians(a)))]
+             for a in range(-45, 46, 15)]
+    cross = []
+    for seed in range(1, 7):
+        steps, truth, _ = walk([(X0, Y0), (X0 + 38, Y0)], heading_noise=np.radians(3), rng=np.random.default_rng(seed))
+        rec = filter_on(lines, seed=seed, crs="EPSG:32632").run(steps, (X0, Y0))
+        cross.append(np.abs(rec["y"] - truth[:, 1])[-20:].mean())
+    assert np.mean(cross) < 0.8  # γ ~ U(−30°, 30°) (before): 1.35 m
