@@ -11,13 +11,8 @@ import sys
 import tempfile
 from pathlib import Path
 
+import _paths  # noqa: F401, E402 - the bench bootstrap: pednav (this checkout) on sys.path
 import numpy as np
-
-HERE = Path(__file__).resolve().parent
-if "pednav" not in sys.modules:
-    _PARENT = Path(tempfile.mkdtemp(prefix="pednav-bench-"))
-    (_PARENT / "pednav").symlink_to(HERE.parent, target_is_directory=True)
-    sys.path.insert(0, str(_PARENT))
 
 from pednav.core.filter.synthetic import graph_from_lines, walk  # noqa: E402
 from pednav.core.replay import ReplayConfig, run_replay  # noqa: E402

@@ -11,17 +11,11 @@ cache.  ``--set`` overrides a FilterParams field.  Needs ../shared/data.
 """
 
 import argparse
-import sys
 import tempfile
 from pathlib import Path
 
+import _paths  # noqa: F401, E402 - the bench bootstrap: pednav (this checkout) on sys.path
 import numpy as np
-
-HERE = Path(__file__).resolve().parent
-if "pednav" not in sys.modules:
-    _PARENT = Path(tempfile.mkdtemp(prefix="pednav-bench-"))
-    (_PARENT / "pednav").symlink_to(HERE.parent, target_is_directory=True)
-    sys.path.insert(0, str(_PARENT))
 
 from pednav.bench import replay_anywhere as rw  # noqa: E402
 from pednav.bench.anywhere import slice_steps  # noqa: E402
