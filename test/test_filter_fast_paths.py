@@ -39,10 +39,10 @@ def choices(ga, aim_deg, sigma_pdr_deg, arrival, n=200_000, seed=4, use_levels=F
     flt = aimed(ga, n, seed, aim_deg, sigma_pdr_deg)
     flt.target = np.full(n, target, dtype=np.float32)
     flt.use_levels = use_levels
-    centre = int(ga.seg_a[0])
+    centre = int(ga.segments.a[0])
     end = 2 * arrival  # end A of the arrival branch is the centre
     seg = flt._choose(np.full(n, centre), np.full(n, end), np.arange(n), guided=True)
-    return np.bincount(ga.edge_row[seg], minlength=len(ga.edge_id)) / n
+    return np.bincount(ga.segments.edge_row[seg], minlength=len(ga.segments.edge_id)) / n
 
 
 def expected(aim_deg, sigma_pdr_deg, arrival, factor=None, azimuths=AZIMUTHS, sigmas=SIGMAS):
@@ -70,7 +70,7 @@ def test_overlapping_branches_are_drawn_as_bundles_with_the_same_probabilities()
     # the 10° ones leaves two there; each segment keeps its own probability
     azimuths, sigmas = [0.0, 10.0, 10.0, 10.0, 250.0, 250.0], [15.0, 10.0, 10.0, 10.0, 12.0, 12.0]
     ga = star(azimuths=azimuths, sigmas=sigmas, lengths=[20.0, 20.0, 25.0, 30.0, 20.0, 35.0])
-    assert ga.bundle_degree[int(ga.seg_a[0])] == 3
+    assert ga.bundles.degree[int(ga.segments.a[0])] == 3
     for aim, sigma_pdr, arrival in [(5.0, 3.0, 2), (300.0, 30.0, 4), (10.0, 0.0, 0)]:
         freq = choices(ga, aim, sigma_pdr, arrival)
         assert freq[arrival] == 0.0
@@ -81,7 +81,7 @@ def test_a_heading_far_from_every_branch_is_shared_exactly_between_the_least_bad
     # σθ 2°: the two branches 52.5° off (75° and 180°) have likelihoods ~1e-150, below float32's range, and the
     # others are ~1e-300 times less likely still: the exact model sends half the particles down each of the two
     ga = star()
-    ga.bundle_leave_var[:, 1] = -2.0 * np.radians(2.0) ** 2
+    ga.bundles.leave_var[:, 1] = -2.0 * np.radians(2.0) ** 2
     assert_close(choices(ga, 127.5, 0.0, 0), np.r_[0.0, 0.0, 0.5, 0.5, 0.0, 0.0])
 
 
@@ -90,17 +90,17 @@ def test_particles_far_from_every_branch_keep_their_share_beside_particles_that_
     # likelihoods far below float32's range): the first kind must not swallow the second's draw in the
     # cumulated sum over all particles
     ga = star()
-    ga.bundle_leave_var[:, 1] = -2.0 * np.radians(2.0) ** 2
+    ga.bundles.leave_var[:, 1] = -2.0 * np.radians(2.0) ** 2
     n = 100_000
     flt = GraphParticleFilter(ga, FilterParams(), n, np.random.default_rng(5))
     flt.beta = np.where(np.arange(n) % 2 == 0, np.radians(-10.0), np.radians(-127.5)).astype(np.float32)
     flt.gamma = np.zeros(n, dtype=np.float32)
     flt.use_levels = False
     flt._aim = (0.0, 0.0)
-    seg = flt._choose(np.full(n, int(ga.seg_a[0])), np.full(n, 0), np.arange(n), guided=True)  # arriving on 0
-    assert (ga.edge_row[seg[0::2]] == 1).all()
-    assert_close(np.bincount(ga.edge_row[seg[1::2]], minlength=6) / (n // 2), np.r_[0.0, 0.0, 0.5, 0.5, 0.0, 0.0],
-                 n // 2)
+    seg = flt._choose(np.full(n, int(ga.segments.a[0])), np.full(n, 0), np.arange(n), guided=True)  # arriving on 0
+    assert (ga.segments.edge_row[seg[0::2]] == 1).all()
+    assert_close(np.bincount(ga.segments.edge_row[seg[1::2]], minlength=6) / (n // 2),
+                 np.r_[0.0, 0.0, 0.5, 0.5, 0.0, 0.0], n // 2)
 
 
 def test_a_dead_end_among_branching_particles_bounces_only_its_own():
@@ -110,11 +110,11 @@ def test_a_dead_end_among_branching_particles_bounces_only_its_own():
     n = 100_000
     flt = aimed(ga, n, seed=6)
     dead = np.arange(n) % 4 == 0
-    node = np.where(dead, int(ga.seg_b[0]), int(ga.seg_a[0]))
+    node = np.where(dead, int(ga.segments.b[0]), int(ga.segments.a[0]))
     end = np.where(dead, 1, 2 * 3)  # end B of branch 0 / end A of branch 3
     seg = flt._choose_weighted(node, end, np.arange(n), guided=True, vertical=False)
     assert (seg[dead] == -1).all()
-    assert_close(np.bincount(ga.edge_row[seg[~dead]], minlength=6) / (~dead).sum(), expected(5.0, 3.0, 3),
+    assert_close(np.bincount(ga.segments.edge_row[seg[~dead]], minlength=6) / (~dead).sum(), expected(5.0, 3.0, 3),
                  int((~dead).sum()))
 
 
@@ -137,9 +137,9 @@ def test_extreme_uniforms_still_draw_a_way_on(u):
     n = 8
     flt = aimed(ga, n, seed=7)
     flt.rng = ExtremeUniforms(u)
-    seg = flt._choose_weighted(np.full(n, int(ga.seg_a[0])), np.full(n, 0), np.arange(n), guided=True,
+    seg = flt._choose_weighted(np.full(n, int(ga.segments.a[0])), np.full(n, 0), np.arange(n), guided=True,
                                vertical=False)
-    assert (seg >= 0).all() and (ga.edge_row[seg] != 0).all()
+    assert (seg >= 0).all() and (ga.segments.edge_row[seg] != 0).all()
 
 
 @pytest.mark.parametrize("target, away", [(1.0, [4]), (2.0, [4]), (0.0, [1, 4]), (-1.0, [1]), (0.5, [4])])

@@ -43,15 +43,15 @@ def test_graph_arrays_split_polylines_and_csr():
                          kinds=["corridor", "corridor", "elevator"], levels=[0.0, 0.0, (0.0, 2.0)], crs=UTM)
     ga = GraphArrays.from_navgraph(g)
     assert ga.n_segments == 4  # 2 + 1 + the zero-length lift shaft
-    assert len(ga.node_xy) == g.n_nodes + 1  # one intermediate vertex became a node
-    np.testing.assert_allclose(ga.length, [10, 5, 10, 0])
-    np.testing.assert_allclose(np.degrees(ga.azimuth[:3]), [90, 0, 90])
-    assert ga.vertical.tolist() == [False, False, False, True]
-    assert ga.edge_id.tolist() == [100, 100, 101, 102]
+    assert len(ga.nodes.xy) == g.n_nodes + 1  # one intermediate vertex became a node
+    np.testing.assert_allclose(ga.segments.length, [10, 5, 10, 0])
+    np.testing.assert_allclose(np.degrees(ga.segments.azimuth[:3]), [90, 0, 90])
+    assert ga.segments.vertical.tolist() == [False, False, False, True]
+    assert ga.segments.edge_id.tolist() == [100, 100, 101, 102]
     # the node at (10, 5) on level 0 touches segments 1, 2 and the lift
-    n = int(ga.seg_b[1])
-    assert sorted(ga.indices[ga.indptr[n]:ga.indptr[n + 1]].tolist()) == [1, 2, 3]
-    assert ga.level_b[3] == 2.0 and ga.levels.tolist() == [0.0, 2.0]
+    n = int(ga.segments.b[1])
+    assert sorted(ga.adjacency.indices[ga.adjacency.indptr[n]:ga.adjacency.indptr[n + 1]].tolist()) == [1, 2, 3]
+    assert ga.segments.level_b[3] == 2.0 and ga.levels.tolist() == [0.0, 2.0]
     x, y, lv, _ = ga.positions(np.array([0, 2]), np.array([5.0, 2.5]))
     np.testing.assert_allclose(np.column_stack([x, y]), [[5, 0], [12.5, 5]])
 
@@ -78,8 +78,8 @@ def test_segments_within_a_radius_match_the_projection_on_every_segment():
 def test_stairs_levels_interpolated():
     g = graph_from_lines([[(0, 0), (4, 0), (8, 0)]], kinds=["stairs"], levels=[(0.0, 1.0)], crs=UTM)
     ga = GraphArrays.from_navgraph(g)
-    np.testing.assert_allclose(ga.level_a, [0.0, 0.5])
-    np.testing.assert_allclose(ga.level_b, [0.5, 1.0])
+    np.testing.assert_allclose(ga.segments.level_a, [0.0, 0.5])
+    np.testing.assert_allclose(ga.segments.level_b, [0.5, 1.0])
 
 
 def test_straight_corridor_k_converges_to_true_scale_with_gnss():

@@ -27,7 +27,7 @@ def downward_mass(graph, seed=3, n=2000, steps=30, **params):
     arrays = GraphArrays.from_navgraph(graph)
     flt = GraphParticleFilter(arrays, FilterParams(**params), n, np.random.default_rng(seed))
     flt.initialise(X0 + 22.0, Y0, start_sigma=3.0)
-    on_escalator = arrays.edge_row == 1
+    on_escalator = arrays.segments.edge_row == 1
     worst = 0.0
     for _ in range(steps):
         flt.propagate(0.7, WEST, np.radians(10.0))
@@ -46,12 +46,12 @@ def test_particles_never_ride_an_up_escalator_down():
     g.edge_a[1], g.edge_b[1] = g.edge_b[1], g.edge_a[1]
     g.edge_level_from[1], g.edge_level_to[1] = 1.0, 0.0
     arrays = GraphArrays.from_navgraph(g)
-    assert arrays.seg_oneway[arrays.edge_row == 1].tolist() == [-1, -1]
+    assert arrays.segments.oneway[arrays.segments.edge_row == 1].tolist() == [-1, -1]
     flt = GraphParticleFilter(arrays, FilterParams(), 2000, np.random.default_rng(3))
     flt.initialise(X0 + 22.0, Y0, start_sigma=3.0)
     for _ in range(30):
         flt.propagate(0.7, WEST, np.radians(10.0))
-        assert not np.any((arrays.edge_row[flt.seg] == 1) & (flt.delta > 0))  # A→B is downhill here
+        assert not np.any((arrays.segments.edge_row[flt.seg] == 1) & (flt.delta > 0))  # A→B is downhill here
 
 
 def test_the_prior_changes_nothing_without_one_way_edges():
@@ -68,13 +68,13 @@ def test_a_lift_transfer_never_goes_against_an_escalator():
     def reach(graph):
         arrays = GraphArrays.from_navgraph(graph)
         conn = arrays.connectors
-        x = np.round(arrays.node_xy[conn.node, 0] - X0).tolist()
+        x = np.round(arrays.nodes.xy[conn.node, 0] - X0).tolist()
         return {(xi, float(lv)): int(r) for xi, row in zip(x, conn.reach) for lv, r in zip(arrays.levels, row)}, \
             arrays
 
     two_way, arrays = reach(station(0))
-    top = int(np.flatnonzero(np.round(arrays.node_xy[:, 0] - X0) == 20)[0])
-    foot = int(np.flatnonzero(np.round(arrays.node_xy[:, 0] - X0) == 10)[0])
+    top = int(np.flatnonzero(np.round(arrays.nodes.xy[:, 0] - X0) == 20)[0])
+    foot = int(np.flatnonzero(np.round(arrays.nodes.xy[:, 0] - X0) == 10)[0])
     assert two_way[(20.0, 0.0)] == foot and two_way[(10.0, 1.0)] == top
     up, _ = reach(station(1))
     assert up[(10.0, 1.0)] == top  # up the escalator: yes

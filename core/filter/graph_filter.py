@@ -62,12 +62,12 @@ class GraphParticleFilter:
         self._beta_span = F32(2.0 * beta_max / 65536.0)
         self._beta_low = F32(-beta_max + beta_max / 65536.0)
         self.use_levels = True
-        self._has_vertical = bool(arrays.vertical.any())
+        self._has_vertical = bool(arrays.segments.vertical.any())
         self._aim = None
         self._arange = np.arange(0)
-        self.n_edges = int(arrays.edge_row.max()) + 1
+        self.n_edges = int(arrays.segments.edge_row.max()) + 1
         self.edge_ids = np.zeros(self.n_edges, dtype=np.int64)
-        self.edge_ids[arrays.edge_row] = arrays.edge_id
+        self.edge_ids[arrays.segments.edge_row] = arrays.segments.edge_id
         self._level_mids = ((arrays.levels[1:] + arrays.levels[:-1]) / 2.0).astype(np.float32)
         with np.errstate(divide="ignore"):  # a weight of 0 forbids the way: log 0 = −∞
             self._log_wrong_weight = F32(np.log(params.vertical_wrong_weight))
@@ -235,20 +235,20 @@ class GraphParticleFilter:
         if not guided:
             weighted = np.zeros(len(node), dtype=bool)
         elif end is None:
-            weighted = g.degree[node] > 1
+            weighted = g.nodes.degree[node] > 1
         else:
-            weighted = g.end_branching[end]  # more than one way on past the arrival segment
+            weighted = g.ends.branching[end]  # more than one way on past the arrival segment
         if g.has_oneway:  # a one-way segment's wrong end: the weighted draw refuses that way on
-            weighted = weighted | g.node_oneway[node]
+            weighted = weighted | g.nodes.oneway[node]
         vertical = False  # whether the barometric weighting applies to any of the nodes
         if self.use_levels and self._has_vertical:
-            at_vertical = g.node_vertical[node]
+            at_vertical = g.nodes.vertical[node]
             vertical = bool(at_vertical.any())
             weighted = weighted | at_vertical
         if weighted.all():  # the usual case at the ends of chains
             return self._choose_weighted(node, end, idx, guided, vertical)
-        cur_slot = np.full(len(node), -1) if end is None else g.end_slot[end]
-        others = g.degree[node] - (cur_slot >= 0)
+        cur_slot = np.full(len(node), -1) if end is None else g.ends.slot[end]
+        others = g.nodes.degree[node] - (cur_slot >= 0)
         heavy = weighted.nonzero()[0]
         out = np.empty(len(node), dtype=np.int64)
         if heavy.size:
@@ -261,7 +261,8 @@ class GraphParticleFilter:
             if (k > 1).any():  # (under the heading model a plain node has at most one way on)
                 j = np.floor(self.rng.random(plain.size) * k).astype(np.int64)
             j += (cs >= 0) & (j >= cs)
-            out[plain] = np.where(k > 0, g.indices[np.minimum(g.indptr[nd] + j, len(g.indices) - 1)], -1)
+            adj = g.adjacency
+            out[plain] = np.where(k > 0, adj.indices[np.minimum(adj.indptr[nd] + j, len(adj.indices) - 1)], -1)
         return out
 
     def _choose_weighted(self, node, end, idx, guided, vertical):
@@ -277,44 +278,44 @@ class GraphParticleFilter:
             logw += self._heading_log_weights(idx, owner, pos)
         if vertical:  # stairs/lift bundles leading away from the particle's barometric target level
             toward = self.target[idx].take(owner)
-            toward *= g.bundle_level_dir.take(pos)
-            np.add(logw, self._log_wrong_weight, out=logw, where=toward <= g.bundle_away_below.take(pos))
+            toward *= g.bundles.level_dir.take(pos)
+            np.add(logw, self._log_wrong_weight, out=logw, where=toward <= g.bundles.away_below.take(pos))
         pick, top = self._gumbel_pick(logw, owner, offs, ends)
         bundle = pos.take(pick)
-        count = g.bundle_count.take(bundle)
+        count = g.bundles.count.take(bundle)
         if end is not None:
             at_arrival = pick == arrival_entry
             count -= at_arrival
         j = (self.rng.random(len(node)) * count).astype(np.int64)  # uniform in [0, members): the member's rank
         if end is not None:  # skip the arrival segment's rank in its bundle
             own = at_arrival.nonzero()[0]
-            j[own] += j[own] >= g.end_rank[end[own]]
-        return np.where(top > -np.inf, g.bundle_members[np.minimum(g.bundle_start.take(bundle) + j,
-                                                                   len(g.bundle_members) - 1)], -1)
+            j[own] += j[own] >= g.ends.rank[end[own]]
+        return np.where(top > -np.inf, g.bundles.members[np.minimum(g.bundles.start.take(bundle) + j,
+                                                                   len(g.bundles.members) - 1)], -1)
 
     def _bundle_entries(self, node, end):
         """The flat (particle, bundle) entries of the nodes' bundles: (owner: the particle's rank, offs and ends:
         each particle's first and past-the-last entry, pos: the bundle ids, logw: log of the members that are a
         way on, arrival_entry: each particle's entry of its arrival bundle, None without ``end``)."""
         g = self.g
-        deg = g.bundle_degree[node]  # ≥ 1: a node is reached through one of its segments
+        deg = g.bundles.degree[node]  # ≥ 1: a node is reached through one of its segments
         ends = np.cumsum(deg)
         offs = ends - deg
         total = int(ends[-1])
         owner = np.zeros(total, dtype=np.int64)  # a cumulated sum of start flags (cheaper than np.repeat)
         owner[offs[1:]] = 1
         np.cumsum(owner, out=owner)
-        pos = (g.bundle_ptr[node] - offs).take(owner)
+        pos = (g.bundles.ptr[node] - offs).take(owner)
         pos += self._ramp(total)  # bundle ids
-        logw = g.bundle_log_count.take(pos)
+        logw = g.bundles.log_count.take(pos)
         arrival_entry = None
         if end is not None:  # the arrival segment is not a way on: one member less in its bundle
-            arrival = g.end_bundle[end]  # (−1 for a self-loop's end B: the loop stays a way on)
+            arrival = g.ends.bundle[end]  # (−1 for a self-loop's end B: the loop stays a way on)
             arrival_entry = offs + arrival  # (for −1, an entry of the previous particle: never picked for this one)
             slot = arrival_entry[arrival >= 0]
-            logw[slot] = g.bundle_log_count_less1.take(pos.take(slot))
+            logw[slot] = g.bundles.log_count_less1.take(pos.take(slot))
         if g.has_oneway:  # nobody enters an escalator / moving walkway against its motion (a dead end: turn back)
-            logw[g.bundle_against.take(pos)] = -np.inf
+            logw[g.bundles.against.take(pos)] = -np.inf
         return owner, offs, ends, pos, logw, arrival_entry
 
     def _heading_log_weights(self, idx, owner, pos):
@@ -325,7 +326,7 @@ class GraphParticleFilter:
         aim = F32(heading) - self.beta[idx]
         aim -= self.gamma[idx]
         np.mod(aim, F32(TWO_PI), out=aim)
-        leave_var = g.bundle_leave_var.take(pos, axis=0)  # [0, 2π), −2σθ²
+        leave_var = g.bundles.leave_var.take(pos, axis=0)  # [0, 2π), −2σθ²
         w = aim.take(owner)
         w -= leave_var[:, 0]  # in (−2π, 2π)
         np.abs(w, out=w)
@@ -358,58 +359,58 @@ class GraphParticleFilter:
         """Carry every particle whose DU left its segment along its chain of through nodes and over the
         branching nodes at the chain ends (remainder carried, repeated; see :class:`~.graph_arrays.Chains`)."""
         g = self.g
-        idx = ((du < 0.0) | (du > g.length32.take(self.seg))).nonzero()[0]
+        idx = ((du < 0.0) | (du > g.segments.length32.take(self.seg))).nonzero()[0]
         if idx.size == 0:
             self.dp = du
             return
         guided = self._aim is not None
         s = self.seg[idx]
         u = du[idx].astype(np.float64)
-        fwd = g.seg_fwd[s]
-        ls = g.length[s]
+        fwd = g.chains.forward[s]
+        ls = g.segments.length[s]
         along = np.where(fwd, u, ls - u)  # abscissa along the chain's direction, beyond [0, ls]
         up = along > ls  # travelling towards the chain's hi end
-        pos = g.seg_pos[s]  # position in chain order, sought from here at the end
-        where = g.chain_cum[pos] + along  # global abscissa on the chain
-        chain = g.seg_chain[s]
-        past_hi = where > g.chain_hi[chain]
-        active = (past_hi | (where < g.chain_lo[chain])).nonzero()[0]  # particles leaving their chain
+        pos = g.chains.position[s]  # position in chain order, sought from here at the end
+        where = g.chains.start[pos] + along  # global abscissa on the chain
+        chain = g.chains.of_segment[s]
+        past_hi = where > g.chains.hi[chain]
+        active = (past_hi | (where < g.chains.lo[chain])).nonzero()[0]  # particles leaving their chain
         c, past_hi = chain[active], past_hi[active]
-        rest = np.where(past_hi, where[active] - g.chain_hi[c], g.chain_lo[c] - where[active])  # past its end
+        rest = np.where(past_hi, where[active] - g.chains.hi[c], g.chains.lo[c] - where[active])  # past its end
         end = 2 * c + past_hi
         for _ in range(MAX_PASSES):
             if active.size == 0:
                 break
-            node, arrival = g.chain_node[end], g.chain_arrival[end]
+            node, arrival = g.chains.node[end], g.chains.arrival[end]
             new = self._choose(node, arrival, idx[active], guided)
             new = np.where(new < 0, arrival // 2, new)  # dead end: turn back on the same segment
-            entering_up = (g.seg_a[new] == node) == g.seg_fwd[new]  # entered at its chain's lo end
-            c = g.seg_chain[new]
+            entering_up = (g.segments.a[new] == node) == g.chains.forward[new]  # entered at its chain's lo end
+            c = g.chains.of_segment[new]
             chain[active] = c
             up[active] = entering_up
-            pos[active] = g.seg_pos[new]
-            where[active] = np.where(entering_up, g.chain_lo[c] + rest, g.chain_hi[c] - rest)
-            span = g.chain_len[c]
+            pos[active] = g.chains.position[new]
+            where[active] = np.where(entering_up, g.chains.lo[c] + rest, g.chains.hi[c] - rest)
+            span = g.chains.length[c]
             again = (rest > span).nonzero()[0]  # past the far end of the chain entered too
             active, c, entering_up = active[again], c[again], entering_up[again]
             rest = rest[again] - span[again]
             end = 2 * c + entering_up
         else:  # a step crossing more than MAX_PASSES branching nodes: stop at the last one
             c = chain[active]
-            where[active] = np.minimum(np.maximum(where[active], g.chain_lo[c]), g.chain_hi[c])
+            where[active] = np.minimum(np.maximum(where[active], g.chains.lo[c]), g.chains.hi[c])
         # locate every moved particle on its chain, walking from the segment it entered it by (a step crosses
         # a few through nodes: cheaper than a binary search over all chains)
         todo = np.arange(idx.size)
         while todo.size:
             p, at = pos[todo], where[todo]
-            below, above = at < g.chain_cum[p], at > g.chain_top[p]
+            below, above = at < g.chains.start[p], at > g.chains.top[p]
             moving = (below | above).nonzero()[0]
             todo = todo[moving]
             pos[todo] += above[moving].view(np.int8) - below[moving].view(np.int8)
-        new = g.chain_seg[pos]
-        off = where - g.chain_cum[pos]
-        f = g.seg_fwd[new]
-        ln = g.length[new]
+        new = g.chains.segments[pos]
+        off = where - g.chains.start[pos]
+        f = g.chains.forward[new]
+        ln = g.segments.length[new]
         self.seg[idx] = new
         du[idx] = np.minimum(np.maximum(np.where(f, off, ln - off), 0.0), ln)
         self.delta[idx] = np.where(f == up, F32(1.0), F32(-1.0))
@@ -425,7 +426,7 @@ class GraphParticleFilter:
         f = random_fields(self.rng, n)
         np.negative(self.delta, out=self.delta, where=f[0] < self._uturn16)
         if self.g.has_oneway:  # on an escalator / moving walkway one moves its way (placed, turned back or reset)
-            way = self.g.seg_oneway.take(self.seg)
+            way = self.g.segments.oneway.take(self.seg)
             np.copyto(self.delta, way, where=way != 0)
         beta = np.multiply(f[1], self._beta_span, dtype=F32)  # E. 118: U(−βmax, βmax)
         beta += self._beta_low
@@ -492,10 +493,10 @@ class GraphParticleFilter:
         new = self._choose(node, None, moved, guided=False)
         valid = new >= 0
         moved, node, new = moved[valid], node[valid], new[valid]
-        from_a = g.seg_a[new] == node
+        from_a = g.segments.a[new] == node
         self.seg[moved] = new
         self.delta[moved] = np.where(from_a, 1.0, -1.0)
-        self.dp[moved] = np.where(from_a, 0.0, g.length32[new])
+        self.dp[moved] = np.where(from_a, 0.0, g.segments.length32[new])
         return int(moved.size)
 
     # ----------------------------------------------------------------- update
@@ -565,7 +566,7 @@ class GraphParticleFilter:
         d = xy - mean.astype(F32)[:, None]
         d *= d
         spread = float(np.sqrt(max(float((d @ w).sum()), 0.0)))
-        rows = g.edge_row.take(self.seg)
+        rows = g.segments.edge_row.take(self.seg)
         mass = np.bincount(rows, weights=w, minlength=self.n_edges)
         best = int(np.argmax(mass))
         on_best = xy @ np.multiply(w, rows == best, dtype=F32)
@@ -735,10 +736,10 @@ class GraphParticleFilter:
         new = self._choose(at, None, fresh, guided=False)
         ok = new >= 0
         fresh, at, new = fresh[ok], at[ok], new[ok]
-        from_a = self.g.seg_a[new] == at
+        from_a = self.g.segments.a[new] == at
         self.seg[fresh] = new
         self.delta[fresh] = np.where(from_a, 1.0, -1.0)
-        self.dp[fresh] = np.where(from_a, 0.0, self.g.length32[new])
+        self.dp[fresh] = np.where(from_a, 0.0, self.g.segments.length32[new])
         return True
 
     def _level_change_ends(self, w, pos):
@@ -753,7 +754,7 @@ class GraphParticleFilter:
         var = float(w @ ((x - mx) ** 2 + (y - my) ** 2)) + 1.0
         node = np.unique(conn.reach[:, g.level_index(np.array([float(w @ self.target)]))[0]])
         node = node[node >= 0]
-        d2 = ((g.node_xy[node] - g.origin - (mx, my)) ** 2).sum(axis=1)
+        d2 = ((g.nodes.xy[node] - g.origin - (mx, my)) ** 2).sum(axis=1)
         near = d2 <= (3.0 * np.sqrt(var) + self.p.recovery_radius) ** 2
         if not near.any():
             return None
