@@ -195,90 +195,134 @@ class SurfaceParticleFilter:
             ll -= 0.5 * ((x1 - fix[0]) ** 2 + (y1 - fix[1]) ** 2) / fix[2] ** 2
         return ll
 
+    def initialise(self, start_xy, start_level, sigma):
+        """Particles N(start, σ²) inside the walkable area of the start level, step scale k¹ ~ N(1, σk) (E. 120),
+        heading offset γ ~ U(−γmax, γmax), equal weights; returns the start level."""
+        p, n, rng = self.p, self.n, self.rng
+        sx, sy = float(start_xy[0]), float(start_xy[1])
+        level = self._level_of(sx, sy, start_level)
+        self.x, self.y, self.level = np.zeros(n), np.zeros(n), np.zeros(n)
+        self._spread(sx, sy, sigma, level, np.arange(n))
+        self.k = np.clip(1.0 + p.sigma_k_init * rng.standard_normal(n), p.k_min, p.k_max)
+        self.gamma = np.radians(p.heading_offset_deg) * (2.0 * rng.random(n) - 1.0)
+        self.logw = np.full(n, -np.log(n))
+        return level
+
+    def predict(self, length, heading, level_change):
+        """One PDR step (E. 114): k and γ random walks, x ← x + (k·s + n_s)·(sin, cos)(θ_PDR − γ + n_θ), the level
+        by the barometric change; returns the mask of the particles whose step crossed a wall or ended outside the
+        walkable area (E. 115)."""
+        p, n = self.p, self.n
+        z = self.rng.standard_normal((4, n))
+        self.k = np.clip(self.k + p.sigma_k_walk * z[0], p.k_min, p.k_max)
+        self.gamma = self.gamma + np.radians(p.heading_offset_walk_deg) * z[3]
+        d = self.k * length + p.surface_sigma_step * z[1]
+        th = heading - self.gamma + np.radians(p.surface_sigma_heading_deg) * z[2]
+        x1, y1 = self.x + d * np.sin(th), self.y + d * np.cos(th)
+        self.level = snap_level_change(self.level, level_change, self.level_values)
+        killed = np.zeros(n, bool)
+        for lv in np.unique(self.level):  # a few levels: loop over levels, vectorised within
+            on = self.level == lv
+            killed[on] = self.levels[lv].crossing(self.x[on], self.y[on], x1[on], y1[on])
+        self.x, self.y = x1, y1
+        return killed
+
+    def reset_to(self, observations):
+        """Position resets (POIs, §V.3.5): the cloud re-spread within half of each observation's radius, equal
+        weights."""
+        for ob in observations:
+            self._spread(ob.x, ob.y, ob.radius / 2.0, self._level_of(ob.x, ob.y, ob.level), np.arange(self.n))
+            self.logw = np.full(self.n, -np.log(self.n))
+
+    def update(self, killed, fix):
+        """ω ← ω·L with L the walls, the graph prior and the GNSS fix (see :meth:`_step_log_likelihood`); returns
+        the cloud's step evidence Σω·L (weights before the update)."""
+        ll = self._step_log_likelihood(killed, self.x, self.y, fix)
+        w_before, _ = normalise_log(self.logw)
+        self.logw = self.logw + ll
+        return float(w_before @ np.exp(ll))
+
+    def recover(self, last, level_change):
+        """When no particle is left with a weight (those alive hit a wall, and the ones killed earlier, weight 0
+        until the next resampling, cannot count, even where they now walk without crossing one): re-spread the
+        cloud around the last estimate ``last`` (x, y, level), on the level this step's barometric change leads
+        to; returns whether it did."""
+        if np.isfinite(self.logw).any():
+            return False
+        level = float(snap_level_change(np.array([last[2]]), level_change, self.level_values)[0])
+        self._spread(last[0], last[1], self.p.recovery_radius / 2.0, level, np.arange(self.n))
+        self.logw = np.full(self.n, -np.log(self.n))
+        return True
+
+    def estimate(self):
+        """(normalised weights, Neff, weighted mean x, y, the level holding most weight, spread) of the cloud."""
+        w, self.logw = normalise_log(self.logw)
+        mx, my = float(w @ self.x), float(w @ self.y)
+        lvl = float(self.level_values[np.argmax([w[self.level == lv].sum() for lv in self.level_values])])
+        spread = float(np.sqrt(max(w @ ((self.x - mx) ** 2 + (self.y - my) ** 2), 0.0)))
+        return w, float(1.0 / np.sum(w * w)), mx, my, lvl, spread
+
+    def resample(self, w, neff):
+        """Systematic resampling when Neff < threshold·Np (§V.3.4, E. 131); returns whether it resampled."""
+        if neff >= self.p.resample_threshold * self.n:
+            return False
+        keep = systematic_resample(w, self.rng)
+        self.x, self.y, self.level = self.x[keep], self.y[keep], self.level[keep]
+        self.k, self.gamma = self.k[keep], self.gamma[keep]
+        self.logw = np.full(self.n, -np.log(self.n))
+        return True
+
+    def _record_details(self, rec, i, w, estimate, cloud):
+        """The :class:`StepRecords` fields beyond the estimate at step ``i``: the graph's place nearest to the
+        estimate, γ, the hypotheses, the cloud sample ``cloud``."""
+        _, _, mx, my, lvl, _ = estimate
+        bx, by, edge = self.prior.nearest(mx, my, lvl) if self.prior is not None else (mx, my, -1)
+        rec.set(i, best_x=bx, best_y=by, edge=edge, beta=0.0, alpha=1, heading_offset=float(w @ self.gamma),
+                hypotheses=count_hypotheses(self.x, self.y, np.searchsorted(self.level_values, self.level), w))
+        rec.fields["cloud_xy"][i] = np.column_stack([self.x[cloud], self.y[cloud]])
+        rec.fields["cloud_w"][i] = w[cloud] * self.n
+
     def run(self, steps, start_xy, start_level=np.nan, gnss=None, progress=None, observer=None, records=False,
             cloud_size=200, start_sigma=None):
-        """Filter every step; returns per-step arrays x, y, spread, level, k, neff, resampled, recovered, or with
+        """Filter every step (:meth:`predict`, POI resets, :meth:`update`, :meth:`recover`, :meth:`estimate`,
+        :meth:`resample`); returns per-step arrays x, y, spread, level, k, neff, resampled, recovered, or with
         ``records`` every :class:`~pednav.core.filter.common.StepRecords` field (as the graph filter's run:
         ``best_x, best_y, edge`` the graph's place nearest to the estimate when a prior is given, ``beta`` 0,
         ``alpha`` 1, the cloud).  ``observer``: position resets (POIs), re-spread within their radius.
         ``start_sigma``: the start's stated uncertainty (m; None: ``surface_init_sigma``)."""
         progress = progress or no_progress
-        p, n, rng = self.p, self.n, self.rng
         n_steps = len(steps)
         t = np.asarray(steps.t, dtype=float)
         length = np.nan_to_num(np.asarray(steps.length, dtype=float), nan=0.0)
         heading = np.asarray(steps.heading, dtype=float)
         change = np.nan_to_num(np.asarray(steps.level_change, dtype=float), nan=0.0)
         fix_at = gnss.at_steps(t) if gnss is not None else np.full(n_steps, -1)
-        sx, sy = float(start_xy[0]), float(start_xy[1])
-        lv0 = self._level_of(sx, sy, start_level)
-        self.x, self.y, self.level = np.zeros(n), np.zeros(n), np.zeros(n)
-        self._spread(sx, sy, p.surface_init_sigma if start_sigma is None else float(start_sigma), lv0, np.arange(n))
-        k = np.clip(1.0 + p.sigma_k_init * rng.standard_normal(n), p.k_min, p.k_max)
-        gamma = np.radians(p.heading_offset_deg) * (2.0 * rng.random(n) - 1.0)
-        logw = np.full(n, -np.log(n))
-        cloud_size = min(cloud_size, n)
+        level = self.initialise(start_xy, start_level,
+                                self.p.surface_init_sigma if start_sigma is None else float(start_sigma))
+        cloud_size = min(cloud_size, self.n)
         rec = StepRecords(n_steps, cloud_size if records else 0)
-        cloud = np.random.default_rng(0).choice(n, cloud_size, replace=False)
-        out = rec.fields
-        last = (sx, sy, lv0)
-        sn = np.radians(p.surface_sigma_heading_deg)
+        cloud = np.random.default_rng(0).choice(self.n, cloud_size, replace=False)
+        last = (float(start_xy[0]), float(start_xy[1]), level)
         for i in range(n_steps):
-            z = rng.standard_normal((4, n))
-            k = np.clip(k + p.sigma_k_walk * z[0], p.k_min, p.k_max)
-            gamma = gamma + np.radians(p.heading_offset_walk_deg) * z[3]
-            d = k * length[i] + p.surface_sigma_step * z[1]
-            th = heading[i] - gamma + sn * z[2]  # E. 114
-            x1, y1 = self.x + d * np.sin(th), self.y + d * np.cos(th)
-            self.level = snap_level_change(self.level, change[i], self.level_values)
-            killed = np.zeros(n, bool)
-            for lv in np.unique(self.level):  # a few levels: loop over levels, vectorised within
-                on = self.level == lv
-                killed[on] = self.levels[lv].crossing(self.x[on], self.y[on], x1[on], y1[on])  # E. 115
-            self.x, self.y = x1, y1
-            n_obs = 0
-            for ob in (observer.observe(i, float(t[i]), last[:2], last[2]) or ()) if observer is not None else ():
-                level = self._level_of(ob.x, ob.y, ob.level)
-                self._spread(ob.x, ob.y, ob.radius / 2.0, level, np.arange(n))
+            killed = self.predict(length[i], heading[i], change[i])
+            observations = list(observer.observe(i, float(t[i]), last[:2], last[2]) or ()) \
+                if observer is not None else []
+            if observations:
+                self.reset_to(observations)
                 killed[:] = False
-                logw = np.full(n, -np.log(n))
-                n_obs += 1
             fi = int(fix_at[i])
-            fix = (gnss.x[fi], gnss.y[fi], gnss.sigma[fi]) if fi >= 0 else None
-            ll = self._step_log_likelihood(killed, self.x, self.y, fix)
-            w_before, _ = normalise_log(logw)
-            logw = logw + ll
-            # no particle left with a weight: those alive hit a wall and the ones killed earlier (weight 0, kept
-            # until the next resampling) cannot count, even where they now walk without crossing a wall
-            recovered = not np.isfinite(logw).any()
-            if recovered:  # re-spread around the last estimate, on the level this step's barometric change leads to
-                level = float(snap_level_change(np.array([last[2]]), change[i], self.level_values)[0])
-                self._spread(last[0], last[1], p.recovery_radius / 2.0, level, np.arange(n))
-                logw = np.full(n, -np.log(n))
-            evidence = 0.0 if recovered else float(w_before @ np.exp(ll))  # Σω·L: the cloud's step evidence
-            w, logw = normalise_log(logw)
-            neff = float(1.0 / np.sum(w * w))
-            mx, my = float(w @ self.x), float(w @ self.y)
-            lvls = self.level_values
-            lvl = float(lvls[np.argmax([w[self.level == lv].sum() for lv in lvls])])
-            spread = float(np.sqrt(max(w @ ((self.x - mx) ** 2 + (self.y - my) ** 2), 0.0)))
-            rec.set(i, x=mx, y=my, level=lvl, k=float(w @ k), neff=neff, spread=spread, recovered=recovered)
+            evidence = self.update(killed, (gnss.x[fi], gnss.y[fi], gnss.sigma[fi]) if fi >= 0 else None)
+            recovered = self.recover(last, change[i])
+            estimate = w, neff, mx, my, lvl, spread = self.estimate()
+            rec.set(i, x=mx, y=my, level=lvl, k=float(w @ self.k), neff=neff, spread=spread, recovered=recovered)
             if records:
-                bx, by, edge = self.prior.nearest(mx, my, lvl) if self.prior is not None else (mx, my, -1)
-                level_index = np.searchsorted(lvls, self.level)
-                rec.set(i, best_x=bx, best_y=by, edge=edge, beta=0.0, alpha=1, heading_offset=float(w @ gamma),
-                        likelihood=evidence, observations=n_obs, gnss_fix=fi, injected=n if recovered else 0,
-                        hypotheses=count_hypotheses(self.x, self.y, level_index, w))
-                out["cloud_xy"][i] = np.column_stack([self.x[cloud], self.y[cloud]])
-                out["cloud_w"][i] = w[cloud] * n
-            if neff < p.resample_threshold * n:
-                keep = systematic_resample(w, rng)
-                self.x, self.y, self.level = self.x[keep], self.y[keep], self.level[keep]
-                k, gamma = k[keep], gamma[keep]
-                logw = np.full(n, -np.log(n))
-                out["resampled"][i] = True
+                rec.set(i, likelihood=0.0 if recovered else evidence, observations=len(observations), gnss_fix=fi,
+                        injected=self.n if recovered else 0)
+                self._record_details(rec, i, w, estimate, cloud)
+            rec.set(i, resampled=self.resample(w, neff))
             last = (mx, my, lvl)
             progress((i + 1) / n_steps)
         if not records:
-            return {name: out[name] for name in ("x", "y", "spread", "level", "k", "neff", "resampled", "recovered")}
-        return out
+            return {name: rec.fields[name] for name in ("x", "y", "spread", "level", "k", "neff", "resampled",
+                                                         "recovered")}
+        return rec.fields
