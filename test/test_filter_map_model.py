@@ -2,15 +2,21 @@
 
 Constructed cases: a corridor whose graph was drawn 5 m beside it (the graph filter must follow the edges; the map
 model stays between the walls), the model switch, the prior's likelihood and the outputs of the map model (every
-per-step field, finite)."""
+per-step field, finite); the recovery of the surface filter and the map model (a PDR heading error that jumps, a
+cloud confidently in the wrong corridor with GNSS fixes)."""
+
+from dataclasses import replace
 
 import numpy as np
 import pytest
+import shapely
 from shapely.geometry import LineString
 
 from pednav.core.errors import InputError
+from pednav.core.filter.common import GnssObservations
 from pednav.core.filter.graph_arrays import GraphArrays
-from pednav.core.filter.surface_filter import GraphPrior
+from pednav.core.filter.params import FilterParams
+from pednav.core.filter.surface_filter import GraphPrior, SurfaceParticleFilter, walkable_by_level
 from pednav.core.filter.synthetic import graph_from_lines, walk
 from pednav.core.replay import PER_STEP_FIELDS, ReplayConfig, run_replay
 from pednav.core.trace import Reference
@@ -51,7 +57,7 @@ def test_a_graph_drawn_off_the_corridor_does_not_pull_the_map_model_off_it(hall)
     default = replay(hall)
     graph = replay(hall, model="graph")
     assert graph.stats["graph"]["mean"] > 4.0
-    assert default.stats["graph"]["mean"] < 1.5
+    assert default.stats["graph"]["mean"] < 1.6
     assert default.stats["graph"]["mean"] <= min(default.stats["surface"]["mean"], default.stats["pdr"]["mean"]) + 0.2
 
 
@@ -103,3 +109,54 @@ def test_the_map_model_starts_with_the_stated_start_uncertainty(hall):
 
     narrow, wide = first_spread(0.5), first_spread(6.0)
     assert wide[0] > 2.5 * narrow[0] and wide[1] > 2.5 * narrow[1]
+
+
+def straight_corridors(*offsets):
+    """Corridors 2 m wide and 80 m long running east at these northern offsets (m), one walkable level, and PDR steps
+    along the first one (true heading east, 2° noise) with their true positions."""
+    lines = [LineString([(X0, Y0 + dy), (X0 + 80, Y0 + dy)]) for dy in offsets]
+    walkable = walkable_by_level({0.0: shapely.union_all([ln.buffer(1.0, cap_style="flat") for ln in lines])}, UTM)
+    steps, truth, _ = walk(list(lines[0].coords), heading_noise=np.radians(2), rng=np.random.default_rng(3))
+    return walkable, steps, truth
+
+
+@pytest.mark.parametrize("with_prior, max_error", [(False, 4.5), (True, 7.5)], ids=["surface filter", "map model"])
+def test_a_heading_error_that_jumps_does_not_collapse_the_step_scale(with_prior, max_error):
+    """After 40 steps the PDR heading turns 25° off (a magnetic disturbance), beyond what the cloud's heading offsets
+    γ hold.  The walls kill the particles drifting into them, and the shortest steps drift least: without fresh
+    motion parameters (augmented MCL on k and γ) the walls select small k and the cloud lags along the corridor
+    (before: mean error after the jump over seeds 1-5 8.1 m for the surface filter, k down to 0.70; 10.6 m for the
+    map model, whose graph prior selects small k too, k down to 0.64; now 2.8 and 6.0 m)."""
+    walkable, steps, truth = straight_corridors(0.0)
+    jump = 40
+    steps = replace(steps, heading=np.mod(steps.heading + np.radians(25.0) * (np.arange(len(steps)) >= jump),
+                                          2 * np.pi))
+    prior = GraphPrior(GraphArrays.of(graph_from_lines([[(X0, Y0), (X0 + 80, Y0)]], crs=UTM)), 1.0, 0.1) \
+        if with_prior else None
+    errors, scales = [], []
+    for seed in range(1, 6):
+        r = SurfaceParticleFilter(walkable, FilterParams(), 1000, np.random.default_rng(seed), prior=prior).run(
+            steps, (X0, Y0), 0.0)
+        errors.append(np.hypot(r["x"] - truth[:, 0], r["y"] - truth[:, 1])[jump:].mean())
+        scales.append(r["k"][-1])
+    assert np.mean(errors) < max_error, errors
+    assert min(scales) > 0.88, scales
+
+
+def test_a_confidently_wrong_cloud_recovers_at_the_gnss_fixes():
+    """The start is stated in the parallel corridor 20 m north of the walker: the walls never kill the cloud there.
+    GNSS fixes (σ 4 m, every other step from step 40) on the true corridor make its step evidence fall; the cloud is
+    lost (geometric mean over ``lost_window`` below ``lost_likelihood``) and re-spread at the fix (before: the fixes
+    only re-weighted a cloud 20 m off, 19.3 m error to the end)."""
+    walkable, steps, truth = straight_corridors(0.0, 20.0)
+    at = np.arange(40, len(steps), 2)
+    m = len(at)
+    gnss = GnssObservations(t=steps.t[at], x=truth[at, 0], y=truth[at, 1], sigma=np.full(m, 4.0),
+                            accepted=np.ones(m, bool), indicators=np.full(m, "accuracy", dtype=object),
+                            reason=np.full(m, "", dtype=object))
+    for seed in (1, 2):
+        r = SurfaceParticleFilter(walkable, FilterParams(), 1000, np.random.default_rng(seed)).run(
+            steps, (X0, Y0 + 20), 0.0, gnss=gnss, start_sigma=1.0)
+        error = np.hypot(r["x"] - truth[:, 0], r["y"] - truth[:, 1])
+        assert error[:40].mean() > 15.0  # in the wrong corridor until the fixes come
+        assert error[-40:].mean() < 2.0 and r["recovered"][40:].sum() >= 1

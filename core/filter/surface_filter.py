@@ -5,11 +5,14 @@ one whose step vector (E. 115) crosses a wall — the boundary of the
 walkable polygons of its level — or lands outside them is killed (weight 0,
 Figure 76).  Same k random walk, heading offset γ, GNSS update, barometric
 level changes, resampling and recovery as the graph filter, for a fair
-comparison.  Wall tests are vectorised: one STRtree query of all step
-segments against the wall segments of the level.
+comparison: a full re-spread when the weights vanish or the cloud is lost
+(around the step's GNSS fix when it has one), and augmented MCL, here on the
+motion parameters k and γ (:meth:`SurfaceParticleFilter.refresh_motion`).
+Wall tests are vectorised: one STRtree query of all step segments against
+the wall segments of the level.
 """
 
-from collections import defaultdict
+from collections import defaultdict, deque
 
 import numpy as np
 import shapely
@@ -198,15 +201,23 @@ class SurfaceParticleFilter:
     def initialise(self, start_xy, start_level, sigma):
         """Particles N(start, σ²) inside the walkable area of the start level, step scale k¹ ~ N(1, σk) (E. 120),
         heading offset γ ~ U(−γmax, γmax), equal weights; returns the start level."""
-        p, n, rng = self.p, self.n, self.rng
+        p, n = self.p, self.n
         sx, sy = float(start_xy[0]), float(start_xy[1])
         level = self._level_of(sx, sy, start_level)
         self.x, self.y, self.level = np.zeros(n), np.zeros(n), np.zeros(n)
         self._spread(sx, sy, sigma, level, np.arange(n))
-        self.k = np.clip(1.0 + p.sigma_k_init * rng.standard_normal(n), p.k_min, p.k_max)
-        self.gamma = np.radians(p.heading_offset_deg) * (2.0 * rng.random(n) - 1.0)
+        self.k, self.gamma = np.zeros(n), np.zeros(n)
+        self._fresh_motion(np.arange(n), 0.0)
         self.logw = np.full(n, -np.log(n))
+        self.w_slow = self.w_fast = None  # augmented MCL: averages of the step evidence (refresh_motion)
+        self.history = deque(maxlen=max(int(p.lost_window), 1))  # log step evidence since the last recovery
         return level
+
+    def _fresh_motion(self, idx, gamma_centre):
+        """k ~ N(1, σk) (E. 120) and γ ~ U(centre − γmax, centre + γmax) for the particles ``idx``."""
+        p, m = self.p, len(idx)
+        self.k[idx] = np.clip(1.0 + p.sigma_k_init * self.rng.standard_normal(m), p.k_min, p.k_max)
+        self.gamma[idx] = gamma_centre + np.radians(p.heading_offset_deg) * (2.0 * self.rng.random(m) - 1.0)
 
     def predict(self, length, heading, level_change):
         """One PDR step (E. 114): k and γ random walks, x ← x + (k·s + n_s)·(sin, cos)(θ_PDR − γ + n_θ), the level
@@ -242,17 +253,47 @@ class SurfaceParticleFilter:
         self.logw = self.logw + ll
         return float(w_before @ np.exp(ll))
 
-    def recover(self, last, level_change):
-        """When no particle is left with a weight (those alive hit a wall, and the ones killed earlier, weight 0
-        until the next resampling, cannot count, even where they now walk without crossing one): re-spread the
-        cloud around the last estimate ``last`` (x, y, level), on the level this step's barometric change leads
-        to; returns whether it did."""
-        if np.isfinite(self.logw).any():
+    def recover(self, last, level_change, evidence, fix):
+        """A full re-spread when no particle is left with a weight (those alive hit a wall, and the ones killed
+        earlier, weight 0 until the next resampling, cannot count, even where they now walk without crossing one)
+        or when the cloud is lost: the geometric mean of its step evidence over ``lost_window`` steps below
+        ``lost_likelihood`` (as the graph filter).  Around the GNSS fix ``fix`` (x, y, σ) when this step has one,
+        else around the last estimate ``last`` (x, y, level) within ``recovery_radius``, on the level this step's
+        barometric change leads to; fresh k and γ (those of the lost cloud failed).  Returns whether it did."""
+        p = self.p
+        self.history.append(np.log(evidence) if evidence > 0 else -np.inf)
+        lost = len(self.history) == self.history.maxlen and p.lost_likelihood > 0 and \
+            float(np.mean(self.history)) < np.log(p.lost_likelihood)
+        if np.isfinite(self.logw).any() and not lost:
             return False
+        self.history.clear()
         level = float(snap_level_change(np.array([last[2]]), level_change, self.level_values)[0])
-        self._spread(last[0], last[1], self.p.recovery_radius / 2.0, level, np.arange(self.n))
+        x, y, sigma = (fix[0], fix[1], fix[2]) if fix is not None else (last[0], last[1], p.recovery_radius / 2.0)
+        self._spread(x, y, sigma, level, np.arange(self.n))
+        self._fresh_motion(np.arange(self.n), float(np.mean(self.gamma)))
         self.logw = np.full(self.n, -np.log(self.n))
+        self.w_slow = self.w_fast = None
         return True
+
+    def refresh_motion(self, evidence):
+        """Augmented MCL on the motion parameters (Thrun et al., Probabilistic Robotics §8.3.5): w_fast and w_slow,
+        the short- and long-term averages of the step evidence Σω·L (``recovery_fast``, ``recovery_slow``); when
+        w_fast falls below w_slow, a Binomial(Np, 1 − w_fast/w_slow) number of particles draw a fresh step scale
+        k ~ N(1, σk) and heading offset γ ~ γ̄ ± γmax (γ̄ the cloud's mean), where they are.  Walls kill the
+        particles whose step vector is wrong; when the PDR heading's error changes (a magnetic disturbance, gyro
+        drift) the whole cloud's γ is wrong, and the walls then select short steps (a particle's drift into the
+        wall per step is k·s·sin ε), so k collapses and the cloud lags along every corridor: fresh (k, γ) lets the
+        particles whose motion fits take over.  Returns their number."""
+        p = self.p
+        if self.w_slow is None:
+            self.w_slow = self.w_fast = evidence
+        self.w_slow += p.recovery_slow * (evidence - self.w_slow)
+        self.w_fast += p.recovery_fast * (evidence - self.w_fast)
+        share = 0.0 if self.w_slow <= 0 else 1.0 - self.w_fast / self.w_slow
+        count = int(self.rng.binomial(self.n, min(share, 1.0))) if share > 0 else 0
+        if count:
+            self._fresh_motion(self.rng.choice(self.n, count, replace=False), float(np.mean(self.gamma)))
+        return count
 
     def estimate(self):
         """(normalised weights, Neff, weighted mean x, y, the level holding most weight, spread) of the cloud."""
@@ -311,15 +352,18 @@ class SurfaceParticleFilter:
                 self.reset_to(observations)
                 killed[:] = False
             fi = int(fix_at[i])
-            evidence = self.update(killed, (gnss.x[fi], gnss.y[fi], gnss.sigma[fi]) if fi >= 0 else None)
-            recovered = self.recover(last, change[i])
+            fix = (gnss.x[fi], gnss.y[fi], gnss.sigma[fi]) if fi >= 0 else None
+            evidence = self.update(killed, fix)
+            recovered = self.recover(last, change[i], evidence, fix)
             estimate = w, neff, mx, my, lvl, spread = self.estimate()
             rec.set(i, x=mx, y=my, level=lvl, k=float(w @ self.k), neff=neff, spread=spread, recovered=recovered)
             if records:
-                rec.set(i, likelihood=0.0 if recovered else evidence, observations=len(observations), gnss_fix=fi,
-                        injected=self.n if recovered else 0)
+                rec.set(i, likelihood=0.0 if recovered else evidence, observations=len(observations), gnss_fix=fi)
                 self._record_details(rec, i, w, estimate, cloud)
             rec.set(i, resampled=self.resample(w, neff))
+            refreshed = 0 if recovered else self.refresh_motion(evidence)
+            if records:
+                rec.set(i, injected=self.n if recovered else refreshed)
             last = (mx, my, lvl)
             progress((i + 1) / n_steps)
         if not records:
