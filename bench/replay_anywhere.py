@@ -426,6 +426,45 @@ def loo_table(number, walks, name, values, args):
             + f"\n\nPer value, mean score over the walks where it never fails, and its refused starts: {overall}.")
 
 
+def model_table(number, walks):
+    """Caption and table of the leave-one-walk-out choice of the filter model with walkable polygons: ``graph`` (the
+    graph filter on the default replay's graph: its graph-<kind> column) or ``map`` (the default replay, the map
+    model), scored on the runs of Table 1 (every start and seed)."""
+    scores = {w.name: {"graph": float(np.nanmean(w.results[f"graph-{w.site.default_kind}"])),
+                       "map": float(np.nanmean(w.results["default"]))}
+              for w in walks if "default" in w.results and f"graph-{w.site.default_kind}" in w.results}
+    rows = [[w, r["chosen"], f"{r['held_out']:.2f}", f"{scores[w]['graph']:.2f}", f"{scores[w]['map']:.2f}", r["best"]]
+            for w, r in leave_one_out(scores).items()]
+    caption = (f"**Table {number} — leave one walk out: the filter model with walkable polygons** (graph: the graph "
+               "filter on the default replay's graph; map: the map model, the default replay; the runs of Table 1).  "
+               "For each held-out walk the model with the smaller mean error over the other walks (each counting "
+               "once), its error on the held-out walk, both errors there, and the one it would pick itself.\n")
+    return caption + "\n" + markdown_table(["held-out walk", "chosen on the others", "held-out error", "graph",
+                                            "map", "own best"], rows)
+
+
+def item6_check(walks):
+    """The rows (walks and map groups of Table 1) where the default replay is less accurate than the best of PDR
+    only and the surface filter (issue 14 item 6), as a sentence."""
+    groups = {}
+    for w in walks:
+        if w.site is not None:
+            groups.setdefault(w.group, []).append(w)
+    rows = list(groups.items()) + [(w.name, [w]) for w in walks if w.site is not None and len(
+        groups[w.group]) > 1]
+    misses = []
+    for label, members in rows:
+        res = pooled(members)
+        if "default" not in res:
+            continue
+        best = min(float(np.nanmean(res[r])) for r in ("pdr", "surface") if r in res)
+        if float(np.nanmean(res["default"])) > best:
+            misses.append(f"{label} ({np.nanmean(res['default']):.2f} vs {best:.2f} m)")
+    return ("Issue 14 item 6 (default at least as accurate as the best of PDR only and the surface filter, mean over "
+            f"starts × seeds): {len(rows) - len(misses)} of {len(rows)} rows (map groups and walks) meet it"
+            + (f"; not met on {', '.join(misses)}." if misses else "."))
+
+
 def parse_loo(text):
     name, _, values = text.partition("=")
     if not hasattr(FilterParams(), name) or not values:
@@ -493,7 +532,12 @@ def main():
                                  [_row(w.name, [w]) for w in sims]))
             print()
     mapped = [w for w in walks if w.site is not None]
-    for n, (name, values) in enumerate(args.loo, start=3):
+    first = 3
+    if not args.loo_only:
+        print(item6_check(walks) + "\n")
+        print(model_table(first, mapped) + "\n")
+        first += 1
+    for n, (name, values) in enumerate(args.loo, start=first):
         print(loo_table(n, mapped, name, values, args))
         print()
     print(f"Total run time {time.perf_counter() - t_start:.0f} s.")

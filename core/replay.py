@@ -54,9 +54,9 @@ class ReplayConfig:
                           "s = h·(a·f + b) + c (E. 15).", unit="m", check=POSITIVE)
     cloud_size: int = param(200, "Cloud size", "Particles kept per step for drawing the cloud (a fixed subsample).",
                             check=NON_NEGATIVE)
-    model: str = param("graph", "Filter model", "The filtered run: graph (the graph filter, the default: the map model "
-                       "lost to it on the HCU walk and the sample campus), map (surface particles in the walkable "
-                       "polygons with the graph as a prior), auto (map when walkable polygons are given, else graph); "
+    model: str = param("auto", "Filter model", "The filtered run: auto (the default: the map model when walkable "
+                       "polygons are given, else the graph filter), graph (particles on the graph edges), map "
+                       "(particles free inside the walkable polygons, killed at walls, the graph as a prior); "
                        "docs/filter.md.", check=OneOf(MODELS))
     pdr: PdrParams = field(default_factory=PdrParams)
     filter: FilterParams = field(default_factory=FilterParams)

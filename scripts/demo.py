@@ -3,8 +3,9 @@
 
 1. builds the sample campus's scenes, portals, portal graph and POIs from
    ``resources/sample/campus.osm`` (pednav:importosm, buildportalgraph, extractpois);
-2. replays every sample walk of ``resources/sample/walks/`` with the graph
-   particle filter (pednav:replay, surface-filter baseline on the scenes);
+2. replays every sample walk of ``resources/sample/walks/`` with the default
+   filter (pednav:replay with WALKABLE: the map model; surface-filter baseline
+   on the scenes);
 3. trains a motion model (pednav:trainmotionmodel) on SIMULATED walks of the
    same route by other walkers and seeds — the sample walks stay unseen — and
    replays the sample walks again with POI resets (pednav:replay MODEL, POIS);
@@ -25,7 +26,7 @@ from pathlib import Path
 REPO = Path(__file__).resolve().parent.parent
 SAMPLE = REPO / "resources" / "sample"
 QGIS_PROCESS = REPO / "scripts" / "qgis-process"
-RUN_NAMES = {"pdr": "PDR only", "surface": "surface particle filter", "filtered": "graph particle filter"}
+RUN_NAMES = {"pdr": "PDR only", "surface": "surface particle filter", "filtered": "default replay (map model)"}
 
 
 def run(alg, log, **params):
@@ -131,7 +132,7 @@ def main():
     run("extractpois", log, SCENES=layer + "scenes", PORTALS=layer + "portals", EDGES=layer + "edges",
         NODES=layer + "nodes", OUTPUT_POIS=table(site, "pois"))
 
-    print("2. replays of the sample walks (PDR only, surface filter, graph filter)")
+    print("2. replays of the sample walks (PDR only, surface filter, the default: the map model with WALKABLE)")
     results = {}
     for walk in sorted(p for p in (SAMPLE / "walks").iterdir() if (p / "trace.json").exists()):
         meta = json.loads((walk / "trace.json").read_text())

@@ -118,13 +118,13 @@ def test_toolbox_outputs_load_styled_and_temporal(provider, tmp_path):
 
 
 def test_replay_filter_model_map_with_walkable(provider, tmp_path):
-    """FILTER_MODEL=auto with WALKABLE runs the map model (particles inside the walkable polygons, the graph as a
-    prior); with no FILTER_MODEL the graph filter runs on the same inputs."""
+    """With WALKABLE and no FILTER_MODEL (auto) the map model runs (particles inside the walkable polygons, the graph
+    as a prior); FILTER_MODEL=graph runs the graph filter on the same inputs."""
     import processing
     from qgis.core import QgsProcessingContext, QgsProcessingFeedback
 
     lines = {}
-    for name, extra in (("auto", {"FILTER_MODEL": 0}), ("graph", {})):
+    for name, extra in (("auto", {}), ("graph", {"FILTER_MODEL": 1})):
         params = {"TRACE": str(WALK), "EDGES": EDGES, "WALKABLE": f"{SAMPLE / 'campus.gpkg'}|layername=scenes",
                   "PARTICLES": 500, "SEED": 4, "OUTPUT_TRAJECTORY": str(tmp_path / f"{name}.gpkg"),
                   "OUTPUT_LINES": str(tmp_path / f"{name}_lines.gpkg"), **extra}

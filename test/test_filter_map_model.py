@@ -87,9 +87,9 @@ def test_graph_prior_likelihood():
 
 def test_model_choice_and_its_errors(hall):
     g, steps, ref, walkable, start = hall
-    assert ReplayConfig().filter_model(True) == "graph"  # the default: the graph filter, WALKABLE or not
-    auto = ReplayConfig(model="auto")
-    assert auto.filter_model(True) == "map" and auto.filter_model(False) == "graph"
+    auto = ReplayConfig()  # the default: the map model with WALKABLE, else the graph filter
+    assert auto.model == "auto" and auto.filter_model(True) == "map" and auto.filter_model(False) == "graph"
+    assert ReplayConfig(model="graph").filter_model(True) == "graph"
     with pytest.raises(InputError, match="walkable"):
         run_replay(None, g, ReplayConfig(particles=100, model="map"), start=start, steps=steps)
     with pytest.raises(InputError, match=r"model='surface' is out of range \(expected one of auto, graph, map\)"):
