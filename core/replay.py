@@ -264,7 +264,8 @@ def run_replay(trace, graph, config=None, reference=None, start=None, observer=N
     stated_sigma = begin.sigma if np.isfinite(begin.sigma) else None  # START_SIGMA or the GNSS fix's accuracy
     has_surface = walkable is not None
     rec, cloud_xy, cloud_w, levels = None, None, None, np.zeros(0)
-    surfaces = walkable_by_level(walkable, crs) if has_surface else None
+    openings = (graph.node_xy, graph.node_level) if graph is not None else None  # the doors of the map
+    surfaces = walkable_by_level(walkable, crs, openings) if has_surface else None
     if graph is not None:
         arrays = GraphArrays.of(graph)
         levels = arrays.levels

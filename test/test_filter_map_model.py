@@ -160,3 +160,24 @@ def test_a_confidently_wrong_cloud_recovers_at_the_gnss_fixes():
         error = np.hypot(r["x"] - truth[:, 0], r["y"] - truth[:, 1])
         assert error[:40].mean() > 15.0  # in the wrong corridor until the fixes come
         assert error[-40:].mean() < 2.0 and r["recovered"][40:].sum() >= 1
+
+
+def test_doors_the_walkable_polygons_leave_closed_are_opened_at_the_graph_nodes():
+    """Two rooms with a 0.3 m wall between them, as OSM rooms are drawn: their union has no door, so every particle
+    following the walker through it crossed a wall (the sample campus walks: 7 doors each; map model 4.1 / 5.0 m
+    before, 1.3 / 1.5 m after).  The graph's node in the door opens it (a disc of DOOR_RADIUS), and the map model
+    and the surface filter follow the walker from one room into the other."""
+    rooms = [shapely.box(X0, Y0 - 2, X0 + 10, Y0 + 2), shapely.box(X0 + 10.3, Y0 - 2, X0 + 20, Y0 + 2)]
+    door = (X0 + 10.15, Y0)
+    g = graph_from_lines([[(X0 + 2, Y0), door], [door, (X0 + 18, Y0)]], crs=UTM)
+    path = [(X0 + 1, Y0), (X0 + 19, Y0)]
+    steps, truth, _ = walk(path, heading_noise=np.radians(2), rng=np.random.default_rng(5))
+    ref = Reference(t=steps.t, x=truth[:, 0], y=truth[:, 1], level=np.zeros(len(truth)), crs=UTM)
+    closed = walkable_by_level({0.0: shapely.union_all(rooms)}, UTM)[0.0]
+    opened = walkable_by_level({0.0: shapely.union_all(rooms)}, UTM, (g.node_xy, g.node_level))[0.0]
+    x0, y0, x1, y1 = np.array([X0 + 9.8]), np.array([Y0]), np.array([X0 + 10.5]), np.array([Y0])
+    assert closed.crossing(x0, y0, x1, y1)[0] and not opened.crossing(x0, y0, x1, y1)[0]
+    r = run_replay(None, g, ReplayConfig(particles=500, seed=1), reference=ref, start=path[0], start_sigma=0.5,
+                   steps=steps, walkable={0.0: shapely.union_all(rooms)})
+    assert r.filtered["recovered"].sum() == 0 and r.surface["recovered"].sum() == 0
+    assert r.stats["graph"]["mean"] < 1.0 and r.stats["surface"]["mean"] < 1.0

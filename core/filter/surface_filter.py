@@ -63,10 +63,29 @@ def _valid_polygons(geometry):
     return shapely.union_all(parts) if parts else None
 
 
-def walkable_by_level(walkable, crs):
+DOOR_RADIUS = 0.75  # m: half the thickest wall a door of the map may cross (a disc at each graph node, see below)
+
+
+def with_openings(area, points, radius=DOOR_RADIUS):
+    """``area`` with a disc of ``radius`` at each of ``points`` ((n, 2) array) that the area does not hold whole.
+
+    The graph's nodes are where its edges pass from one scene to the next (doors, building entrances, stair
+    ends); scenes drawn as rooms with the wall between them leave the door closed in their union, and the
+    walker's true path then crosses a "wall" at every door (the sample campus: 7 times per walk), killing the
+    particles that follow it."""
+    if not len(points):
+        return area
+    discs = shapely.buffer(shapely.points(np.asarray(points, dtype=float)), radius)
+    shapely.prepare(area)
+    gaps = discs[~shapely.contains(area, discs)]
+    return shapely.union_all([area, *gaps]) if len(gaps) else area
+
+
+def walkable_by_level(walkable, crs, openings=None):
     """{level: _Level} from a dict level → geometry, (geometry, level) pairs, or a FeatureSet with ``level``.
     Invalid (e.g. self-intersecting) polygons are repaired and features without a polygon skipped, both
-    logged with their ids."""
+    logged with their ids.  ``openings`` ((n, 2) xy, (n,) levels: the graph's nodes) open the doors the
+    polygons leave closed (:func:`with_openings`)."""
     parts = defaultdict(list)
     repaired, skipped = [], []
 
@@ -106,7 +125,11 @@ def walkable_by_level(walkable, crs):
                     ", ".join(map(str, skipped[:10])))
     if not parts:
         raise InputError("the walkable layer has no polygon")
-    return {lv: _Level(shapely.union_all(gs)) for lv, gs in parts.items()}
+    areas = {lv: shapely.make_valid(shapely.union_all(gs)) for lv, gs in parts.items()}
+    if openings is not None:
+        xy, node_level = np.asarray(openings[0], dtype=float), np.asarray(openings[1], dtype=float)
+        areas = {lv: with_openings(area, xy[np.abs(node_level - lv) < 0.25]) for lv, area in areas.items()}
+    return {lv: _Level(area) for lv, area in areas.items()}
 
 
 class GraphPrior:
