@@ -74,11 +74,12 @@ class Replay(TraceInputs, PedNavAlgorithm):
         "floor_elevation (m) gives the storey heights.",
         "Start point (with its σ), start time (earlier steps left out), start level: optional; else the reference "
         "or the first good GNSS fix gives the start (see Method).",
-        "Walkable polygons (optional, with a 'level' field): for the surface-filter baseline.",
+        "Walkable polygons (optional, with a 'level' field; e.g. the scenes the graph was built from): with them "
+        "the default filter is the map model (below), and the surface-filter baseline runs too.",
         "Walker height (m), particles (default 2000), random seed (same seed, same output).",
         "Advanced: the filter parameters (docs/filter.md); the branch taken at graph nodes (heading, default, or "
-        "uniform); the filter model: graph (default), map (particles inside the walkable polygons; better on some "
-        "maps only) or auto (map with walkable polygons).",
+        "uniform); the filter model: auto (default: map with walkable polygons, else graph), graph (particles on "
+        "the graph edges) or map.",
         "POI resets (optional): a POI layer (Extract POIs) and a motion model (Train motion model): the filter "
         "restarts at the POI a detection names within R of its estimate. Corners from: classifier (default), "
         "turns (no model: corner resets only) or both.",
@@ -108,9 +109,10 @@ class Replay(TraceInputs, PedNavAlgorithm):
         "waypoints, are relative and are then shifted onto the map's numbering).",
         "Branch taken at graph nodes: heading, in proportion to how well the branch fits the PDR heading (a "
         "PedNav addition); uniform, the thesis' Figure 80.",
-        "Filter model map (or auto with walkable polygons): particles move freely inside the walkable polygons, "
-        "killed at walls, weighted by their distance to the graph, the graph as a prior; better on the simulated "
-        "walks on real maps and the Microsoft mall, worse on the HCU walk and the sample campus (docs/filter.md).",
+        "Filter model map (the default auto with walkable polygons): particles move freely inside the walkable "
+        "polygons (opened at the graph's nodes: doors), killed at walls, weighted by their distance to the graph, "
+        "the graph as a prior; started anywhere it is at least as accurate as the better of PDR only and the "
+        "surface filter on every real walk measured (docs/evaluation.md, docs/filter.md).",
         "POI resets (§V.3.5): turns of the PDR heading are matched only to a map corner of the same angle and "
         "side; they find the corners of real walks, but on the HCU floor plans resets at those corners made the "
         "replay worse, the map's corners lying 2–6 m from where walkers turn (docs/motion.md, Corners).",
