@@ -97,10 +97,13 @@ class LoopFilter:
     def __init__(self, ga, params, n, seed):
         self.uniform = params.branch_proposal == "uniform"
         # Python lists: element access is cheaper than on numpy arrays, which is fair to the loop
-        self.g = SimpleNamespace(**{k: getattr(ga, k).tolist() for k in (
-            "length", "seg_a", "seg_b", "azimuth", "sigma_heading", "indptr", "indices", "ax", "ay", "edge_row")})
-        self.g.ux = ((ga.bx - ga.ax) / np.maximum(ga.length, 1e-12)).tolist()
-        self.g.uy = ((ga.by - ga.ay) / np.maximum(ga.length, 1e-12)).tolist()
+        s, adj = ga.segments, ga.adjacency
+        self.g = SimpleNamespace(length=s.length.tolist(), seg_a=s.a.tolist(), seg_b=s.b.tolist(),
+                                 azimuth=s.azimuth.tolist(), sigma_heading=s.sigma_heading.tolist(),
+                                 indptr=adj.indptr.tolist(), indices=adj.indices.tolist(), ax=s.ax.tolist(),
+                                 ay=s.ay.tolist(), edge_row=s.edge_row.tolist(),
+                                 ux=((s.bx - s.ax) / np.maximum(s.length, 1e-12)).tolist(),
+                                 uy=((s.by - s.ay) / np.maximum(s.length, 1e-12)).tolist())
         self.p, self.n = params, n
         self.rng = np.random.default_rng(seed)
         self.r = __import__("random").Random(seed)
@@ -320,8 +323,8 @@ def main():
         graph = grid_graph(40, 25, spacing=2.0)
         label = "synthetic square mesh 40×25 cells of 2 m"
     ga = GraphArrays.from_navgraph(graph)
-    x0, y0 = ga.node_xy[0]
-    xmax, ymax = ga.node_xy.max(axis=0)
+    x0, y0 = ga.nodes.xy[0]
+    xmax, ymax = ga.nodes.xy.max(axis=0)
     path = [(x0, y0), (x0 + 0.8 * (xmax - x0), y0), (x0 + 0.8 * (xmax - x0), y0 + 0.8 * (ymax - y0)), (x0, y0)]
     steps, _, _ = walk(path, heading_noise=np.radians(4), rng=np.random.default_rng(3))
     steps = type(steps)(*(getattr(steps, f)[:args.steps] for f in ("t", "length", "frequency", "heading",

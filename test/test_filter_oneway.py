@@ -56,10 +56,10 @@ def test_particles_never_ride_an_up_escalator_down():
 
 def test_the_prior_changes_nothing_without_one_way_edges():
     two_way = GraphArrays.from_navgraph(station(0))
-    assert not two_way.has_oneway and not two_way.bundle_against.any() and not two_way.node_oneway.any()
+    assert not two_way.has_oneway and not two_way.bundles.against.any() and not two_way.nodes.oneway.any()
     up = GraphArrays.from_navgraph(station(1))
     # the escalator's top (level 1) and its inner vertex refuse the way down; its foot does not
-    refusing = sorted(np.round(up.node_xy[up.node_oneway, 0] - X0).tolist())
+    refusing = sorted(np.round(up.nodes.xy[up.nodes.oneway, 0] - X0).tolist())
     assert refusing == [15.0, 20.0]
 
 

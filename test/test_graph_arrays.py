@@ -41,8 +41,8 @@ def test_parts_hold_the_known_values_of_a_small_graph():
     assert ga.chains.length.tolist() == [10.0, 5.0]
     assert ga.chains.of_segment.tolist() == [0, 0, 1]
     assert ga.bundles.degree.tolist() == [1, 2, 1, 2]
-    # the flat names the filter reads are the parts' arrays, not copies
-    assert ga.seg_a is ga.segments.a and ga.chain_lo is ga.chains.lo and ga.bundle_ptr is ga.bundles.ptr
+    # no flat alias beside the parts: one name for each array
+    assert not hasattr(ga, "seg_a") and not hasattr(ga, "bundle_ptr")
 
 
 def test_within_and_project_return_named_tuples_in_one_order():

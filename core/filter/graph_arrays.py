@@ -15,7 +15,6 @@ nodes; extra nodes follow.  Levels are interpolated along vertical
 
 from dataclasses import dataclass
 from functools import cached_property
-from operator import attrgetter
 from typing import NamedTuple
 
 import numpy as np
@@ -359,33 +358,6 @@ class GraphArrays:
         lo = np.minimum(level_a, level_b) - tolerance
         hi = np.maximum(level_a, level_b) + tolerance
         return (level >= lo) & (level <= hi)
-
-
-# Flat names read by the filter modules (graph_filter.py, surface_filter.py, motion/detection.py), their tests and
-# bench/particle_filter.py: read-only views of the parts, so that those modules (being rewritten in parallel as
-# filter steps) read the declared parts without a line changed; new code reads the parts.
-_FLAT_NAMES = {
-    "node_xy": "nodes.xy", "node_level": "nodes.level", "degree": "nodes.degree",
-    "node_vertical": "nodes.vertical", "node_oneway": "nodes.oneway",
-    "seg_a": "segments.a", "seg_b": "segments.b", "ax": "segments.ax", "ay": "segments.ay", "bx": "segments.bx",
-    "by": "segments.by", "length": "segments.length", "length32": "segments.length32",
-    "azimuth": "segments.azimuth", "level_a": "segments.level_a", "level_b": "segments.level_b",
-    "sigma_heading": "segments.sigma_heading", "sigma_pos": "segments.sigma_pos", "vertical": "segments.vertical",
-    "seg_oneway": "segments.oneway", "edge_row": "segments.edge_row", "edge_id": "segments.edge_id",
-    "indptr": "adjacency.indptr", "indices": "adjacency.indices",
-    "end_slot": "ends.slot", "end_branching": "ends.branching", "end_bundle": "ends.bundle", "end_rank": "ends.rank",
-    "chain_seg": "chains.segments", "chain_cum": "chains.start", "chain_top": "chains.top", "chain_lo": "chains.lo",
-    "chain_hi": "chains.hi", "chain_len": "chains.length", "chain_arrival": "chains.arrival",
-    "chain_node": "chains.node", "seg_chain": "chains.of_segment", "seg_pos": "chains.position",
-    "seg_fwd": "chains.forward",
-    "bundle_ptr": "bundles.ptr", "bundle_degree": "bundles.degree", "bundle_count": "bundles.count",
-    "bundle_log_count": "bundles.log_count", "bundle_log_count_less1": "bundles.log_count_less1",
-    "bundle_start": "bundles.start", "bundle_members": "bundles.members", "bundle_against": "bundles.against",
-    "bundle_leave_var": "bundles.leave_var", "bundle_level_dir": "bundles.level_dir",
-    "bundle_away_below": "bundles.away_below",
-}
-for _flat, _path in _FLAT_NAMES.items():
-    setattr(GraphArrays, _flat, property(attrgetter(_path), doc=f"``{_path}``"))
 
 
 def _edge_vertices(graph, j):

@@ -146,7 +146,7 @@ class GraphPrior:
         self.cell = [np.flatnonzero(places.level == lv) for lv in self.levels]
         self.trees = [cKDTree(xy) for xy in self.xy]
         first = places.entry_seg[places.entry_ptr[:-1]]  # a segment passing through each cell
-        self.cell_edge = np.asarray(arrays.edge_id)[first]
+        self.cell_edge = np.asarray(arrays.segments.edge_id)[first]
 
     def _tree(self, level):
         j = int(np.argmin(np.abs(self.levels - level))) if self.levels.size else -1
