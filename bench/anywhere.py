@@ -20,7 +20,7 @@ def start_indices(times, every, min_steps, since=-np.inf, eval_times=None, min_e
 
 
 def slice_steps(steps, start):
-    """The :class:`~pednav.core.trace.Steps` from index ``start`` on (a walk started there): every per-step
+    """The :class:`~pednav.core.traces.model.Steps` from index ``start`` on (a walk started there): every per-step
     array is cut, the scalars and a copy of ``meta`` (its vertical segments are in time) are kept."""
     return steps.select(np.arange(len(steps)) >= start)
 

@@ -92,7 +92,7 @@ def as_turns(cands, keep):
 
 
 def reference_positions(trace, crs):
-    from pednav.core.evaluate import MetricReference
+    from pednav.core.trajectory_evaluation import MetricReference
 
     ref = MetricReference.from_reference(trace.reference, crs)
 
@@ -161,9 +161,9 @@ def replay_errors(trace, steps, height, site, params, seeds, particles, model, e
     start error per axis; the replay starts there)."""
     from anywhere import slice_steps, start_error, start_indices
 
-    from pednav.core.evaluate import MetricReference
     from pednav.core.motion.detection import replay_observer
     from pednav.core.replay import ReplayConfig, run_replay
+    from pednav.core.trajectory_evaluation import MetricReference
 
     graph, pois = site
     ref = MetricReference.from_reference(trace.reference, graph.crs)

@@ -15,7 +15,7 @@ import shapely
 from _paths import DATA  # the bench bootstrap: pednav (this checkout) on sys.path
 from scipy.spatial import cKDTree
 
-from pednav.core.features import read_ogr  # noqa: E402
+from pednav.core.feature_sets import read_ogr  # noqa: E402
 from pednav.core.graphs.centerline import build_centerline_graph  # noqa: E402
 from pednav.core.graphs.common import grow  # noqa: E402
 from pednav.core.graphs.mesh import build_mesh_graph, grid_points  # noqa: E402

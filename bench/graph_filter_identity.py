@@ -16,7 +16,7 @@ import numpy as np
 
 from pednav.core.filter.synthetic import graph_from_lines, walk  # noqa: E402
 from pednav.core.replay import ReplayConfig, run_replay  # noqa: E402
-from pednav.core.trace import Reference  # noqa: E402
+from pednav.core.traces.model import Reference  # noqa: E402
 
 SEEDS = (1, 2, 3)
 X0, Y0 = 500000.0, 5930000.0

@@ -19,7 +19,7 @@ import numpy as np
 
 
 def synthetic_trace(minutes, rate, seed=0):
-    from pednav.core.trace import SensorSeries, Trace
+    from pednav.core.traces.model import SensorSeries, Trace
 
     rng = np.random.default_rng(seed)
     t = np.arange(0, minutes * 60.0, 1.0 / rate)
@@ -41,7 +41,7 @@ def main():
     ap.add_argument("--rate", type=float, default=200.0)
     ap.add_argument("--hop", type=float, default=0.5)
     args = ap.parse_args()
-    from pednav.core.motion.features import compute_channels, sliding_windows, window_features
+    from pednav.core.motion.descriptors import compute_channels, sliding_windows, window_features
 
     trace = synthetic_trace(args.minutes, args.rate)
     print(f"trace: {args.minutes:g} min at {args.rate:g} Hz = {len(trace.acc)} IMU samples, all 4 sensors")

@@ -86,7 +86,7 @@ def run_pair(pair, S, dataset, augmented, seed, trees, grouping="auto"):
     from sklearn.base import clone
 
     from pednav.core.motion.classifiers import make_pipeline
-    from pednav.core.motion.evaluation import cross_validate, score
+    from pednav.core.motion.validation import cross_validate, score
 
     sel, clf = pair.split("-")
     pipe = make_pipeline(sel, clf, seed, trees)
@@ -156,7 +156,7 @@ def main():
     if args.splits:
         return fixed_splits(args)
     from pednav.core.motion.datasets import class_counts
-    from pednav.core.motion.features import ATTITUDE_CHANNELS
+    from pednav.core.motion.descriptors import ATTITUDE_CHANNELS
     from pednav.core.motion.samples import build_samples
     from pednav.core.motion.training import augment, shift_pressure
 

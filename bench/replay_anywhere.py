@@ -54,12 +54,12 @@ from pednav.bench.anywhere import (  # noqa: E402
     summarise,
 )
 from pednav.core.errors import InputError  # noqa: E402
-from pednav.core.evaluate import MetricReference, error_stats, evaluate  # noqa: E402
 from pednav.core.filter.common import barometric_levels  # noqa: E402
 from pednav.core.filter.params import FilterParams  # noqa: E402
 from pednav.core.replay import ReplayConfig, metric_graph, replay_steps, run_replay  # noqa: E402
-from pednav.core.trace import dead_reckon  # noqa: E402
 from pednav.core.traces import load_trace  # noqa: E402
+from pednav.core.traces.model import dead_reckon  # noqa: E402
+from pednav.core.trajectory_evaluation import MetricReference, error_stats, evaluate  # noqa: E402
 
 DATA = realdata.DATA
 IPIN = DATA / "ipin2023-track3-nuremberg"

@@ -27,7 +27,7 @@ if "pednav" not in sys.modules:  # run as a script, not imported: bench/_paths.p
 import shapely  # noqa: E402
 from shapely.geometry import shape  # noqa: E402
 
-from pednav.core.features import Feature, FeatureSet, read_ogr  # noqa: E402
+from pednav.core.feature_sets import Feature, FeatureSet, read_ogr  # noqa: E402
 from pednav.core.pdr import run_pdr  # noqa: E402
 from pednav.core.replay import ReplayConfig, run_replay  # noqa: E402
 from pednav.core.traces import load_trace  # noqa: E402

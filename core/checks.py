@@ -9,7 +9,7 @@ import shapely
 
 from .crs import parse_crs
 from .errors import InputError
-from .features import parse_hstore
+from .feature_sets import parse_hstore
 
 NAVIGATION_TAGS = ("indoor", "level", "repeat_on", "door", "entrance", "highway", "stairs", "elevator",
                    "building", "footway", "sidewalk", "width", "incline", "kerb", "surface", "conveying",

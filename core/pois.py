@@ -24,7 +24,7 @@ from shapely.geometry import Point
 
 from .angles import azimuth_deg
 from .errors import InputError
-from .features import Feature, FeatureSet
+from .feature_sets import Feature, FeatureSet
 from .graphs.common import scene_centre, vertical_links
 
 POI_FIELDS = [("poi_id", str), ("type", str), ("level", float), ("source", str), ("x", float), ("y", float),

@@ -22,7 +22,6 @@ from pyproj import Transformer
 from .angles import azimuth_deg
 from .crs import LocalFrame, parse_crs
 from .errors import InputError
-from .evaluate import MetricReference, check_overlap, error_stats, errors_at_steps, evaluate
 from .filter.common import GnssObservations, barometric_levels
 from .filter.graph_arrays import GraphArrays
 from .filter.graph_filter import GraphParticleFilter
@@ -34,7 +33,8 @@ from .pdr import PdrParams
 from .progress import no_progress, sub_progress
 from .sizes import check_particle_size
 from .start import Start, check_start_level, choose_start, fix_accuracy, start_level_on_map, start_time_of, steps_from
-from .trace import dead_reckon
+from .traces.model import dead_reckon
+from .trajectory_evaluation import MetricReference, check_overlap, error_stats, errors_at_steps, evaluate
 
 LOG = get_logger("replay")
 MODELS = ("auto", "graph", "map")  # ReplayConfig.model
@@ -132,7 +132,7 @@ class ReplayResult:
     reference_xy: Optional[np.ndarray] = None  # (n, 2) reference at the step times (NaN outside its span)
     reference_level: Optional[np.ndarray] = None
     error: dict = field(default_factory=dict)  # run name → per-step planimetric error (n,)
-    stats: dict = field(default_factory=dict)  # run name → statistics (see core.evaluate.error_stats)
+    stats: dict = field(default_factory=dict)  # run name → statistics (see core.trajectory_evaluation.error_stats)
 
     def __len__(self):
         return len(self.t)
@@ -217,17 +217,17 @@ def levels_on_map(steps, graph, start_level):
 
 def run_replay(trace, graph, config=None, reference=None, start=None, observer=None, walkable=None,
                progress=None, steps=None, start_sigma=None, start_time=None, crs=None, start_level=None):
-    """Replay ``trace`` on ``graph`` (a :class:`~pednav.core.navgraph.NavGraph`, or None: the PDR baseline
+    """Replay ``trace`` on ``graph`` (a :class:`~pednav.core.graphs.navgraph.NavGraph`, or None: the PDR baseline
     alone, with the surface filter when ``walkable`` is given).
 
-    ``reference``: a :class:`~pednav.core.trace.Reference` (default: ``trace.reference``);
+    ``reference``: a :class:`~pednav.core.traces.model.Reference` (default: ``trace.reference``);
     ``start``: (x, y[, level]) in the graph's CRS (without a graph: ``crs``, default :func:`replay_crs`);
     ``start_level``: the start level when ``start`` gives none (START_LEVEL without a START point);
     ``start_sigma`` its uncertainty (m), ``start_time`` (s, trace clock) the start time: see
     :mod:`pednav.core.start` for the order of start sources and the steps left out before the start time;
     ``observer``: position observations hook (:class:`~pednav.core.filter.observations.Observer`);
     ``walkable``: level → polygon(s), or (geometry, level) pairs, or a FeatureSet with a ``level`` field, for
-    the surface-filter baseline; ``steps``: precomputed :class:`~pednav.core.trace.Steps` (default:
+    the surface-filter baseline; ``steps``: precomputed :class:`~pednav.core.traces.model.Steps` (default:
     ``run_pdr(trace, height)``). ``progress(fraction)`` may raise CancelledError."""
     config = config or ReplayConfig()
     progress = progress or no_progress

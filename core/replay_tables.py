@@ -16,7 +16,7 @@ compared field by field.  Tables (field types: int, float, str, bool, ``"datetim
 - ``tracks``  one line per run, ``kind`` = filtered / pdr / surface / reference, with its error statistics;
 - ``detections``  POI detections (accepted and rejected), when the replay made any;
 - ``errors``  no geometry, one row per step: the error of every run and both levels;
-- ``statistics``  no geometry, one row per run: the statistics of ``core.evaluate.STAT_KEYS``.
+- ``statistics``  no geometry, one row per run: the statistics of ``core.trajectory_evaluation.STAT_KEYS``.
 
 Coordinates are in the replay's metric CRS unless ``to_output(x, y)`` reprojects them (lengths and
 errors stay in metres).  NaN values are written as NULL by the writers.
@@ -29,9 +29,9 @@ from datetime import datetime, timezone
 import numpy as np
 from shapely.geometry import LineString, Point
 
-from .evaluate import STAT_FIELDS
-from .features import Feature
+from .feature_sets import Feature
 from .motion.detection import DETECTION_FIELDS, detection_records
+from .trajectory_evaluation import STAT_FIELDS
 
 #: Base of the ``datetime`` fields when the trace has no absolute time (``meta["t0_unix"]``).
 DEFAULT_T0_UNIX = 946_684_800.0  # 2000-01-01T00:00:00Z

@@ -17,8 +17,8 @@ from datetime import datetime, timezone
 import numpy as np
 import shapely
 
-from .evaluate import STAT_KEYS
 from .palette import palette, run_colour
+from .trajectory_evaluation import STAT_KEYS
 
 DETECTION_COLUMNS = (("t", "time (s)"), ("cls", "class"), ("poi_type", "POI type"), ("rho", "ρ"),
                      ("poi_id", "POI found"), ("distance", "distance (m)"), ("accepted", "accepted"),
@@ -42,7 +42,7 @@ class TraceReport:
     name: str
     runs: dict  # run name → (t, x, y, level)
     errors: dict = field(default_factory=dict)  # run name → (t, error) arrays, NaN where not evaluated
-    stats: dict = field(default_factory=dict)  # run name → statistics (core.evaluate.error_stats)
+    stats: dict = field(default_factory=dict)  # run name → statistics (core.trajectory_evaluation.error_stats)
     series: dict = field(default_factory=dict)  # "k", "beta" → (t, values)
     reference: tuple = None  # (x, y) or (x, y, level) of the reference, or None
     notes: list = field(default_factory=list)

@@ -29,7 +29,7 @@ from .errors import InputError
 from .levels import parse_levels
 from .pdr import PdrParams
 from .sizes import check_simulation_size
-from .trace import GnssFixes, Reference, SensorSeries, Trace
+from .traces.model import GnssFixes, Reference, SensorSeries, Trace
 
 G = 9.80665
 KINDS = ("walk", "stairs", "elevator")

@@ -18,7 +18,7 @@ Start position, the first of these that exists:
 4. for the PDR alone, the origin of a local frame (``allow_origin``); the replay raises ``InputError``.
 
 Start level: START_LEVEL when given, else the reference's level at the start time (whatever the position's
-source) when the reference's levels are absolute (see :attr:`~pednav.core.trace.Reference.levels_relative`),
+source) when the reference's levels are absolute (see :attr:`~pednav.core.traces.model.Reference.levels_relative`),
 else the level of the map at the start point when that is unambiguous (:func:`start_level_on_map`), else the
 reference's relative level when the map has that level there, else unknown (each particle takes its edge's).
 """
@@ -96,7 +96,7 @@ def gnss_start_fix(gnss, accuracy, t_first, window):
 def choose_start(steps_t, start=None, start_level=np.nan, start_sigma=None, reference=None, gnss=None,
                  gnss_accuracy=None, t0=np.nan, gnss_init_window=5.0, allow_origin=False):
     """The :class:`Start` (see the module's order of sources). ``start``: (x, y) in the metric CRS;
-    ``reference``: a :class:`~pednav.core.evaluate.MetricReference`; ``gnss``: GnssObservations in that CRS
+    ``reference``: a :class:`~pednav.core.trajectory_evaluation.MetricReference`; ``gnss``: GnssObservations in that CRS
     and ``gnss_accuracy`` the fixes' reported accuracy (m, NaN unknown: see :func:`fix_accuracy`);
     ``t0``: the start time (:func:`start_time_of`); ``steps_t``: the step times from ``t0`` on."""
     level = float(start_level) if start_level is not None and np.isfinite(start_level) else np.nan

@@ -139,7 +139,7 @@ def load_geopackage(path, group_name, layer_names=None, project=None):
     root = project.layerTreeRoot()
     group = root.insertGroup(0, group_name)
     if layer_names is None:
-        from ..core.features import ogr_layer_names
+        from ..core.feature_sets import ogr_layer_names
 
         layer_names = ogr_layer_names(path)
     order = [n for n in ("detections", "trajectory", "reference", "pdr", "tracks", "errors", "statistics")

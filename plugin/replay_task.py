@@ -79,7 +79,7 @@ def _reference(job, trace):
 
 def execute(job, progress, is_cancelled=lambda: False):
     """Run one replay (in any thread) and write its GeoPackage; returns a :class:`ReplayOutcome`."""
-    from ..core.navgraph import NavGraph
+    from ..core.graphs.navgraph import NavGraph
     from ..core.replay import metric_graph, replay_steps, run_replay
     from ..core.traces import load_trace
 

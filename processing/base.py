@@ -2,7 +2,7 @@
 progress/cancellation, data safety (inputs never overwritten, file outputs
 staged and renamed into place only when the whole run succeeded, see
 docs/data_safety.md) and conversion between QGIS features and the plain
-records of :mod:`pednav.core.features`.  No algorithm logic lives here."""
+records of :mod:`pednav.core.feature_sets`.  No algorithm logic lives here."""
 
 import html
 import math
@@ -40,7 +40,7 @@ from qgis.PyQt.QtGui import QIcon
 
 from ..core.crs import check_coordinates_fit
 from ..core.errors import CancelledError, InputError, PedNavError
-from ..core.features import Feature, FeatureSet
+from ..core.feature_sets import Feature, FeatureSet
 from ..core.log import get_logger
 from ..plugin.metadata import plugin_metadata
 from .postprocess import style_when_loaded

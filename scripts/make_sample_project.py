@@ -135,7 +135,7 @@ def _add(project, group, layer, style=None, visible=True):
 def _add_layers(project):
     """The groups of the sample project: the walks (reference, GNSS), the POIs, the portal graph, the site
     (portals, scenes, and buildings and road of campus.osm for context)."""
-    from pednav.core.features import ogr_layer_names
+    from pednav.core.feature_sets import ogr_layer_names
 
     root = project.layerTreeRoot()
     walks = root.addGroup("Sample walks")

@@ -4,8 +4,8 @@ import numpy as np
 import pytest
 from qgis.core import QgsFeature, QgsGeometry, QgsPointXY, QgsProcessingException, QgsVectorLayer
 
-from pednav.core.features import read_ogr
-from pednav.core.navgraph import NavGraph
+from pednav.core.feature_sets import read_ogr
+from pednav.core.graphs.navgraph import NavGraph
 
 MAP_ALGS = ("importosm", "importcad", "importplan", "buildportalgraph", "buildcenterlinegraph", "buildmeshgraph",
             "extractpois", "planroute")

@@ -119,7 +119,7 @@ def test_importplan_takes_one_layer_per_floor_with_levels_from_their_names(run_a
     from qgis.core import QgsProcessingException
 
     from pednav.bench.bad_inputs import PLAN, plan
-    from pednav.core.features import read_ogr
+    from pednav.core.feature_sets import read_ogr
 
     paths = [plan(tmp_path, PLAN, name=name) for name in ("PlanEG", "Plan1OG")]
     res = run_alg("importplan", {"INPUT": paths, "OUTPUT_SCENES": str(tmp_path / "scenes.gpkg"),
@@ -156,7 +156,7 @@ def test_role_map_star_and_a_map_without_doors(run_alg, tmp_path):
     from osgeo import ogr
 
     from pednav.bench.bad_inputs import polygon_wkt, write_layer
-    from pednav.core.features import read_ogr
+    from pednav.core.feature_sets import read_ogr
 
     mall = write_layer(tmp_path / "mall.gpkg", ogr.wkbPolygon, "EPSG:32632", [("type", str)],
                        [(polygon_wkt([(0, 0), (40, 0), (40, 20), (0, 20)]), {"type": "floor"}),

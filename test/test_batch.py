@@ -27,9 +27,9 @@ from pednav.core.batch import (
 from pednav.core.batch.__main__ import main as batch_cli
 from pednav.core.batch.engine import Task, TaskQueue, TaskResult
 from pednav.core.errors import CancelledError, InputError
-from pednav.core.features import read_ogr
+from pednav.core.feature_sets import read_ogr
 from pednav.core.filter.synthetic import grid_graph
-from pednav.core.navgraph import NavGraph
+from pednav.core.graphs.navgraph import NavGraph
 from pednav.core.replay import ReplayConfig, run_replay
 from pednav.core.simulate import RoutePart, simulate_walk
 from pednav.core.traces import load_trace, write_pednav_csv

@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 
 from pednav.bench.anywhere import cell, leave_one_out, slice_steps, start_error, start_indices, summarise
-from pednav.core.trace import Steps
+from pednav.core.traces.model import Steps
 
 
 def test_starts_every_n_steps_from_the_reference_start_leaving_enough_steps():

@@ -12,7 +12,7 @@ from shapely.geometry import Point, Polygon
 from pednav.core.angles import azimuth, azimuth_deg, circular_mean, heading_vector, wrap_angle
 from pednav.core.crs import LocalFrame, parse_crs, utm_crs_for_lonlat
 from pednav.core.errors import InputError, InternalError, PedNavError
-from pednav.core.features import Feature, FeatureSet, parse_hstore
+from pednav.core.feature_sets import Feature, FeatureSet, parse_hstore
 from pednav.core.levels import format_levels, parse_levels
 
 CORE = Path(__file__).resolve().parent.parent / "core"

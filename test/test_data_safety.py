@@ -24,7 +24,7 @@ from qgis.core import (
 )
 from shapely.geometry import Point
 
-from pednav.core.features import Feature
+from pednav.core.feature_sets import Feature
 from pednav.processing.base import (
     REPLACE,
     PedNavAlgorithm,

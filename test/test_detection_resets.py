@@ -17,7 +17,7 @@ from pednav.core.motion.detection import (
     POIObserver,
     check_vertical_speed,
 )
-from pednav.core.trace import SensorSeries, Steps
+from pednav.core.traces.model import SensorSeries, Steps
 
 X0, Y0 = 500000.0, 5930000.0
 PATH = [(X0, Y0), (X0 + 60, Y0), (X0 + 60, Y0 + 40), (X0, Y0 + 40)]

@@ -4,9 +4,9 @@ import numpy as np
 import pytest
 
 from pednav.core.errors import InputError
-from pednav.core.evaluate import MetricReference, error_stats, evaluate, evaluate_runs
 from pednav.core.report import TraceReport, html_report
-from pednav.core.trace import Reference
+from pednav.core.traces.model import Reference
+from pednav.core.trajectory_evaluation import MetricReference, error_stats, evaluate, evaluate_runs
 
 UTM = "EPSG:32632"
 

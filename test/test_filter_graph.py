@@ -11,7 +11,7 @@ from pednav.core.filter.graph_filter import GraphParticleFilter
 from pednav.core.filter.observations import PositionObservation
 from pednav.core.filter.params import FilterParams
 from pednav.core.filter.synthetic import graph_from_lines, walk
-from pednav.core.trace import GnssFixes, Steps
+from pednav.core.traces.model import GnssFixes, Steps
 
 X0, Y0 = 500000.0, 5930000.0
 UTM = "EPSG:32632"

@@ -19,7 +19,7 @@ from pednav.core.filter.params import FilterParams
 from pednav.core.filter.surface_filter import GraphPrior, SurfaceParticleFilter, walkable_by_level
 from pednav.core.filter.synthetic import graph_from_lines, walk
 from pednav.core.replay import PER_STEP_FIELDS, ReplayConfig, run_replay
-from pednav.core.trace import Reference
+from pednav.core.traces.model import Reference
 
 X0, Y0 = 500000.0, 5930000.0
 UTM = "EPSG:32632"

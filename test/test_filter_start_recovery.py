@@ -124,7 +124,7 @@ def test_a_recovery_at_a_level_change_keeps_the_change():
     from pednav.core.filter.graph_filter import GraphParticleFilter
     from pednav.core.filter.params import FilterParams
     from pednav.core.filter.synthetic import graph_from_lines
-    from pednav.core.trace import Steps
+    from pednav.core.traces.model import Steps
 
     x0, y0 = 500000.0, 5930000.0
     a, b = (x0, y0), (x0 + 40, y0)
@@ -148,7 +148,7 @@ def lift_ride_on_a_wrong_level(seed):
     """The walker rides a lift 1 → 4 at x = 30 m and walks north on level 4; the filter was told level 0 (a start
     mid-stairs, levels by waypoint heights): level 0's corridor runs on below to another lift 0 ↔ 4, 15 m further
     (the HCU Zero2four failure, docs/filter.md).  Returns (records, truth, steps before the ride)."""
-    from pednav.core.trace import Steps
+    from pednav.core.traces.model import Steps
 
     lines = [[(X0, Y0), (X0 + 30, Y0)], [(X0 + 30, Y0), (X0 + 30, Y0)], [(X0 + 30, Y0), (X0 + 30, Y0 + 30)],
              [(X0 - 5, Y0), (X0 + 42, Y0)], [(X0 + 42, Y0), (X0 + 42, Y0)], [(X0 + 42, Y0), (X0 + 90, Y0)]]

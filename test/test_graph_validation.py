@@ -7,9 +7,9 @@ from pyproj import Transformer
 from shapely.geometry import LineString, Point, box
 
 from pednav.core.errors import InputError
-from pednav.core.features import Feature, FeatureSet
+from pednav.core.feature_sets import Feature, FeatureSet
+from pednav.core.graphs.navgraph import NavGraph
 from pednav.core.maps.scenes import scene_set_from_features
-from pednav.core.navgraph import NavGraph
 
 UTM = "EPSG:25832"
 X0, Y0 = 566000.0, 5932000.0

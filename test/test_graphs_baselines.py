@@ -9,10 +9,10 @@ from pednav.core.crs import LocalFrame
 from pednav.core.errors import InputError
 from pednav.core.graphs.centerline import build_centerline_graph, skeleton
 from pednav.core.graphs.mesh import build_mesh_graph, grid_points
+from pednav.core.graphs.navgraph import EDGE_FIELDS, NavGraph
 from pednav.core.graphs.portal import build_portal_graph
 from pednav.core.graphs.validate import check_graph
 from pednav.core.maps.scenes import Portal, Scene, SceneSet
-from pednav.core.navgraph import EDGE_FIELDS, NavGraph
 from pednav.core.profiles import load_profiles
 
 FRAME = LocalFrame.for_data("EPSG:32632", [500000.0], [5000000.0])

@@ -10,10 +10,10 @@ from shapely.geometry import LineString, Point, Polygon, box
 
 from pednav.core.crs import LocalFrame
 from pednav.core.graphs.common import ScenePaths
+from pednav.core.graphs.navgraph import NavGraph
 from pednav.core.graphs.portal import COVER_RADIUS, build_portal_graph
 from pednav.core.graphs.validate import check_graph
 from pednav.core.maps.scenes import Portal, Scene, SceneSet
-from pednav.core.navgraph import NavGraph
 from pednav.core.profiles import load_profiles
 
 FRAME = LocalFrame.for_data("EPSG:32632", [500000.0], [5000000.0])

@@ -10,8 +10,6 @@ import pytest
 
 SCRIPT = Path(__file__).resolve().parent.parent / "scripts" / "qgis-process"
 
-#: Algorithms whose advanced labels are core/filter/params.py's PARAMETER_HELP (checked there, not here).
-FILTER_PARAMETER_ALGS = {"pednav:replay"}
 #: The help before METHOD, as qgis_process prints it, stays under this many characters: about 300 words, one
 #: screen of the dialog's help panel (the longest, PDR, Train motion model and Replay a walk once rewritten,
 #: are about 1,970).
@@ -81,12 +79,10 @@ def raw_label_words(description):
 def test_parameter_labels_are_words(provider):
     from pednav.core.filter.params import PARAMETER_HELP
 
-    owned_elsewhere = {name.upper() for name in PARAMETER_HELP}  # core/filter/params.py's labels
-    raw = []
+    raw = [f"{name}: {label!r}: {why}" for name, (label, _) in PARAMETER_HELP.items()
+           if (why := raw_label_words(label))]
     for alg in algorithms(provider):
         for definition in alg.parameterDefinitions():
-            if alg.id() in FILTER_PARAMETER_ALGS and definition.name() in owned_elsewhere:
-                continue
             why = raw_label_words(definition.description())
             if why:
                 raw.append(f"{alg.id()} {definition.name()}: {definition.description()!r}: {why}")

@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 
 from pednav.core.errors import InputError
-from pednav.core.features import read_ogr
+from pednav.core.feature_sets import read_ogr
 from pednav.core.graphs.portal import build_portal_graph
 from pednav.core.graphs.validate import check_graph
 from pednav.core.maps.osm import WAY_WIDTHS, read_osm, scenes_from_osm

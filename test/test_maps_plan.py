@@ -10,7 +10,7 @@ import shapely
 from shapely.geometry import Polygon, box, shape
 
 from pednav.core.errors import InputError
-from pednav.core.features import Feature, FeatureSet, read_ogr
+from pednav.core.feature_sets import Feature, FeatureSet, read_ogr
 from pednav.core.graphs.portal import build_portal_graph
 from pednav.core.graphs.validate import check_graph
 from pednav.core.maps.plan import DEFAULT_ROLES, parse_role_map, role_of, scenes_from_plan

@@ -17,7 +17,7 @@ import pytest
 from pednav.core.errors import InputError
 from pednav.core.motion import CLASSES
 from pednav.core.motion.classifiers import make_pipeline
-from pednav.core.motion.features import FeatureDefinition
+from pednav.core.motion.descriptors import FeatureDefinition
 from pednav.core.motion.model import MotionModel, load_model, save_model
 
 REPO = Path(__file__).resolve().parent.parent

@@ -6,9 +6,8 @@ import shapely
 from shapely.geometry import Point, box
 
 from pednav.core.errors import InputError
-from pednav.core.motion import features as feat
+from pednav.core.motion import descriptors as feat
 from pednav.core.motion.datasets import LabelledTrace
-from pednav.core.motion.evaluation import merge_classes, score
 from pednav.core.motion.labels import (
     LabelSegment,
     derive_labels,
@@ -18,7 +17,8 @@ from pednav.core.motion.labels import (
 )
 from pednav.core.motion.samples import build_samples, choose_channels
 from pednav.core.motion.selection import DropConstantDuplicates, FisherSelector, PCASelector, fisher_scores
-from pednav.core.trace import Reference, SensorSeries, Trace
+from pednav.core.motion.validation import merge_classes, score
+from pednav.core.traces.model import Reference, SensorSeries, Trace
 
 RATE = 100.0
 

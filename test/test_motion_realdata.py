@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 
 from pednav.core.motion import datasets
-from pednav.core.motion.features import available_channels
+from pednav.core.motion.descriptors import available_channels
 from pednav.core.motion.training import train_model
 
 pytestmark = pytest.mark.realdata

@@ -6,14 +6,14 @@ import pytest
 from scipy.spatial.transform import Rotation
 
 from pednav.core.errors import InputError
-from pednav.core.motion import features as feat
+from pednav.core.motion import descriptors as feat
 from pednav.core.motion.classifiers import make_pipeline
 from pednav.core.motion.datasets import LabelledTrace
-from pednav.core.motion.evaluation import cross_validate, cv_groups
 from pednav.core.motion.labels import LabelSegment
 from pednav.core.motion.samples import build_samples
 from pednav.core.motion.training import augment
-from pednav.core.trace import SensorSeries, Trace
+from pednav.core.motion.validation import cross_validate, cv_groups
+from pednav.core.traces.model import SensorSeries, Trace
 
 RATE = 50.0
 

@@ -146,7 +146,7 @@ def test_doorless_rooms_get_an_inferred_opening_onto_the_corridor():
 
 
 def test_headless_chain_keeps_escalator_direction_and_walking_order(run_alg, tmp_path):
-    from pednav.core.features import read_ogr
+    from pednav.core.feature_sets import read_ogr
 
     def lonlat(x, y):
         return f"{LON0 + x * M / np.cos(np.radians(LAT0)):.9f},{LAT0 + y * M:.9f} [EPSG:4326]"

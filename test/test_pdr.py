@@ -9,7 +9,7 @@ from pednav.core.pdr import PdrParams, run_pdr
 from pednav.core.pdr.attitude import heading_filter
 from pednav.core.pdr.steps import detect_steps, step_frequency, step_length
 from pednav.core.pdr.vertical import smooth_height, vertical_segments
-from pednav.core.trace import SensorSeries, Trace
+from pednav.core.traces.model import SensorSeries, Trace
 
 FS = 100.0
 P = PdrParams()

@@ -8,9 +8,9 @@ import numpy as np
 import pytest
 
 from pednav.core.pdr import PdrParams, run_pdr
-from pednav.core.pdr.evaluate import reference_errors
-from pednav.core.trace import dead_reckon
+from pednav.core.pdr.reference_errors import reference_errors
 from pednav.core.traces import load_trace
+from pednav.core.traces.model import dead_reckon
 
 pytestmark = pytest.mark.realdata
 

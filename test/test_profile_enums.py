@@ -36,7 +36,7 @@ def test_qgis_process_takes_profile_names_as_before(tmp_path):
                            "PROFILE=wheelchair,stroller", f"OUTPUT_NODES={tmp_path / 'nodes.gpkg'}",
                            f"OUTPUT_EDGES={edges}"], capture_output=True, text=True, timeout=300, env=env)
     assert done.returncode == 0, done.stdout[-2000:] + done.stderr[-2000:]
-    from pednav.core.features import read_ogr
+    from pednav.core.feature_sets import read_ogr
 
     fields = set(read_ogr(edges).features[0].attributes)
     assert {"cost_wheelchair", "cost_stroller"} <= fields and "cost_pedestrian" not in fields

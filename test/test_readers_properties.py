@@ -39,7 +39,7 @@ VALID = _valid_files()
 
 
 def _pednav_single():
-    from pednav.core.trace import SensorSeries, Trace
+    from pednav.core.traces.model import SensorSeries, Trace
 
     t = np.arange(100) / 50.0
     trace = Trace(name="w", source="w", acc=SensorSeries(t, np.tile([0.1, 0.2, 9.8], (100, 1)), "m/s²"))

@@ -9,7 +9,7 @@ from pednav.core.errors import CancelledError, InputError
 from pednav.core.filter.synthetic import graph_from_lines, walk
 from pednav.core.replay import PER_STEP_FIELDS, ReplayConfig, run_replay
 from pednav.core.report import from_replay, html_report, level_map
-from pednav.core.trace import Reference, Steps
+from pednav.core.traces.model import Reference, Steps
 
 X0, Y0 = 500000.0, 5930000.0
 UTM = "EPSG:32632"

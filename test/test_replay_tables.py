@@ -9,7 +9,7 @@ from shapely.geometry import LineString
 from pednav.core.filter.synthetic import graph_from_lines, walk
 from pednav.core.replay import ReplayConfig, run_replay
 from pednav.core.replay_tables import replay_tables, step_datetimes
-from pednav.core.trace import Reference
+from pednav.core.traces.model import Reference
 
 X0, Y0 = 500000.0, 5930000.0
 UTM = "EPSG:32632"

@@ -14,7 +14,7 @@ PROJECT = REPO / "sample_project.qgz"
 
 
 def test_campus_osm_opens_with_ogr_and_carries_the_indoor_tags():
-    from pednav.core.features import read_ogr
+    from pednav.core.feature_sets import read_ogr
 
     polys = read_ogr(SAMPLE / "campus.osm", "multipolygons")
     lines = read_ogr(SAMPLE / "campus.osm", "lines")
@@ -115,7 +115,7 @@ def test_sample_project_layers_valid_and_paths_relative(qgis_app, tmp_path):
 
 def _signature(path, layer, fields):
     """The sorted attribute tuples ``fields`` of every feature of ``layer`` in ``path``."""
-    from pednav.core.features import read_ogr
+    from pednav.core.feature_sets import read_ogr
 
     return sorted(tuple(f.attributes[name] for name in fields) for f in read_ogr(path, layer))
 

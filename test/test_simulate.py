@@ -5,9 +5,9 @@ import pytest
 from shapely.geometry import LineString, Point
 
 from pednav.core.errors import InputError
-from pednav.core.features import Feature
+from pednav.core.feature_sets import Feature
 from pednav.core.pdr import run_pdr
-from pednav.core.pdr.evaluate import reference_errors
+from pednav.core.pdr.reference_errors import reference_errors
 from pednav.core.simulate import RoutePart, SimParams, route_parts_from_features, simulate_walk
 from pednav.core.traces import load_trace, write_pednav_csv
 from pednav.core.vocabulary import CLASSES

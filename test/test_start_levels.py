@@ -9,16 +9,16 @@ import pytest
 from pyproj import Transformer
 
 from pednav.core.errors import InputError
-from pednav.core.evaluate import MetricReference
-from pednav.core.features import Feature, FeatureSet
+from pednav.core.feature_sets import Feature, FeatureSet
 from pednav.core.filter.common import GnssObservations
 from pednav.core.filter.params import FilterParams
 from pednav.core.filter.synthetic import graph_from_lines, walk
-from pednav.core.navgraph import NavGraph
+from pednav.core.graphs.navgraph import NavGraph
 from pednav.core.pdr.vertical import map_level_changes, map_levels_after
 from pednav.core.replay import ReplayConfig, run_replay
 from pednav.core.start import choose_start, fix_accuracy, map_level_at
-from pednav.core.trace import GnssFixes, Reference
+from pednav.core.traces.model import GnssFixes, Reference
+from pednav.core.trajectory_evaluation import MetricReference
 
 X0, Y0 = 500000.0, 5930000.0
 UTM = "EPSG:32632"
@@ -263,11 +263,11 @@ def test_ipin_pdr_with_only_the_log_gives_the_api_figure(run_alg, data_dir, tmp_
     """pednav:pdr with the log alone starts at the first POSI landmark, leaves out the calibration steps
     before it and, evaluated by pednav:evaluate, gives the API's error at the same landmarks, the floor right
     at every landmark evaluated (0 → −1 → −2 → −1 → 0 twice in trial 51)."""
-    from pednav.core.evaluate import MetricReference, error_stats, evaluate
     from pednav.core.pdr import run_pdr
     from pednav.core.start import steps_from
-    from pednav.core.trace import dead_reckon
     from pednav.core.traces import load_trace
+    from pednav.core.traces.model import dead_reckon
+    from pednav.core.trajectory_evaluation import MetricReference, error_stats, evaluate
 
     log = data_dir / "ipin2023-track3-nuremberg/logfiles" / trial
     pdr = run_alg("pdr", {"TRACE": str(log), "OUTPUT_STEPS": str(tmp_path / "steps.gpkg"),
@@ -277,7 +277,7 @@ def test_ipin_pdr_with_only_the_log_gives_the_api_figure(run_alg, data_dir, tmp_
     ev = run_alg("evaluate", {"INPUT": [pdr["OUTPUT_STEPS"]], "REFERENCE": str(log),
                               "OUTPUT_TABLE": str(tmp_path / "e.gpkg")})
     row = next(_layer(ev["OUTPUT_TABLE"]).getFeatures())
-    # the API: the same PDR launched at the first landmark, evaluated by core.evaluate
+    # the API: the same PDR launched at the first landmark, evaluated by core.trajectory_evaluation
     trace = load_trace(log)
     steps = run_pdr(trace, 1.75)
     _, _, frame = trace.reference.to_metric()

@@ -8,7 +8,7 @@ from pednav.core.filter.params import FilterParams
 from pednav.core.filter.surface_filter import SurfaceParticleFilter, walkable_by_level
 from pednav.core.pdr import run_pdr
 from pednav.core.simulate import RoutePart, SimParams, simulate_walk
-from pednav.core.trace import Steps
+from pednav.core.traces.model import Steps
 
 X0, Y0 = 566000.0, 5932000.0
 UTM = "EPSG:32632"
@@ -79,7 +79,7 @@ def test_a_self_intersecting_walkable_polygon_is_repaired_and_named():
     """Issue 15: a bow-tie WALKABLE polygon gave a GEOS TopologyException traceback."""
     from shapely.geometry import Polygon
 
-    from pednav.core.features import Feature, FeatureSet
+    from pednav.core.feature_sets import Feature, FeatureSet
 
     bowtie = Polygon([(X0, Y0), (X0 + 10, Y0 + 10), (X0 + 10, Y0), (X0, Y0 + 10)])
     layer = FeatureSet("walkable", UTM, [Feature(7, bowtie, {"level": 0}), Feature(8, box(X0, Y0, X0 + 4, Y0 + 2),

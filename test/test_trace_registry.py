@@ -8,7 +8,7 @@ import pytest
 
 import pednav.core.traces as traces
 from pednav.core.errors import InputError
-from pednav.core.trace import SensorSeries, Trace
+from pednav.core.traces.model import SensorSeries, Trace
 from pednav.core.traces.registry import TraceFormat
 
 

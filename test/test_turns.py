@@ -25,7 +25,7 @@ from pednav.core.motion.detection import (
 from pednav.core.motion.turns import Turn, detect_turns, match_turns, reference_turns
 from pednav.core.pois import extract_pois
 from pednav.core.profiles import load_profiles
-from pednav.core.trace import Steps
+from pednav.core.traces.model import Steps
 
 X0, Y0 = 500000.0, 5930000.0
 PATH = [(X0, Y0), (X0 + 60, Y0), (X0 + 60, Y0 + 40), (X0, Y0 + 40)]  # east, north, west: two left turns

@@ -66,7 +66,8 @@ def test_the_help_comes_from_the_field_metadata():
     meta = {f.name: f.metadata for f in dataclasses.fields(FilterParams)}
     assert all(m.get("label") and m.get("help") for m in meta.values())
     assert PARAMETER_HELP["init_radius"][0] == "Start search radius (m)"
-    assert PARAMETER_HELP["beta_max_deg"][0] == "βmax (°)" and "E. 118" in PARAMETER_HELP["beta_max_deg"][1]
+    assert PARAMETER_HELP["beta_max_deg"][0] == "Largest heading misalignment (°)"
+    assert "E. 118" in PARAMETER_HELP["beta_max_deg"][1]
 
 
 def test_the_replay_config_composes_pdr_and_filter_parameters():

@@ -32,9 +32,9 @@ from typing import Optional
 import numpy as np
 
 from ..errors import CancelledError, InputError, PedNavError
-from ..evaluate import STAT_KEYS
 from ..log import get_logger
 from ..progress import no_progress
+from ..trajectory_evaluation import STAT_KEYS
 from .manifest import run_config
 
 LOG = get_logger("batch")
@@ -86,7 +86,7 @@ class JobResult:
     run: str
     seed: int
     crs: Optional[str] = None  # the replay's metric CRS (WKT)
-    stats: dict = field(default_factory=dict)  # method → error statistics (core.evaluate.error_stats)
+    stats: dict = field(default_factory=dict)  # method → error statistics (core.trajectory_evaluation.error_stats)
     steps: int = 0
     trajectory: dict = field(default_factory=dict)  # method → {name: (n,) array} of TRAJECTORY_ARRAYS
     wall_s: float = 0.0  # the replay itself (the trace's reading and PDR are shared by the task's jobs)
@@ -144,7 +144,7 @@ def _split_layer(path):
 def read_layer(path):
     """The FeatureSet of ``path`` (``file|layername=name`` allowed), read with OGR once per process."""
     if path not in _LAYERS:
-        from ..features import read_ogr
+        from ..feature_sets import read_ogr
 
         _LAYERS[path] = read_ogr(*_split_layer(path))
     return _LAYERS[path]
@@ -154,7 +154,7 @@ def load_graph(path):
     """The NavGraph (in its metric CRS, its GraphArrays built) of an edge layer, read once per process."""
     if path not in _GRAPHS:
         from ..filter.graph_arrays import GraphArrays
-        from ..navgraph import NavGraph
+        from ..graphs.navgraph import NavGraph
         from ..replay import metric_graph
 
         graph = metric_graph(NavGraph.from_edge_features(read_layer(path)))

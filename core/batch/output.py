@@ -20,7 +20,7 @@ from pathlib import Path
 import numpy as np
 
 from ..errors import InputError
-from ..evaluate import STAT_FIELDS
+from ..trajectory_evaluation import STAT_FIELDS
 
 KEY_FIELDS = [("trace", str), ("run", str), ("seed", int), ("method", str)]
 SUMMARY_FIELDS = KEY_FIELDS + [("steps", int)] + STAT_FIELDS + [("wall_s", float), ("cpu_s", float), ("error", str)]
@@ -161,7 +161,7 @@ class GpkgWriter:
     OGR_TYPES = {int: "OFTInteger64", float: "OFTReal", str: "OFTString"}
 
     def __init__(self, path):
-        from ..features import _gdal
+        from ..feature_sets import _gdal
 
         _, self.ogr = _gdal()
         self.path = Path(path)

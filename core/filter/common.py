@@ -37,7 +37,7 @@ class GnssObservations:
 
     @classmethod
     def from_fixes(cls, fixes, metric_crs, params):
-        """Project ``fixes`` (a :class:`~pednav.core.trace.GnssFixes`, WGS 84) and run the rejection test."""
+        """Project ``fixes`` (a :class:`~pednav.core.traces.model.GnssFixes`, WGS 84) and run the rejection test."""
         if fixes is None or len(fixes) == 0:
             return cls.empty()
         lat = np.asarray(fixes.lat, dtype=float)

@@ -1,4 +1,4 @@
-"""A :class:`~pednav.core.navgraph.NavGraph` as flat straight-segment arrays for the filter.
+"""A :class:`~pednav.core.graphs.navgraph.NavGraph` as flat straight-segment arrays for the filter.
 
 Every edge polyline is split at its vertices into straight segments (the
 intermediate vertices become extra nodes), so that a particle on a segment

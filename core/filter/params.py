@@ -17,27 +17,27 @@ class FilterParams:
     init_radius: float = param(10.0, "Start search radius", unit="m", check=POSITIVE,
                                help=("The start density is restricted to the graph within this distance (or 3 × the"
                                      " start σ, if larger) of the start (§V.3.1)."))
-    init_sigma: float = param(4.0, "Start σ", unit="m", check=POSITIVE,
+    init_sigma: float = param(4.0, "Start uncertainty", unit="m", check=POSITIVE,
                               help=("Uncertainty of the start when it states none (START without START_SIGMA): "
                                     "particles are drawn from N(start, σ²) on the graph, each place counted once."))
-    sigma_k_init: float = param(0.10, "σk initial", check=NON_NEGATIVE,
+    sigma_k_init: float = param(0.10, "Step-length scale spread at the start", check=NON_NEGATIVE,
                                 help="σk of the initial step-length scale k¹ ~ N(1, σk) (E. 120).")
     # --- propagation (§V.3.2) ---
-    p_uturn: float = param(0.02, "p(U-turn)", check=UNIT_INTERVAL,
+    p_uturn: float = param(0.02, "U-turn probability per step", check=UNIT_INTERVAL,
                            help="p(demi-tour): probability that a particle reverses its direction δ at a step.")
-    beta_max_deg: float = param(15.0, "βmax", unit="°", check=Range(0, 90, hi_open=True),
+    beta_max_deg: float = param(15.0, "Largest heading misalignment", unit="°", check=Range(0, 90, hi_open=True),
                                 help=("Bound of the misalignment β ~ U(−βmax, βmax), redrawn at every step (E. "
                                       "118)."))
-    sigma_k_walk: float = param(0.005, "σk random walk", check=NON_NEGATIVE,
+    sigma_k_walk: float = param(0.005, "Step-length scale drift per step", check=NON_NEGATIVE,
                                 help="σ of the random walk of the step scale k ← k + N(0, σk) (E. 121–122).")
-    k_min: float = param(0.5, "k min", check=POSITIVE,
+    k_min: float = param(0.5, "Smallest step-length scale", check=POSITIVE,
                          help="Lower bound of the step-length scale k.")
-    k_max: float = param(1.6, "k max",
+    k_max: float = param(1.6, "Largest step-length scale",
                          help="Upper bound of the step-length scale k.")
-    alpha_probs: tuple = param((0.15, 0.70, 0.15), "P(α = 0, 1, 2)", check=Probabilities(3),
+    alpha_probs: tuple = param((0.15, 0.70, 0.15), "Missed / right / extra step probabilities", check=Probabilities(3),
                                help=("Step-detection correction α ∈ {0, 1, 2}: missed / right / extra step, redrawn"
                                      " each step with these probabilities (E. 123)."))
-    graph_noise: float = param(0.15, "Graph noise n_G", unit="m", check=NON_NEGATIVE,
+    graph_noise: float = param(0.15, "Position noise along the graph", unit="m", check=NON_NEGATIVE,
                                help="σ of the Gaussian graph noise n_G in DU = k·s·δ·α + n_G + Dp (E. 124).")
     branch_proposal: BranchProposal = param(BranchProposal.HEADING, "Branch taken at graph nodes",
                                             check=OneOf(BRANCH_PROPOSALS),
@@ -45,16 +45,16 @@ class FilterParams:
                                                   "∝ the heading likelihood (PedNav addition); uniform: uniformly "
                                                   "among the other segments (Figure 80)."))
     # --- heading update (§V.3.3.1) ---
-    sigma_heading_drift_deg: float = param(-1.0, "σθ_PDR(t1)", unit="°/√s",
+    sigma_heading_drift_deg: float = param(-1.0, "PDR heading drift", unit="°/√s",
                                            help=("Heading drift of the PDR, σθ_PDR(t) = σθ_PDR(t1)·√(t − t1) (E. "
                                                  "125); negative: the PDR's own value."))
-    sigma_heading_max_deg: float = param(30.0, "σθ_PDR max", unit="°", check=POSITIVE,
+    sigma_heading_max_deg: float = param(30.0, "Largest PDR heading uncertainty", unit="°", check=POSITIVE,
                                          help="Cap of σθ_PDR(t) in the heading likelihood (E. 126).")
-    heading_offset_deg: float = param(0.0, "Heading offset γ", unit="°", check=Range(0, 90),
+    heading_offset_deg: float = param(0.0, "Compass offset range", unit="°", check=Range(0, 90),
                                       help=("Graph filter: initial magnetometer offset γ ~ U(−x, x) estimated per "
                                             "particle (PedNav addition; 0: γ starts at 0 and follows its random "
                                             "walk). Chosen by leaving one walk out (docs/filter.md)."))
-    heading_offset_walk_deg: float = param(0.5, "γ random walk", unit="°", check=NON_NEGATIVE,
+    heading_offset_walk_deg: float = param(0.5, "Compass offset drift per step", unit="°", check=NON_NEGATIVE,
                                            help="σ of the per-step random walk of the heading offset γ.")
     # --- GNSS update (§V.3.3.2) ---
     gnss_snr_min: float = param(25.0, "GNSS SNR min", unit="dB-Hz",
@@ -66,12 +66,12 @@ class FilterParams:
                                      help="Used when the log has no SNR/HDOP: reported accuracy ≤ this.")
     gnss_satellites_min: int = param(4, "GNSS satellites min",
                                      help="Used when the log has no SNR/HDOP: satellites in use ≥ this.")
-    gnss_sigma: float = param(5.0, "σ GNSS", unit="m", check=POSITIVE,
+    gnss_sigma: float = param(5.0, "GNSS position uncertainty", unit="m", check=POSITIVE,
                               help="σ of Σ_GNSS in the GNSS likelihood (E. 128–130) when a fix has no accuracy.")
     gnss_init_window: float = param(5.0, "GNSS init window", unit="s",
                                     help="A fix initialises the filter only within this time of the first step.")
     # --- levels (barometer) ---
-    level_sigma: float = param(0.35, "σ level", check=POSITIVE,
+    level_sigma: float = param(0.35, "Level likelihood width", check=POSITIVE,
                                help="Width of the barometric level likelihood.")
     level_deadzone: float = param(0.5, "Level dead zone", check=NON_NEGATIVE,
                                   help="Level differences up to this are not penalised.")
@@ -110,21 +110,22 @@ class FilterParams:
     respread_every: int = param(10, "Re-spread every", unit="steps", check=Range(1),
                                 help="Steps between two re-spreads.")
     # --- surface filter baseline (§V.2.4, E. 114) ---
-    surface_sigma_step: float = param(0.10, "Surface n_s", unit="m",
+    surface_sigma_step: float = param(0.10, "Surface filter: step-length noise", unit="m",
                                       help="Surface filter baseline: step-length noise n_s (§V.2.4, E. 114).")
-    surface_sigma_heading_deg: float = param(8.0, "Surface n_θ", unit="°",
+    surface_sigma_heading_deg: float = param(8.0, "Surface filter: heading noise", unit="°",
                                              help="Surface filter baseline: heading noise n_θ (E. 114).")
-    surface_init_sigma: float = param(1.5, "Surface init σ", unit="m",
+    surface_init_sigma: float = param(1.5, "Surface filter: start scatter", unit="m",
                                       help="Surface filter baseline: σ of the initial scatter.")
-    surface_heading_offset_deg: float = param(30.0, "Surface heading offset γ", unit="°", check=Range(0, 90),
+    surface_heading_offset_deg: float = param(30.0, "Surface filter: compass offset range", unit="°",
+                                              check=Range(0, 90),
                                               help=("Surface filter and map model: initial magnetometer offset γ ~ "
                                                     "U(−x, x) per particle."))
     # --- the replay's "map" model: surface particles with the graph as a prior (docs/filter.md) ---
-    graph_prior_sigma: float = param(1.0, "Graph prior σ", unit="m", check=POSITIVE,
+    graph_prior_sigma: float = param(1.0, "Map model: distance scale to the graph", unit="m", check=POSITIVE,
                                      help=("Map model (walkable polygons and graph): particles move freely inside the"
                                            " walkable polygons, weighted per step by floor + (1 − floor)·exp(−½ "
                                            "(d/σ)²), d their distance to the graph."))
-    graph_prior_floor: float = param(0.1, "Graph prior floor", check=Range(0, 1, lo_open=True),
+    graph_prior_floor: float = param(0.1, "Map model: weight far off the graph", check=Range(0, 1, lo_open=True),
                                      help=("Map model: the factor a step far off the graph costs at most (1: the "
                                            "graph is ignored, the surface filter)."))
 

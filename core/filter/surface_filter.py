@@ -22,7 +22,7 @@ from shapely.ops import nearest_points
 
 from ..crs import parse_crs
 from ..errors import InputError
-from ..features import FeatureSet
+from ..feature_sets import FeatureSet
 from ..levels import parse_levels
 from ..log import get_logger
 from ..progress import no_progress

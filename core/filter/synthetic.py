@@ -9,8 +9,8 @@ import numpy as np
 from shapely.geometry import LineString
 
 from ..angles import azimuth, azimuth_deg
-from ..navgraph import NavGraph
-from ..trace import Steps
+from ..graphs.navgraph import NavGraph
+from ..traces.model import Steps
 
 
 def graph_from_lines(lines, kinds=None, levels=None, crs="EPSG:32632", sigma_heading=5.0, sigma_pos=1.0,

@@ -18,8 +18,8 @@ from shapely.geometry.polygon import orient
 from ..angles import azimuth_deg
 from ..errors import InputError
 from ..maps.scenes import MapIssue
-from ..navgraph import NavGraph
 from ..profiles import NARROW_WIDTH, edge_costs
+from .navgraph import NavGraph
 
 INSIDE_TOLERANCE = 0.005  # m: a path may graze a scene outline by this much (tests allow 1 cm)
 #: σθ (degrees) and σp (m) of edges: tighter indoors than outdoors, looser in open spaces

@@ -37,7 +37,7 @@ from shapely.geometry import Point
 
 from ..crs import LocalFrame, parse_crs
 from ..errors import InputError
-from ..features import read_ogr
+from ..feature_sets import read_ogr
 from ..progress import no_progress
 from .scenes import MapIssue, Portal, Scene, SceneSet, as_polygon, connect_open_scenes, glue_portals
 

@@ -28,7 +28,7 @@ from shapely.geometry import LineString, Point, Polygon, box
 from ..angles import azimuth_deg
 from ..crs import LocalFrame
 from ..errors import InputError
-from ..features import Feature, read_ogr
+from ..feature_sets import Feature, read_ogr
 from ..log import get_logger
 from ..progress import no_progress
 from .scenes import (

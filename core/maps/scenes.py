@@ -21,7 +21,7 @@ from shapely.validation import explain_validity
 
 from ..crs import LocalFrame, parse_crs, reproject_features
 from ..errors import InputError
-from ..features import Feature, FeatureSet
+from ..feature_sets import Feature, FeatureSet
 from ..levels import format_levels, parse_levels
 from ..vocabulary import VERTICAL_KINDS
 

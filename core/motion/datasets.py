@@ -16,7 +16,7 @@ from pathlib import Path
 import numpy as np
 
 from ..errors import InputError
-from ..trace import SensorSeries, Trace, TraceIssue
+from ..traces.model import SensorSeries, Trace, TraceIssue
 from . import CLASSES
 from .labels import LabelSegment, check_segment, derive_labels, read_labels_csv, resolve_overlaps
 

@@ -27,7 +27,7 @@ from ..errors import InputError
 from ..levels import parse_levels
 from ..parameters import POSITIVE, OneOf, Range, settings
 from . import CLASS_TO_POI, MERGED, POI_TYPES, SEQUENCE_TO_POI
-from .features import compute_channels, sliding_windows, window_features
+from .descriptors import compute_channels, sliding_windows, window_features
 from .turns import detect_turns
 
 STEADY = ("NW", "US", "DS")  # regimes whose changes name stairs POIs
@@ -672,7 +672,7 @@ def trace_positions(trace, source="auto", height=1.75):
     if source == "reference":
         raise InputError(f"trace '{trace.name}' has no reference to search POIs around (use POSITIONS=pdr)")
     from ..pdr import run_pdr, start_position, trace_frame
-    from ..trace import dead_reckon
+    from ..traces.model import dead_reckon
 
     frame = trace_frame(trace)
     if frame is None:

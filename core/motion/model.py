@@ -15,7 +15,7 @@ import numpy as np
 
 from ..errors import InputError
 from . import CLASSES
-from .features import DEFAULT_WINDOWS, FeatureDefinition
+from .descriptors import DEFAULT_WINDOWS, FeatureDefinition
 
 # skops and the allow-list (core.motion.model_file, which imports scikit-learn) are imported by the functions
 # that use them: importing skops.io alone takes seconds, and every Processing start imports this module.

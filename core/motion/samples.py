@@ -10,7 +10,7 @@ import numpy as np
 
 from ..errors import InputError
 from . import CLASSES
-from .features import (
+from .descriptors import (
     ALL_CHANNELS,
     DEFAULT_WINDOWS,
     FeatureDefinition,

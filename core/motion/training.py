@@ -10,11 +10,11 @@ from sklearn.model_selection import GroupShuffleSplit
 from ..errors import InputError
 from .classifiers import CLASSIFIERS
 from .datasets import class_counts, group_at
-from .evaluation import cv_groups, evaluate, html_report
-from .features import DEFAULT_WINDOWS
+from .descriptors import DEFAULT_WINDOWS
 from .model import MotionModel
 from .samples import Samples, build_samples
 from .selection import SELECTORS
+from .validation import cv_groups, evaluate, html_report
 
 
 def split_unseen(labelled, fraction=0.3, seed=0, grouping="auto"):
@@ -110,7 +110,7 @@ def train_model(train, validation=None, selector="FS", classifier="RF", channels
     ``online_lengths`` adds every class cut at the other online segmentation lengths (see
     :func:`_with_online_lengths`).  t_moy (E. 76) is always the mean of the class's own windows.
     The cross-validation holds out whole groups at ``grouping`` (auto: the coarsest the data supports,
-    see :func:`~pednav.core.motion.evaluation.cv_groups`), leave-one-group-out up to ``n_splits`` groups.
+    see :func:`~pednav.core.motion.validation.cv_groups`), leave-one-group-out up to ``n_splits`` groups.
 
     Returns (MotionModel, evaluations, samples_train, samples_validation, html report)."""
     if selector not in SELECTORS or classifier not in CLASSIFIERS:

@@ -15,8 +15,8 @@ from ..crs import WGS84, LocalFrame
 from ..errors import InputError
 from ..parameters import settings
 from ..progress import no_progress
-from ..trace import Steps
 from ..traces.common import common_clock, resample
+from ..traces.model import Steps
 from .attitude import heading_filter, mean_heading_between
 from .steps import detect_steps, step_frequency, step_length
 from .vertical import level_changes_at_steps, smooth_height, vertical_segments

@@ -7,8 +7,8 @@ from shapely.geometry import LineString
 
 from ..crs import LocalFrame
 from ..errors import InputError
-from ..features import Feature
-from ..trace import dead_reckon
+from ..feature_sets import Feature
+from ..traces.model import dead_reckon
 from . import trace_frame
 
 STEP_FIELDS = [("step", int), ("time", float), ("step_length", float), ("frequency", float), ("heading", float),
@@ -33,10 +33,10 @@ def resolve_start(trace, steps, frame, start=None, start_crs=None, start_sigma=N
     """(:class:`~pednav.core.start.Start`, steps from the start time on) of a PDR in ``frame``
     (:func:`pdr_frame`); the order of sources and the start time are those of :mod:`pednav.core.start`
     (the GNSS test with the :class:`~pednav.core.filter.params.FilterParams` defaults), the origin last."""
-    from ..evaluate import MetricReference
     from ..filter.common import GnssObservations
     from ..filter.params import FilterParams
     from ..start import choose_start, fix_accuracy, start_time_of, steps_from
+    from ..trajectory_evaluation import MetricReference
 
     ref = gnss = None
     if frame is not None:

@@ -1,4 +1,4 @@
-"""Trace readers: every format becomes one :class:`pednav.core.trace.Trace`.
+"""Trace readers: every format becomes one :class:`pednav.core.traces.model.Trace`.
 
 ``load_trace(path, **options)`` recognises the format from the content
 (``format=`` forces one): IPIN GetSensorData logfiles, Microsoft Indoor
@@ -12,9 +12,9 @@ reader accepts and what it refuses: docs/formats.md."""
 from pathlib import Path
 
 from ..errors import InputError
-from ..trace import Reference, TraceIssue
 from . import gpx, hcu, ipin, msilc, oxford, pednav_csv, reference
 from .common import common_clock, cut_short_issues, read_text, resample
+from .model import Reference, TraceIssue
 from .pednav_csv import write_pednav_csv
 from .reference import attach_reference, load_reference
 from .registry import one_of

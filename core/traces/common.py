@@ -6,7 +6,7 @@ from pathlib import Path
 import numpy as np
 
 from ..errors import InputError
-from ..trace import GnssFixes, Reference, SensorSeries, TraceIssue
+from .model import GnssFixes, Reference, SensorSeries, TraceIssue
 
 G = 9.80665
 # Expected magnitude range of each sensor in PedNav units, and what to do otherwise.

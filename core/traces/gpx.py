@@ -9,8 +9,8 @@ from xml.etree import ElementTree
 import numpy as np
 
 from ..errors import InputError
-from ..trace import Reference, Trace, TraceIssue
 from .common import make_gnss, read_text
+from .model import Reference, Trace, TraceIssue
 from .registry import TraceFormat
 
 KINDS = ("gnss", "reference")

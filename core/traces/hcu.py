@@ -19,7 +19,6 @@ from pathlib import Path
 import numpy as np
 
 from ..errors import InputError
-from ..trace import Trace
 from .common import (
     BadLines,
     check_clocks,
@@ -32,6 +31,7 @@ from .common import (
     split_fields,
     time_unit,
 )
+from .model import Trace
 from .reference import attach_reference
 from .registry import TraceFormat
 

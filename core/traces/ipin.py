@@ -9,8 +9,8 @@ from pathlib import Path
 
 import numpy as np
 
-from ..trace import Reference, Trace, TraceIssue
 from .common import BadLines, check_clocks, make_gnss, make_series, report_missing, text_lines
+from .model import Reference, Trace, TraceIssue
 from .registry import TraceFormat
 
 # record type → (trace sensor, number of numeric fields after the type)

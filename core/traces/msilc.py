@@ -13,8 +13,8 @@ from pathlib import Path
 import numpy as np
 
 from ..errors import InputError
-from ..trace import Reference, Trace, TraceIssue
 from .common import BadLines, check_clocks, make_series, report_missing, text_lines
+from .model import Reference, Trace, TraceIssue
 from .registry import TraceFormat
 
 _SENSORS = {"TYPE_ACCELEROMETER": "acc", "TYPE_GYROSCOPE": "gyro", "TYPE_MAGNETIC_FIELD": "mag",

@@ -11,8 +11,8 @@ from pathlib import Path
 import numpy as np
 
 from ..errors import InputError
-from ..trace import Trace, TraceIssue
 from .common import BadLines, make_series, read_table, report_missing
+from .model import Trace, TraceIssue
 from .registry import TraceFormat
 
 

@@ -26,7 +26,6 @@ import numpy as np
 from pyproj import CRS
 
 from ..errors import InputError
-from ..trace import Trace
 from .common import (
     BadLines,
     check_clocks,
@@ -40,6 +39,7 @@ from .common import (
     time_unit,
     to_float,
 )
+from .model import Trace
 from .registry import TraceFormat
 
 MAGIC = "# pednav-trace"

@@ -13,8 +13,8 @@ from pathlib import Path
 import numpy as np
 
 from ..errors import InputError
-from ..trace import Reference, Trace
 from .common import BadLines, make_reference, read_table, text_lines, time_unit
+from .model import Reference, Trace
 from .registry import TraceFormat
 
 _TIME = ("t", "time", "timestamp", "unix_ms", "unix_time", "ts")

@@ -1,6 +1,6 @@
 """What a trace format declares: its name, how it is recognised (``sniff`` on the first 8 kB of a file,
 ``sniff_folder`` on a folder) and how it is read (``read(path, skip_bad_lines=False, **options)`` →
-:class:`~pednav.core.trace.Trace`).  Each reader module ends with one ``FORMAT = TraceFormat(...)``;
+:class:`~pednav.core.traces.model.Trace`).  Each reader module ends with one ``FORMAT = TraceFormat(...)``;
 :mod:`pednav.core.traces` lists them once, in the order they are sniffed (docs/architecture.md: how to add
 a trace format)."""
 

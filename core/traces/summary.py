@@ -8,7 +8,7 @@ import numpy as np
 import shapely
 
 from ..crs import WGS84
-from ..features import Feature
+from ..feature_sets import Feature
 
 GNSS_FIELDS = [("t", float), ("time", "datetime"), ("accuracy", float), ("hdop", float), ("snr", float),
                ("satellites", int), ("altitude", float)]

@@ -17,8 +17,8 @@ from shapely import transform
 from ...core.crs import LocalFrame
 from ...core.errors import InputError
 from ...core.graphs.common import graph_layers
+from ...core.graphs.navgraph import EDGE_FIELDS, NODE_FIELDS, NavGraph
 from ...core.maps.scenes import PORTAL_FIELDS, SCENE_FIELDS, scene_set_from_features
-from ...core.navgraph import EDGE_FIELDS, NODE_FIELDS, NavGraph
 from ...core.profiles import load_profiles, select_profiles
 from ..base import crs_to_wkt, feature_set, write_features
 

@@ -14,7 +14,7 @@ from qgis.core import (
 
 from ...core.checks import check_layer, render_html, tag_summary
 from ...core.errors import InputError
-from ...core.features import Feature
+from ...core.feature_sets import Feature
 from ..base import PedNavAlgorithm, check_cancelled, feature_set, write_features
 
 SUMMARY_FIELDS = [("layer", str), ("crs", str), ("features", int), ("geometry_types", str),

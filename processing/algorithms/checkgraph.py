@@ -9,7 +9,7 @@ from qgis.core import (
     QgsWkbTypes,
 )
 
-from ...core.features import Feature, FeatureSet
+from ...core.feature_sets import Feature, FeatureSet
 from ...core.graphs.qa import map_problems, render_problems_html
 from ..base import PedNavAlgorithm, write_features
 from ._maps_io import (

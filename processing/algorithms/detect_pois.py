@@ -14,7 +14,7 @@ from shapely.geometry import Point
 
 from ...core.crs import parse_crs
 from ...core.errors import InputError
-from ...core.features import Feature
+from ...core.feature_sets import Feature
 from ...core.motion.detection import (
     CORNER_SOURCES,
     DETECTION_FIELDS,

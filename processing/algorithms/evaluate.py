@@ -14,7 +14,11 @@ from qgis.core import (
 
 from ...core.crs import LocalFrame
 from ...core.errors import InputError
-from ...core.evaluate import (
+from ...core.feature_sets import Feature
+from ...core.report import TraceReport, write_report
+from ...core.traces.model import Reference
+from ...core.traces.reference import load_reference
+from ...core.trajectory_evaluation import (
     COUNT_KEYS,
     STAT_KEYS,
     MetricReference,
@@ -23,10 +27,6 @@ from ...core.evaluate import (
     evaluate,
     trajectory_from_features,
 )
-from ...core.features import Feature
-from ...core.report import TraceReport, write_report
-from ...core.trace import Reference
-from ...core.traces.reference import load_reference
 from ..base import PedNavAlgorithm, check_cancelled, feature_set, write_features
 
 TABLE_FIELDS = [("layer", str)] + [(k, int if k in COUNT_KEYS else float) for k in STAT_KEYS]

@@ -12,7 +12,7 @@ from qgis.core import (
 )
 
 from ...core.errors import InputError
-from ...core.features import Feature
+from ...core.feature_sets import Feature
 from ...core.motion.datasets import load_many
 from ...core.motion.model import load_model
 from ...core.motion.samples import build_samples
@@ -61,7 +61,7 @@ class EvaluateMotionModel(PedNavAlgorithm):
                                                                 self.tr("HTML files (*.html)"), optional=True))
 
     def process(self, parameters, context, feedback):
-        from ...core.motion.evaluation import evaluate_model, html_report  # scikit-learn: imported when used
+        from ...core.motion.validation import evaluate_model, html_report  # scikit-learn: imported when used
 
         model = load_model(self.parameterAsFile(parameters, self.MODEL, context))
         labelled, notes = load_many(self.parameterAsString(parameters, self.INPUT, context),

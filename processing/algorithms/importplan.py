@@ -12,7 +12,7 @@ from qgis.core import (
 
 from ...core.crs import reproject_features
 from ...core.errors import InputError
-from ...core.features import Feature, FeatureSet
+from ...core.feature_sets import Feature, FeatureSet
 from ...core.levels import storey_level
 from ...core.maps.plan import parse_role_map, scenes_from_plan
 from ..base import PedNavAlgorithm, feature_set, progress_callback

@@ -10,7 +10,7 @@ from qgis.core import (
 )
 
 from ...core.errors import InputError
-from ...core.features import Feature
+from ...core.feature_sets import Feature
 from ...core.motion.labels import LabelParams, derive_labels, write_labels_csv
 from ..base import PedNavAlgorithm, feature_set, repaired_polygons, write_features
 from ..trace_inputs import TraceInputs

@@ -10,7 +10,7 @@ from qgis.core import (
     QgsWkbTypes,
 )
 
-from ...core.features import Feature
+from ...core.feature_sets import Feature
 from ...core.pdr import PdrParams, run_pdr
 from ...core.pdr.output import STEP_FIELDS, TRACK_FIELDS, pdr_frame, resolve_start, step_features
 from ..base import PedNavAlgorithm, check_cancelled, crs_to_wkt, progress_callback, write_features

@@ -10,7 +10,7 @@ from qgis.core import (
 )
 
 from ...core.errors import InputError
-from ...core.features import Feature, FeatureSet
+from ...core.feature_sets import Feature, FeatureSet
 from ...core.route import plan_route
 from ..base import PedNavAlgorithm, qgis_crs, write_features
 from ._maps_io import add_graph_inputs, output_crs, profile_parameter, read_graph, reproject

@@ -19,7 +19,7 @@ from qgis.core import (
 from ...core.crs import parse_crs
 from ...core.errors import InputError
 from ...core.filter.params import PARAMETER_HELP, FilterParams
-from ...core.navgraph import NavGraph
+from ...core.graphs.navgraph import NavGraph
 from ...core.replay import MODELS, ReplayConfig, metric_graph, replay_crs, replay_steps, run_replay, transform_point
 from ...core.replay_tables import replay_tables
 from ...core.report import from_replay, level_map, write_report
@@ -74,12 +74,11 @@ class Replay(TraceInputs, PedNavAlgorithm):
         "floor_elevation (m) gives the storey heights.",
         "Start point (with its σ), start time (earlier steps left out), start level: optional; else the reference "
         "or the first good GNSS fix gives the start (see Method).",
-        "Walkable polygons (optional, with a 'level' field; e.g. the scenes the graph was built from): with them "
-        "the default filter is the map model (below), and the surface-filter baseline runs too.",
+        "Walkable polygons (optional, 'level' field; e.g. the graph's scenes): the default filter is then the map "
+        "model, and the surface filter runs as a baseline.",
         "Walker height (m), particles (default 2000), random seed (same seed, same output).",
         "Advanced: the filter parameters (docs/filter.md); the branch taken at graph nodes (heading, default, or "
-        "uniform); the filter model: auto (default: map with walkable polygons, else graph), graph (particles on "
-        "the graph edges) or map.",
+        "uniform); the filter model: auto (default: map with walkable polygons, else graph), graph or map.",
         "POI resets (optional): a POI layer (Extract POIs) and a motion model (Train motion model): the filter "
         "restarts at the POI a detection names within R of its estimate. Corners from: classifier (default), "
         "turns (no model: corner resets only) or both.",

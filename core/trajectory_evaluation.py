@@ -52,7 +52,7 @@ class MetricReference:
 
     @classmethod
     def from_reference(cls, reference, crs):
-        """Reproject a :class:`~pednav.core.trace.Reference` into ``crs`` (the graph's metric CRS)."""
+        """Reproject a :class:`~pednav.core.traces.model.Reference` into ``crs`` (the graph's metric CRS)."""
         if reference is None or len(reference) == 0:
             raise InputError("the reference has no position")
         t = np.asarray(reference.t, dtype=float)

@@ -10,7 +10,7 @@ from typing import Optional
 
 import numpy as np
 
-from .crs import LocalFrame
+from ..crs import LocalFrame
 
 
 @dataclass

@@ -22,11 +22,11 @@ import numpy as np
 import shapely
 from shapely.geometry import LineString, Point
 
-from .angles import azimuth_deg
-from .crs import reproject_features
-from .errors import InputError
-from .features import Feature, FeatureSet
-from .log import get_logger
+from ..angles import azimuth_deg
+from ..crs import reproject_features
+from ..errors import InputError
+from ..feature_sets import Feature, FeatureSet
+from ..log import get_logger
 
 EDGE_KINDS = ("corridor", "room", "hall", "footway", "sidewalk", "crossing", "square",
               "stairs", "elevator", "open_area")

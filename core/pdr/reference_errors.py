@@ -5,7 +5,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..errors import InputError
-from ..trace import dead_reckon
+from ..traces.model import dead_reckon
 
 
 def steps_after(steps, t0):
