@@ -48,8 +48,6 @@ from .widgets import show_default_decimals
 
 ICON = Path(__file__).resolve().parent.parent / "resources" / "icons" / "pednav.svg"
 #: Group id → its page in docs/ (``helpUrl``).
-GROUP_DOCS = {"maps": "maps.md", "graphs": "maps.md", "traces": "traces.md", "navigation": "filter.md",
-              "motion": "motion.md"}
 HOMEPAGE = plugin_metadata().get("homepage", "").rstrip("/")
 #: The parts of an algorithm's help (class attributes), in the order shown, with their headings.  DOES: one or
 #: two sentences, what the user gets it for; GIVE: the inputs that matter, in the dialog's order; GET: the
@@ -140,8 +138,8 @@ class PedNavAlgorithm(QgsProcessingAlgorithm):
         return self.tr(self.DOES)
 
     def helpUrl(self):
-        """The documentation page of the algorithm's group (docs/ of the home page in metadata.txt)."""
-        return f"{HOMEPAGE}/blob/main/docs/{GROUP_DOCS.get(self.GROUP_ID, 'README.md')}"
+        """The algorithm's section of docs/algorithms.md (on the home page in metadata.txt)."""
+        return f"{HOMEPAGE}/blob/main/docs/algorithms.md#{self.ALG_ID}"
 
     def icon(self):
         return QIcon(str(ICON))

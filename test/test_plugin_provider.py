@@ -223,4 +223,17 @@ def test_every_algorithm_links_its_documentation(provider):
     for alg in provider.algorithms():
         url = alg.helpUrl()
         assert url.startswith(f"{home}/blob/main/docs/"), alg.id()
-        assert (docs / url.rsplit("/", 1)[1]).is_file(), url
+        page, anchor = url.rsplit("/", 1)[1].split("#")
+        assert f'<a id="{anchor}"></a>' in (docs / page).read_text(encoding="utf-8"), url
+
+
+def test_the_algorithm_reference_is_current(provider):
+    """docs/algorithms.md is what scripts/make_algorithm_docs.py writes from today's algorithms (run it after a
+    change of help or parameters)."""
+    from pathlib import Path
+
+    from pednav.processing.reference_docs import markdown_reference
+
+    page = Path(__file__).resolve().parent.parent / "docs" / "algorithms.md"
+    assert page.read_text(encoding="utf-8") == markdown_reference(provider.algorithms()), \
+        "docs/algorithms.md is stale: run scripts/make_algorithm_docs.py"
