@@ -13,7 +13,7 @@ from pednav.core.traces.registry import TraceFormat
 
 
 def test_every_reader_module_declares_its_format():
-    modules = {m.name for m in pkgutil.iter_modules(traces.__path__)} - {"common", "registry", "summary"}
+    modules = {m.name for m in pkgutil.iter_modules(traces.__path__)} - {"common", "model", "registry", "summary"}
     declared = {name for name in modules if isinstance(getattr(__import__(f"pednav.core.traces.{name}",
                                                                          fromlist=["FORMAT"]), "FORMAT", None),
                                                            TraceFormat)}
