@@ -236,31 +236,15 @@ def run_replay(trace, graph, config=None, reference=None, start=None, observer=N
     graph = metric_graph(graph) if graph is not None else None
     crs = graph.crs if graph is not None else (crs or replay_crs(trace, reference))
     steps = steps if steps is not None else replay_steps(trace, config)
-    name = getattr(trace, "name", "trace") if trace is not None else "trace"
-    if steps is None or len(steps) == 0:
-        raise InputError(f"trace '{name}' has no detected step: nothing to replay "
-                         "(is it a walk? check the accelerometer and the PDR parameters)")
+    ref = _metric_reference(trace, steps, reference, crs)
     fixes = getattr(trace, "gnss", None)
     gnss = GnssObservations.from_fixes(fixes, crs, params)
-    ref = MetricReference.from_reference(reference, crs) if reference is not None and len(reference) else None
-    if ref is not None:
-        check_overlap(ref, steps.t, f"trace '{name}' ({len(steps)} steps)")
     t0 = start_time_of(ref, start_time)
     steps = steps_from(steps, t0)
     check_particle_size(config.particles, len(steps), (graph is not None) + (walkable is not None))
     progress(0.0, f"{len(steps)} steps")
-    start = tuple(start) if start is not None else None
-    given_level = float(start[2]) if start is not None and len(start) > 2 and start[2] is not None else \
-        (float(start_level) if start_level is not None else np.nan)
-    begin = choose_start(steps.t, start[:2] if start is not None else None, given_level, start_sigma, ref, gnss,
-                         fix_accuracy(fixes), t0, params.gnss_init_window)
-    slevel, level_source = begin.level, ("START_LEVEL" if np.isfinite(given_level) else "the reference")
-    if graph is not None and not np.isfinite(slevel):
-        relative = ref.at(np.array([begin.t if np.isfinite(begin.t) else ref.t[0]]))[2][0] \
-            if ref is not None and ref.levels_relative else np.nan
-        slevel, level_source = start_level_on_map(graph, begin.x, begin.y, params.init_radius, relative)
+    begin, slevel, level_source = _start(steps, graph, start, start_level, start_sigma, ref, gnss, fixes, t0, params)
     if graph is not None:
-        check_start_level(graph, begin.x, begin.y, slevel, params.init_radius, level_source)
         steps = levels_on_map(steps, graph, slevel)
     sx, sy = begin.x, begin.y
     stated_sigma = begin.sigma if np.isfinite(begin.sigma) else None  # START_SIGMA or the GNSS fix's accuracy
@@ -269,18 +253,9 @@ def run_replay(trace, graph, config=None, reference=None, start=None, observer=N
     openings = (graph.node_xy, graph.node_level) if graph is not None else None  # the doors of the map
     surfaces = walkable_by_level(walkable, crs, openings) if has_surface else None
     if graph is not None:
-        arrays = GraphArrays.of(graph)
-        levels = arrays.levels
-        part = sub_progress(progress, 0.0, 0.8 if has_surface else 0.95)
-        if config.filter_model(has_surface) == "map":
-            flt = SurfaceParticleFilter(surfaces, params, config.particles, np.random.default_rng(config.seed),
-                                        prior=GraphPrior(arrays, params.graph_prior_sigma, params.graph_prior_floor))
-            rec = flt.run(steps, (sx, sy), slevel, gnss=gnss, observer=observer, records=True,
-                          cloud_size=config.cloud_size, progress=part, start_sigma=stated_sigma)
-        else:
-            flt = GraphParticleFilter(arrays, params, config.particles, np.random.default_rng(config.seed))
-            rec = flt.run(steps, (sx, sy), slevel, gnss=gnss, observer=observer, cloud_size=config.cloud_size,
-                          progress=part, start_sigma=stated_sigma)
+        levels = GraphArrays.of(graph).levels
+        rec = _filter_run(graph, surfaces, config, steps, (sx, sy, slevel), stated_sigma, gnss, observer,
+                          sub_progress(progress, 0.0, 0.8 if has_surface else 0.95))
         if not np.isfinite(slevel):
             slevel, level_source = float(rec["level"][0]), "the filter's first step"
         cloud_xy, cloud_w = rec.pop("cloud_xy"), rec.pop("cloud_w")
@@ -297,15 +272,66 @@ def run_replay(trace, graph, config=None, reference=None, start=None, observer=N
         result.surface = surf.run(steps, (sx, sy), slevel, gnss=gnss, start_sigma=stated_sigma,
                                   progress=sub_progress(progress, 0.8, 0.95))
     if ref is not None:
-        result.reference = ref
-        rx, ry, rl, inside = ref.at(result.t)
-        result.reference_xy = np.where(inside[:, None], np.column_stack([rx, ry]), np.nan)
-        result.reference_level = np.where(inside, rl, np.nan)
-        for run, (t, x, y, lv) in result.runs().items():
-            result.error[run] = errors_at_steps(t, x, y, lv, ref).error
-            result.stats[run] = error_stats(evaluate(t, x, y, lv, ref))
+        _evaluate(result, ref)
     progress(1.0, "replay done")
     return result
+
+
+def _metric_reference(trace, steps, reference, crs):
+    """``reference`` in ``crs`` (None without one), checked against the steps' time span; InputError when the
+    trace has no step."""
+    name = getattr(trace, "name", "trace") if trace is not None else "trace"
+    if steps is None or len(steps) == 0:
+        raise InputError(f"trace '{name}' has no detected step: nothing to replay "
+                         "(is it a walk? check the accelerometer and the PDR parameters)")
+    ref = MetricReference.from_reference(reference, crs) if reference is not None and len(reference) else None
+    if ref is not None:
+        check_overlap(ref, steps.t, f"trace '{name}' ({len(steps)} steps)")
+    return ref
+
+
+def _start(steps, graph, start, start_level, start_sigma, ref, gnss, fixes, t0, params):
+    """(:class:`~pednav.core.start.Start`, start level, where the level comes from) of a replay: the start
+    sources in their order (core.start), then the level from the map where none is given or absolute."""
+    start = tuple(start) if start is not None else None
+    given_level = float(start[2]) if start is not None and len(start) > 2 and start[2] is not None else \
+        (float(start_level) if start_level is not None else np.nan)
+    begin = choose_start(steps.t, start[:2] if start is not None else None, given_level, start_sigma, ref, gnss,
+                         fix_accuracy(fixes), t0, params.gnss_init_window)
+    slevel, level_source = begin.level, ("START_LEVEL" if np.isfinite(given_level) else "the reference")
+    if graph is not None and not np.isfinite(slevel):
+        relative = ref.at(np.array([begin.t if np.isfinite(begin.t) else ref.t[0]]))[2][0] \
+            if ref is not None and ref.levels_relative else np.nan
+        slevel, level_source = start_level_on_map(graph, begin.x, begin.y, params.init_radius, relative)
+    if graph is not None:
+        check_start_level(graph, begin.x, begin.y, slevel, params.init_radius, level_source)
+    return begin, slevel, level_source
+
+
+def _filter_run(graph, surfaces, config, steps, start, start_sigma, gnss, observer, progress):
+    """The per-step records of the filter ``config`` chooses (the map model with walkable polygons by default,
+    else the graph filter), started at ``start`` = (x, y, level)."""
+    params, arrays = config.filter, GraphArrays.of(graph)
+    rng = np.random.default_rng(config.seed)
+    if config.filter_model(surfaces is not None) == "map":
+        flt = SurfaceParticleFilter(surfaces, params, config.particles, rng,
+                                    prior=GraphPrior(arrays, params.graph_prior_sigma, params.graph_prior_floor))
+        return flt.run(steps, start[:2], start[2], gnss=gnss, observer=observer, records=True,
+                       cloud_size=config.cloud_size, progress=progress, start_sigma=start_sigma)
+    flt = GraphParticleFilter(arrays, params, config.particles, rng)
+    return flt.run(steps, start[:2], start[2], gnss=gnss, observer=observer, cloud_size=config.cloud_size,
+                   progress=progress, start_sigma=start_sigma)
+
+
+def _evaluate(result, ref):
+    """``result``'s reference positions, per-step errors and statistics of every run against ``ref``."""
+    result.reference = ref
+    rx, ry, rl, inside = ref.at(result.t)
+    result.reference_xy = np.where(inside[:, None], np.column_stack([rx, ry]), np.nan)
+    result.reference_level = np.where(inside, rl, np.nan)
+    for run, (t, x, y, lv) in result.runs().items():
+        result.error[run] = errors_at_steps(t, x, y, lv, ref).error
+        result.stats[run] = error_stats(evaluate(t, x, y, lv, ref))
 
 
 def transform_point(x, y, src_crs, dst_crs):
