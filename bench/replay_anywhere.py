@@ -470,7 +470,7 @@ def parse_loo(text):
     return name, [float(v) for v in values.split(",")]
 
 
-def main():
+def _arguments():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--quick", action="store_true",
                     help="small run: 2 seeds, every 60 steps, 1 simulated walk per map, init_radius=3,10")
@@ -495,6 +495,31 @@ def main():
         args.loo = args.loo if args.loo is not None else [("init_radius", [3.0, 10.0])]
     args.loo = args.loo if args.loo is not None else [("init_radius", [3.0, 6.0, 10.0])]
     args.seeds = list(range(1, args.seeds + 1))
+    return args
+
+
+def _print_start_tables(walks):
+    """Tables 1 and 2 (the runs of ``walks`` must have been made)."""
+    print("**Table 1 — start anywhere.** Cell: mean / p75 / worst start of the runs' mean planimetric error (m) "
+          "over starts × seeds (worst start: the largest mean over the seeds).  Reference: HCU per-step ground "
+          "truth, MS and IPIN landmarks, simulated walks their exact track.  IPIN: no map, PDR only with floors "
+          "from the barometer.  'default' = `run_replay` with `ReplayConfig(seed=…)` and the walkable polygons "
+          f"(the map model) on the map's {' / '.join(DEFAULT_GRAPHS)} graph (the first it has).  Wrong floor: "
+          "share of evaluated points on a wrong floor.  '(k failed)': k runs refused their stated start "
+          "(InputError), left out of the figures.\n")
+    print(main_table(walks))
+    print()
+    sims = [w for w in walks if w.group.startswith("sim")]
+    if sims:
+        print("**Table 2 — the simulated walks one by one** (same cells; name: map, index, level, route length, "
+              "simulation seed).\n")
+        print(markdown_table(["walk", "starts × seeds", *RUNS, "wrong floor % (PDR / default)"],
+                             [_row(w.name, [w]) for w in sims]))
+        print()
+
+
+def main():
+    args = _arguments()
     cache = args.cache if str(args.cache) else None
     if not DATA.is_dir():
         sys.exit(f"no real data at {DATA}")
@@ -513,22 +538,7 @@ def main():
     if not args.loo_only:
         for w in walks:
             run_walk(w, args)
-        print("**Table 1 — start anywhere.** Cell: mean / p75 / worst start of the runs' mean planimetric error (m) "
-              "over starts × seeds (worst start: the largest mean over the seeds).  Reference: HCU per-step ground "
-              "truth, MS and IPIN landmarks, simulated walks their exact track.  IPIN: no map, PDR only with floors "
-              "from the barometer.  'default' = `run_replay` with `ReplayConfig(seed=…)` and the walkable polygons "
-              f"(the map model) on the map's {' / '.join(DEFAULT_GRAPHS)} graph (the first it has).  Wrong floor: "
-              "share of evaluated points on a wrong floor.  '(k failed)': k runs refused their stated start "
-              "(InputError), left out of the figures.\n")
-        print(main_table(walks))
-        print()
-        sims = [w for w in walks if w.group.startswith("sim")]
-        if sims:
-            print("**Table 2 — the simulated walks one by one** (same cells; name: map, index, level, route length, "
-                  "simulation seed).\n")
-            print(markdown_table(["walk", "starts × seeds", *RUNS, "wrong floor % (PDR / default)"],
-                                 [_row(w.name, [w]) for w in sims]))
-            print()
+        _print_start_tables(walks)
     mapped = [w for w in walks if w.site is not None]
     first = 3
     if not args.loo_only:
@@ -539,7 +549,6 @@ def main():
         print(loo_table(n, mapped, name, values, args))
         print()
     print(f"Total run time {time.perf_counter() - t_start:.0f} s.")
-
 
 if __name__ == "__main__":
     main()
