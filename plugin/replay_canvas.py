@@ -203,24 +203,26 @@ def level_expression(layer, level):
     return " OR ".join(parts)
 
 
+def _rules_showing(kind, root_rule, expression):
+    """A ``kind`` (QgsRuleBasedRenderer or QgsRuleBasedLabeling) whose one top rule is a copy of ``root_rule``
+    filtered by ``expression``."""
+    shown = root_rule.clone()
+    shown.setFilterExpression(expression)
+    root = kind.Rule(None)
+    root.appendChild(shown)
+    return kind(root)
+
+
 def renderer_showing(renderer, expression):
     """A rule-based renderer drawing what ``renderer`` draws, for the features matching ``expression`` only."""
     converted = QgsRuleBasedRenderer.convertFromRenderer(renderer)  # owns its rules: kept while cloning
-    shown = converted.rootRule().clone()
-    shown.setFilterExpression(expression)
-    root = QgsRuleBasedRenderer.Rule(None)
-    root.appendChild(shown)
-    return QgsRuleBasedRenderer(root)
+    return _rules_showing(QgsRuleBasedRenderer, converted.rootRule(), expression)
 
 
 def labeling_showing(labeling, expression):
     """``labeling`` for the features matching ``expression`` only (simple or rule-based labels; else unchanged)."""
     if isinstance(labeling, QgsRuleBasedLabeling):
-        shown = labeling.rootRule().clone()
-        shown.setFilterExpression(expression)
-        root = QgsRuleBasedLabeling.Rule(None)
-        root.appendChild(shown)
-        return QgsRuleBasedLabeling(root)
+        return _rules_showing(QgsRuleBasedLabeling, labeling.rootRule(), expression)
     if isinstance(labeling, QgsVectorLayerSimpleLabeling):
         settings = QgsPalLayerSettings(labeling.settings())
         properties = settings.dataDefinedProperties()
