@@ -253,8 +253,9 @@ def run_replay(trace, graph, config=None, reference=None, start=None, observer=N
     openings = (graph.node_xy, graph.node_level) if graph is not None else None  # the doors of the map
     surfaces = walkable_by_level(walkable, crs, openings) if has_surface else None
     if graph is not None:
-        levels = GraphArrays.of(graph).levels
-        rec = _filter_run(graph, surfaces, config, steps, (sx, sy, slevel), stated_sigma, gnss, observer,
+        arrays = GraphArrays.of(graph)
+        levels = arrays.levels
+        rec = _filter_run(arrays, surfaces, config, steps, (sx, sy, slevel), stated_sigma, gnss, observer,
                           sub_progress(progress, 0.0, 0.8 if has_surface else 0.95))
         if not np.isfinite(slevel):
             slevel, level_source = float(rec["level"][0]), "the filter's first step"
@@ -308,10 +309,10 @@ def _start(steps, graph, start, start_level, start_sigma, ref, gnss, fixes, t0, 
     return begin, slevel, level_source
 
 
-def _filter_run(graph, surfaces, config, steps, start, start_sigma, gnss, observer, progress):
+def _filter_run(arrays, surfaces, config, steps, start, start_sigma, gnss, observer, progress):
     """The per-step records of the filter ``config`` chooses (the map model with walkable polygons by default,
-    else the graph filter), started at ``start`` = (x, y, level)."""
-    params, arrays = config.filter, GraphArrays.of(graph)
+    else the graph filter) on the graph's ``arrays``, started at ``start`` = (x, y, level)."""
+    params = config.filter
     rng = np.random.default_rng(config.seed)
     if config.filter_model(surfaces is not None) == "map":
         flt = SurfaceParticleFilter(surfaces, params, config.particles, rng,

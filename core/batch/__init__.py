@@ -14,16 +14,16 @@ Command line: ``python -m pednav.core.batch MANIFEST.csv|FOLDER|TRACE... --out r
 
 from .engine import BatchOutcome, JobResult, default_workers, plan_tasks, replay_task, run_batch
 from .manifest import (
-                       ManifestEntry,
-                       Run,
-                       entries_for_traces,
-                       expand_grid,
-                       find_traces,
-                       is_manifest,
-                       make_run,
-                       read_manifest,
-                       read_runs,
-                       run_config,
+    ManifestEntry,
+    Run,
+    entries_for_traces,
+    expand_grid,
+    find_traces,
+    is_manifest,
+    make_run,
+    read_manifest,
+    read_runs,
+    run_config,
 )
 from .output import SUMMARY_FIELDS, TRAJECTORY_FIELDS, CollectingWriter, CsvWriter, GpkgWriter, open_writer
 

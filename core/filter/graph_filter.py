@@ -164,13 +164,15 @@ class GraphParticleFilter:
         self.logw = np.full(n, -np.log(n), dtype=F32)
 
     def _resample_to_uniform(self, w=None, names=STATE):
-        """Systematic resampling of the ``names`` state arrays (weights ``w``, default: the current ones)."""
+        """Systematic resampling of the ``names`` state arrays (weights ``w``, default: the current ones); returns
+        the indices of the particles kept."""
         if w is None:
             w, _ = normalise_log(self.logw)
         keep = systematic_resample(w, self.rng)
         for name in names:
             setattr(self, name, getattr(self, name).take(keep))
         self.logw = np.full(self.n, -np.log(self.n), dtype=F32)
+        return keep
 
     def reset_at(self, x, y, radius, level=np.nan, keep_consistent=False):
         """Re-initialise every particle around (x, y), keeping the k and γ statistics (POI reset, recovery).
@@ -722,11 +724,7 @@ class GraphParticleFilter:
         ends = self._level_change_ends(w, pos)
         if ends is None:
             return False
-        keep = systematic_resample(w, self.rng)
-        for name in STATE:
-            setattr(self, name, getattr(self, name).take(keep))
-        self.logw = np.full(self.n, -np.log(self.n), dtype=F32)
-        level = pos[2].take(keep)
+        level = pos[2].take(self._resample_to_uniform(w))
         fresh = np.flatnonzero(np.abs(level - self.target) > self.p.level_deadzone + self.p.level_sigma)
         if fresh.size == 0:
             return True
