@@ -543,10 +543,16 @@ class StagedOutputs:
         if d.type() == "string":  # e.g. ';'-separated training paths
             text = alg.parameterAsString(parameters, name, ctx) or ""
             return [(p.strip(), None) for p in text.split(";") if p.strip() and os.path.exists(p.strip())]
-        layers = alg.parameterAsLayerList(parameters, name, ctx) if d.type() == "multilayer" else \
-            [alg.parameterAsVectorLayer(parameters, name, ctx) if d.type() in ("source", "vector")
-             else alg.parameterAsLayer(parameters, name, ctx)]
         out = []
+        if d.type() == "multilayer":  # entries the algorithm reads as plain files are not opened as layers here
+            entries = parameters[name] if isinstance(parameters[name], (list, tuple)) else [parameters[name]]
+            as_file = [bool(getattr(alg, "read_as_file", lambda _n, _e: False)(name, e)) for e in entries]
+            out = [(e, None) for e, plain in zip(entries, as_file) if plain]
+            rest = [e for e, plain in zip(entries, as_file) if not plain]
+            layers = alg.parameterAsLayerList(dict(parameters, **{name: rest}), name, ctx) if rest else []
+        else:
+            layers = [alg.parameterAsVectorLayer(parameters, name, ctx) if d.type() in ("source", "vector")
+                      else alg.parameterAsLayer(parameters, name, ctx)]
         for lyr in layers:
             if lyr is None:
                 continue

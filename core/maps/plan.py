@@ -9,6 +9,11 @@ the scenes and kept to check that no edge crosses them) or ``ignore``.  The
 defaults (:data:`DEFAULT_ROLES`) cope with hand-typed labels (``Stairscase``,
 ``Wa``, ``Furnitures``, IMDF ``restroom.male``...); unknown values and
 features without geometry are reported, never silently dropped.
+
+A layer where a few polygons with no role (floor outlines) hold all the others, which carry no role either, is a
+floor outline and its shops (the Microsoft indoor competition's ``geojson_map.json``): :func:`floor_outline`
+recognises it by content, the outlines become walkable halls and the held polygons obstacles, on the storey the
+outline's own ``name`` / ``floor_num`` gives (the trace reader's rule, :func:`~pednav.core.traces.msilc.floor_level`).
 """
 
 import re
@@ -19,7 +24,9 @@ import shapely
 
 from ..crs import LocalFrame
 from ..errors import InputError
+from ..levels import storey_level
 from ..progress import no_progress
+from ..traces.msilc import floor_level
 from .scenes import (
     OPEN_KINDS,
     MapIssue,
@@ -101,16 +108,25 @@ def scenes_from_plan(units, type_field, roles=None, level=None, level_field=None
     progress = progress or no_progress
     table = dict(DEFAULT_ROLES, **(roles or {}))
     layers = [fs for fs in (units, openings) if fs is not None]
-    _check_plan_layers(layers, units, type_field, level, level_field)
+    for fs in layers:
+        if not len(fs):
+            raise InputError("layer has no feature", source=fs.name)
     frame = LocalFrame.for_geometries(units.crs, [f.geometry for fs in layers for f in fs],
                                       what=f"layer '{units.name}'")
+    outline = None if roles else floor_outline(units, type_field, frame, (level, level_field, level_map))
+    if outline is not None and level is None and level_field is None:
+        level = outline.level
+    _check_plan_layers(units, type_field, level, level_field, outline)
     out = SceneSet(frame)
+    if outline is not None:
+        out.notes.append(outline.message(units.name, level))
     tally = _PlanTally()
     doors, obstacles = [], {}
     for fs, forced in ((units, None), (openings, "door")):
         for f in fs or []:
+            recognised = outline.roles.get(f.fid) if outline is not None and fs is units else None
             _plan_feature(out, f, fs.name, forced, type_field, table, (level, level_field, level_map), tally,
-                          doors, obstacles)
+                          doors, obstacles, recognised)
     progress(0.4, "obstacles and doors")
     values_seen = {_normalise(f.attributes.get(type_field)) for f in units if f.attributes.get(type_field) is not None}
     _report_plan_tally(out, tally, roles, values_seen, type_field)
@@ -129,16 +145,132 @@ def scenes_from_plan(units, type_field, roles=None, level=None, level_field=None
     return out
 
 
-def _check_plan_layers(layers, units, type_field, level, level_field):
-    """Errors for an empty layer, a missing type field, or neither LEVEL nor LEVEL_FIELD."""
-    for fs in layers:
-        if not len(fs):
-            raise InputError("layer has no feature", source=fs.name)
-    if type_field not in units.features[0].attributes:
+def _check_plan_layers(units, type_field, level, level_field, outline):
+    """Errors for a missing type field (unless the layer is a floor outline and its shops), or neither LEVEL nor
+    LEVEL_FIELD (nor a floor outline naming its storey)."""
+    if outline is None and not any(type_field in f.attributes for f in units):
         raise InputError(f"no field '{type_field}'; fields: {', '.join(units.features[0].attributes)}",
                          source=units.name, field=type_field)
     if level is None and level_field is None:
-        raise InputError("give LEVEL (one level for the whole plan) or LEVEL_FIELD", source=units.name)
+        hint = " (its floor outline names no storey: no floor_num, no name like F1 / B1)" if outline else ""
+        raise InputError(f"give LEVEL (one level for the whole plan) or LEVEL_FIELD{hint}", source=units.name)
+
+
+#: a polygon holds another when this share of the other's area lies inside it: shops are drawn up to the floor's
+#: outline or a little over it (on the Microsoft site1 F1 map 38 of the 172 shops cross it, by 3.3 % of their
+#: area at most)
+HOLD_SHARE = 0.9
+#: the roles a floor outline may carry already (else it has none and becomes a hall)
+OUTLINE_ROLES = ("hall", "corridor", "open_area")
+#: the fields of an outline that name its storey (:func:`~pednav.core.traces.msilc.floor_level`: F1 → 0, B1 → -1)
+#: and that number it (floor_num 1 → F1 → 0, -1 → B1 → -1), matched in any case
+FLOOR_NAME_FIELDS = ("name", "floor_name", "floorname", "floor")
+FLOOR_NUMBER_FIELDS = ("floor_num", "floor_number", "floornum")
+
+
+@dataclass
+class FloorOutline:
+    """A plan layer recognised as floor outline(s) holding polygons that carry no role (shops): ``roles`` maps
+    the feature ids to "hall" (the outlines) or "obstacle" (the held polygons: not walkable, no door known) or
+    "ignore" (role-less polygons in no outline); ``level``: the storey the outlines name (None when they name
+    none), ``level_from`` says how."""
+
+    roles: dict
+    outlines: tuple
+    held: int
+    outside: int
+    level: float = None
+    level_from: str = ""
+
+    def message(self, layer, level):
+        """The log line saying what was recognised, how many of each, and how to override it."""
+        where = f"level {level:g} ({self.level_from})" if self.level is not None and level == self.level else \
+            ("its level from LEVEL / LEVEL_FIELD" if level is not None else "per-feature levels")
+        outside = f"; {self.outside} polygon(s) outside every outline and without a role skipped" \
+            if self.outside else ""
+        return (f"{layer}: recognised a floor outline and its shops: {len(self.outlines)} outline polygon(s) "
+                f"(feature {', '.join(map(str, self.outlines[:5]))}) holding {self.held} polygon(s) with no role: "
+                f"the outline is a walkable hall, the {self.held} held polygons obstacles (not walkable, no doors "
+                f"known){outside}; {where}. Override with ROLE_MAP (e.g. floor=hall;*=obstacle) and LEVEL")
+
+
+def outline_storey(attributes):
+    """(level, how) that a floor outline's own fields give: a floor name (``name`` F1 / B1 / 1F / L2...) by
+    the Microsoft trace reader's rule, else a floor number (``floor_num`` 1 → F1, -1 → B1); (None, "")."""
+    fields = {str(k).lower(): v for k, v in attributes.items() if v not in (None, "")}
+    for key in FLOOR_NAME_FIELDS:
+        if key in fields and np.isfinite(floor_level(fields[key])):
+            return floor_level(fields[key]), f"its {key} '{fields[key]}'"
+    for key in FLOOR_NUMBER_FIELDS:
+        try:
+            n = float(fields.get(key))
+        except (TypeError, ValueError):
+            continue
+        if n == int(n) and n != 0 and abs(n) < 1000:
+            return floor_level(f"F{n:.0f}" if n > 0 else f"B{-n:.0f}"), f"its {key} {n:g}"
+    return None, ""
+
+
+def floor_outline(units, type_field, frame, level_rule=(None, None, None)):
+    """The :class:`FloorOutline` of a plan layer, or None when it is not one: some polygons (outlines) that no
+    other polygon holds hold (by :data:`HOLD_SHARE` of their area) all the others with a role-less value of
+    ``type_field`` (a missing field included), no polygon but the outlines carries a role, and the held ones
+    outnumber those outside every outline.  Polygons on different levels (``level_rule``) are apart."""
+    polys = [f for f in units if f.geometry is not None and f.geometry.geom_type in ("Polygon", "MultiPolygon")
+             and not f.geometry.is_empty]
+    if len(polys) < 3:
+        return None
+    roles = [role_of(f.attributes.get(type_field), DEFAULT_ROLES) if f.attributes.get(type_field) is not None
+             else None for f in polys]
+    if any(r not in (None,) + OUTLINE_ROLES for r in roles):
+        return None
+    levels = np.array([_level_of(f, *level_rule, units.name) if level_rule[1] else 0.0 for f in polys])
+    geoms = shapely.make_valid(np.array([frame.geometry_to_metric(shapely.force_2d(f.geometry)) for f in polys]))
+    area = shapely.area(geoms)
+    i, j = shapely.STRtree(geoms).query(geoms, predicate="intersects")
+    pair = (i != j) & (levels[i] == levels[j]) & (area[i] > area[j]) & (area[j] > 0)
+    i, j = i[pair], j[pair]
+    holds = shapely.area(shapely.intersection(geoms[i], geoms[j])) >= HOLD_SHARE * area[j]
+    held_by = {}
+    for a, b in zip(i[holds], j[holds]):
+        held_by.setdefault(int(b), []).append(int(a))
+    outlines = sorted({a for b, owners in held_by.items() for a in owners if a not in held_by})
+    held = sorted(b for b, owners in held_by.items() if any(a in outlines for a in owners))
+    if not outlines or any(roles[k] is not None for k in range(len(polys)) if k not in outlines):
+        return None
+    outside = [k for k in range(len(polys)) if k not in outlines and k not in held_by]
+    if len(held) <= max(len(outlines), len(outside)):
+        return None
+    storeys = {outline_storey(polys[k].attributes) for k in outlines}
+    by_level = {}
+    for lv, how in storeys:
+        by_level.setdefault(lv, how)
+    level, how = next(iter(by_level.items())) if len(by_level) == 1 else (None, "")
+    if len(by_level) > 1 and None not in by_level and not level_rule[1]:
+        raise InputError(f"its floor outlines name {len(by_level)} storeys ({', '.join(by_level.values())}): "
+                         "one floor per layer, or give LEVEL_FIELD", source=units.name)
+    out_roles = {polys[k].fid: (roles[k] or "hall") for k in outlines}
+    out_roles.update({polys[k].fid: "obstacle" for k in held})
+    out_roles.update({polys[k].fid: "ignore" for k in outside})
+    return FloorOutline(out_roles, tuple(polys[k].fid for k in outlines), len(held), len(outside), level, how)
+
+
+def layer_storey(units, names, type_field):
+    """(level, how) of a plan layer given without LEVEL / LEVEL_FIELD: the storey its file or layer name (the
+    first of ``names`` that names one) gives (:func:`~pednav.core.levels.storey_level`), else that its floor
+    outline's fields give (:func:`outline_storey`); InputError when neither names one."""
+    names = (names,) if isinstance(names, str) else tuple(names)
+    name = names[0]
+    level = next((lv for lv in map(storey_level, names) if lv is not None), None)
+    if level is not None:
+        return level, "from its name"
+    if len(units):
+        frame = LocalFrame.for_geometries(units.crs, [f.geometry for f in units], what=f"layer '{name}'")
+        outline = floor_outline(units, type_field, frame)
+        if outline is not None and outline.level is not None:
+            return outline.level, f"from its floor outline's {outline.level_from[4:]}"
+    raise InputError(f"layer '{name}' names no storey (EG, 1OG, UG, F1, B1...) and holds no floor outline naming "
+                     "one (floor_num, name F1 / B1): give LEVEL or LEVEL_FIELD", field="INPUT")
 
 
 @dataclass
@@ -149,12 +281,13 @@ class _PlanTally:
     no_geometry: int = 0
 
 
-def _plan_feature(out, f, layer, forced, type_field, table, level_rule, tally, doors, obstacles):
-    """One feature of a plan layer (``forced``: "door" on the openings layer): a scene, a door (to ``doors``), an
-    obstacle (to ``obstacles`` by level), or counted in ``tally``; ``level_rule``: (level, field, map)."""
+def _plan_feature(out, f, layer, forced, type_field, table, level_rule, tally, doors, obstacles, recognised=None):
+    """One feature of a plan layer (``forced``: "door" on the openings layer; ``recognised``: its role in a
+    :class:`FloorOutline`): a scene, a door (to ``doors``), an obstacle (to ``obstacles`` by level), or counted in
+    ``tally``; ``level_rule``: (level, field, map)."""
     ref = f"{layer} feature {f.fid}"
     value = f.attributes.get(type_field) if forced is None else f.attributes.get(type_field, "door")
-    role = forced or role_of(value, table)
+    role = forced or recognised or role_of(value, table)
     if role == "door" and forced and role_of(value, table) == "building_entrance":
         role = "building_entrance"
     if f.geometry is None or f.geometry.is_empty:

@@ -109,6 +109,7 @@ class SceneSet:
     portals: list = field(default_factory=list)
     issues: list = field(default_factory=list)
     walls: dict = field(default_factory=dict)  # level -> obstacle polygons (for wall-crossing checks)
+    notes: list = field(default_factory=list)  # what the importer recognised (log lines, not problems)
 
     def scene_index(self):
         return {s.scene_id: s for s in self.scenes}

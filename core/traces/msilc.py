@@ -8,6 +8,7 @@ the waypoints are converted to WGS84 by the linear map of that frame onto the
 lon/lat box; otherwise they stay in the local frame (crs None)."""
 
 import json
+import re
 from pathlib import Path
 
 import numpy as np
@@ -44,13 +45,20 @@ def _coordinates(obj):
     return [pair for item in obj for pair in _coordinates(item)]
 
 
+_FLOOR_NAME = re.compile(r"^(?:([FL])(\d+)|(\d+)F|B(\d+)|(\d+)B)$")
+
+
 def floor_level(name):
-    """Level number of a competition floor name: F1 → 0, F2 → 1, B1 → -1 (NaN otherwise)."""
-    name = (name or "").strip().upper()
-    if len(name) > 1 and name[0] in "FB" and name[1:].isdigit():
-        n = int(name[1:])
-        return float(n - 1) if name[0] == "F" else float(-n)
-    return np.nan
+    """Level number of a competition floor name (the trace's ``FloorName``, the floor map's ``name``): F1 / 1F /
+    L1 → 0, F2 → 1, B1 / 1B → -1, B2 → -2 (NaN otherwise, and for F0 / B0)."""
+    match = _FLOOR_NAME.match(str(name or "").strip().upper())
+    if match is None:
+        return np.nan
+    letter, above, above_suffix, below, below_suffix = match.groups()
+    n = int(above or above_suffix or below or below_suffix)
+    if n == 0:
+        return np.nan
+    return float(n - 1) if letter or above_suffix else float(-n)
 
 
 def local_frame(geojson_path, floor_info_path=None):

@@ -60,6 +60,8 @@ def write_scene_outputs(alg, parameters, context, scene_set, feedback):
     scenes, portals = scene_set.to_feature_sets(metric=True)
     for fs in (scenes, portals):
         reproject(fs, scene_set.frame.metric.to_wkt(), target)
+    for note in scene_set.notes:
+        feedback.pushInfo(note)
     report_issues(feedback, scene_set.issues)
     return {
         "OUTPUT_SCENES": write_features(alg, parameters, "OUTPUT_SCENES", context, scenes.features, SCENE_FIELDS,

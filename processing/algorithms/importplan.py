@@ -2,23 +2,52 @@
 
 from pathlib import Path
 
+import shapely
+from pyproj import CRS
 from qgis.core import (
     QgsProcessing,
+    QgsProcessingParameterDefinition,
     QgsProcessingParameterFeatureSource,
     QgsProcessingParameterMultipleLayers,
     QgsProcessingParameterNumber,
     QgsProcessingParameterString,
 )
 
-from ...core.crs import reproject_features
+from ...core.crs import check_coordinates_fit, reproject_features
 from ...core.errors import InputError
 from ...core.feature_sets import Feature, FeatureSet
-from ...core.levels import storey_level
-from ...core.maps.plan import parse_role_map, scenes_from_plan
+from ...core.maps.geojson import has_feature_crs, read_feature_crs_geojson
+from ...core.maps.plan import layer_storey, parse_role_map, scenes_from_plan
 from ..base import PedNavAlgorithm, feature_set, progress_callback
 from ._maps_io import add_scene_outputs, write_scene_outputs
 
 LEVEL_FROM_NAME = "level_from_name"  # the field holding each layer's storey when the levels come from the names
+
+
+def plain_json_entry(entry):
+    """True for an INPUT entry read as plain JSON, not opened as a layer: a GeoJSON file whose features carry
+    their own crs link (GDAL would try to fetch each one)."""
+    return isinstance(entry, str) and has_feature_crs(entry)
+
+
+class PlanLayersParameter(QgsProcessingParameterMultipleLayers):
+    """The INPUT layers; QGIS's check (qgis_process runs it before the algorithm) opens every entry as a layer,
+    except the GeoJSON files read as plain JSON (:func:`plain_json_entry`)."""
+
+    def checkValueIsAcceptable(self, value, context=None):
+        entries = list(value) if isinstance(value, (list, tuple)) else [value]
+        rest = [e for e in entries if not plain_json_entry(e)]
+        if len(rest) == len(entries):
+            return super().checkValueIsAcceptable(value, context)
+        return not rest or super().checkValueIsAcceptable(rest, context)
+
+    def clone(self):
+        copy = PlanLayersParameter(self.name(), self.description(), self.layerType(), self.defaultValue(),
+                                   bool(self.flags() & QgsProcessingParameterDefinition.FlagOptional))
+        copy.setFlags(self.flags())
+        copy.setMinimumNumberInputs(self.minimumNumberInputs())
+        copy.setHelp(self.help())
+        return copy
 
 
 class ImportPlan(PedNavAlgorithm):
@@ -45,7 +74,8 @@ class ImportPlan(PedNavAlgorithm):
         "role to every other value and to no value (the Microsoft mall map: ROLE_MAP=floor=hall;*=obstacle).",
         "Level of the plan, or Level field: a per-feature level (a number, or an IMDF level_id looked up in the "
         "Level table layer's id → ordinal); without either, each layer's level is the storey its file or layer "
-        "name gives (EG / GF → 0, 1OG / 1.OG → 1, UG → −1, 2UG → −2, F1 → 0, B1 → −1).",
+        "name gives (EG / GF → 0, 1OG / 1.OG → 1, UG → −1, 2UG → −2, F1 → 0, B1 → −1), else the storey its floor "
+        "outline names (a floor map like the Microsoft indoor competition's: name F1 / B1, or floor_num).",
         "Openings (optional): door lines/polygons (IMDF opening.geojson).",
     )
     GET = ("Scenes and Portals (the same schema as Import OSM), in the project CRS.",)
@@ -58,11 +88,16 @@ class ImportPlan(PedNavAlgorithm):
         "Wall/Wa/Fassade/furniture → obstacle, NaNs → ignore; IMDF sub-categories (restroom.male) use their main "
         "category.",
         "Unknown values and null geometries are reported.",
+        "A floor map whose few outline polygons hold all the others, none of them with a role (the Microsoft indoor "
+        "competition's geojson_map.json: one floor MultiPolygon and its shops), is recognised without options: "
+        "the outlines are walkable halls, the shops obstacles (the log says so and how many); a Role map "
+        "overrides it. Such GeoJSON files, whose features carry their own crs link, are read without GDAL "
+        "(which would try to fetch every link: ~30 s offline).",
     )
 
     def initAlgorithm(self, config=None):
-        self.addParameter(QgsProcessingParameterMultipleLayers(
-            self.INPUT, self.tr("Floor-plan layer(s), one per floor"), QgsProcessing.TypeVectorAnyGeometry))
+        self.addParameter(PlanLayersParameter(self.INPUT, self.tr("Floor-plan layer(s), one per floor"),
+                                              QgsProcessing.TypeVectorAnyGeometry))
         # field names as text: a field widget cannot take its fields from several layers
         self.addParameter(QgsProcessingParameterString(self.TYPE_FIELD, self.tr("Type field"), defaultValue="Type"))
         self.addParameter(QgsProcessingParameterString(self.ROLE_MAP, self.tr("Role map (value=role;...)"),
@@ -77,6 +112,18 @@ class ImportPlan(PedNavAlgorithm):
                                                               optional=True))
         add_scene_outputs(self)
 
+    def read_as_file(self, name, entry):
+        """True for an INPUT entry read as plain JSON, not opened as a layer (a GeoJSON file whose features carry
+        their own crs link)."""
+        return name == self.INPUT and plain_json_entry(entry)
+
+    def input_entries(self, parameters):
+        """The INPUT values as a list (paths, layer ids or layers)."""
+        value = parameters.get(self.INPUT)
+        if value in (None, ""):
+            return []
+        return list(value) if isinstance(value, (list, tuple)) else [value]
+
     def process(self, parameters, context, feedback):
         type_field = self.parameterAsString(parameters, self.TYPE_FIELD, context) or "Type"
         roles = parse_role_map(self.parameterAsString(parameters, self.ROLE_MAP, context))
@@ -84,7 +131,7 @@ class ImportPlan(PedNavAlgorithm):
             if parameters.get(self.LEVEL) not in (None, "") else None
         level_field = self.parameterAsString(parameters, self.LEVEL_FIELD, context) or None
         units, level_field = self.plan_layers(parameters, context, feedback, level is None and level_field is None,
-                                              level_field)
+                                              level_field, type_field)
         opening_src = self.parameterAsSource(parameters, self.OPENINGS, context)
         openings = feature_set(opening_src, "OPENINGS", feedback) if opening_src is not None else None
         table_src = self.parameterAsSource(parameters, self.LEVEL_TABLE, context)
@@ -99,31 +146,43 @@ class ImportPlan(PedNavAlgorithm):
         feedback.pushInfo(f"{len(scene_set.scenes)} scenes, {len(scene_set.portals)} portals")
         return write_scene_outputs(self, parameters, context, scene_set, feedback)
 
-    def plan_layers(self, parameters, context, feedback, levels_from_names, level_field):
+    def plan_layers(self, parameters, context, feedback, levels_from_names, level_field, type_field):
         """The INPUT layers as one FeatureSet (in the first one's CRS, features numbered in order), and the level
-        field to use: with several layers and no LEVEL / LEVEL_FIELD, each layer's storey from its name
-        (``storey_level``) in a field ``LEVEL_FROM_NAME``."""
-        layers = self.parameterAsLayerList(parameters, self.INPUT, context)
+        field to use: without LEVEL / LEVEL_FIELD, each layer's storey (``layer_storey``: from its name, else
+        from its floor outline) in a field ``LEVEL_FROM_NAME``."""
+        layers = [self.plan_layer(entry, parameters, context, feedback) for entry in self.input_entries(parameters)]
         if not layers:
             raise InputError("no floor-plan layer given", field=self.INPUT)
         if len(layers) == 1 and not levels_from_names:
-            return feature_set(layers[0], self.INPUT, feedback), level_field
-        sets, names = [], []
-        for layer in layers:
-            name = Path(layer.source().split("|")[0]).stem or layer.name()
-            fs = feature_set(layer, f"{self.INPUT} ({name})", feedback)
+            return layers[0][0], level_field
+        sets = []
+        for fs, names in layers:
             if levels_from_names:
-                storey = next((lv for lv in (storey_level(name), storey_level(layer.name())) if lv is not None),
-                              None)
-                if storey is None:
-                    raise InputError(f"layer '{name}' names no storey (EG, 1OG, UG, F1, B1...): give LEVEL or "
-                                     "LEVEL_FIELD", field=self.INPUT)
+                storey, how = layer_storey(fs, names, type_field)
                 for f in fs:
                     f.attributes[LEVEL_FROM_NAME] = storey
-                feedback.pushInfo(f"{name}: level {storey:g} (from its name)")
+                feedback.pushInfo(f"{names[0]}: level {storey:g} ({how})")
             sets.append(fs if not sets else reproject_features(fs, sets[0].crs, fs.name)[0])
-            names.append(name)
-        units = FeatureSet(f"{self.INPUT} ({', '.join(names)})", sets[0].crs,
+        units = FeatureSet(f"{self.INPUT} ({', '.join(names[0] for _, names in layers)})", sets[0].crs,
                            [Feature(i, f.geometry, f.attributes, f.layer)
                             for i, f in enumerate(f for fs in sets for f in fs)])
         return units, LEVEL_FROM_NAME if levels_from_names else level_field
+
+    def plan_layer(self, entry, parameters, context, feedback):
+        """(FeatureSet, names for its storey) of one INPUT entry: a GeoJSON file whose features carry a crs link
+        read as plain JSON (``read_feature_crs_geojson``), any other layer through QGIS."""
+        if self.read_as_file(self.INPUT, entry):
+            fs = read_feature_crs_geojson(entry)
+            if fs is not None:
+                fs.name = f"{self.INPUT} ({fs.name})"
+                feedback.pushInfo(f"{entry}: read as plain JSON (its features carry their own crs link, which GDAL "
+                                  "would try to fetch)")
+                check_coordinates_fit(CRS.from_user_input(fs.crs), shapely.total_bounds(
+                    [f.geometry for f in fs if f.geometry is not None and not f.geometry.is_empty]), fs.name)
+                return fs, (Path(entry).stem,)
+        layers = self.parameterAsLayerList(dict(parameters, **{self.INPUT: [entry]}), self.INPUT, context)
+        if not layers:
+            raise InputError(f"cannot open '{entry}' as a vector layer", field=self.INPUT)
+        layer = layers[0]
+        name = Path(layer.source().split("|")[0]).stem or layer.name()
+        return feature_set(layer, f"{self.INPUT} ({name})", feedback), (name, layer.name())
