@@ -53,7 +53,7 @@ def walks(n_sim):
 def sites(needed):
     """site → (metric graph, POIDatabase of its map POIs)."""
     from motion_replay import campus_site, hcu_site, poi_database
-    from replay_realdata import build_graph, ms_scenes, ms_walkable
+    from replay_realdata import build_graph, ms_scenes
 
     from pednav.core.pois import extract_pois
 
@@ -62,8 +62,7 @@ def sites(needed):
         graph, records = hcu_site()
         out["hcu"] = graph, poi_database(records)
     if "mall" in needed:
-        frame, walk = ms_walkable()
-        mall = ms_scenes(frame, walk)
+        mall = ms_scenes()
         graph = build_graph("centerline", mall)
         out["mall"] = graph, poi_database(extract_pois(mall, graph))
     if "campus" in needed:

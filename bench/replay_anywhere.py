@@ -160,7 +160,7 @@ def sist_site():
 def mall_site():
     """The MS mall: one hall scene (no doors: no portal graph), walkable = floor minus shops."""
     frame, walk = realdata.ms_walkable()
-    site = site_from_scenes("MS mall", realdata.ms_scenes(frame, walk), kinds=("centerline", "mesh"))
+    site = site_from_scenes("MS mall", realdata.ms_scenes(), kinds=("centerline", "mesh"))
     site.walkable = {0.0: walk}
     return site
 

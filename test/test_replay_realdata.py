@@ -111,7 +111,7 @@ def test_microsoft_site1_mall(realdata):
     from pednav.core.traces import load_trace
 
     frame, walk = realdata.ms_walkable()
-    graph = realdata.build_graph("centerline", realdata.ms_scenes(frame, walk))
+    graph = realdata.build_graph("centerline", realdata.ms_scenes())
     if graph is None:
         pytest.skip("no centerline graph builder yet")
     means = []
