@@ -183,3 +183,51 @@ def test_site1_f1_map_through_processing_with_no_option(run_alg, data_dir, tmp_p
     utm = ss.frame.geometry_to_source(hall_of(ss).geometry)
     assert scenes.features[0].geometry.symmetric_difference(utm).area < 1e-12
     assert seconds < 15
+
+
+def bench_module():
+    import sys
+    from pathlib import Path
+
+    bench = str(Path(__file__).resolve().parent.parent / "bench")
+    sys.path.insert(0, bench)
+    try:
+        import replay_realdata
+    finally:
+        sys.path.remove(bench)
+    return replay_realdata
+
+
+def test_bench_mall_is_the_processing_mall(run_alg, data_dir, tmp_path):
+    """bench/replay_realdata.py has no map reading of its own: its mall scene set is importplan's output as the
+    graph builders read it back, to the bit."""
+    from pednav.core.maps.scenes import scene_set_from_features
+
+    path = data_dir / "indoor-location-competition-20-site1-F1" / "geojson_map.json"
+    scenes, portals = str(tmp_path / "scenes.gpkg"), str(tmp_path / "portals.gpkg")
+    run_alg("importplan", {"INPUT": [str(path)], "OUTPUT_SCENES": scenes, "OUTPUT_PORTALS": portals})
+    processing = scene_set_from_features(read_ogr(scenes), read_ogr(portals))
+    bench = bench_module().ms_scenes()
+    assert [s.scene_id for s in bench.scenes] == [s.scene_id for s in processing.scenes] == ["u0@0"]
+    assert bench.frame.metric == processing.frame.metric
+    assert bench.scenes[0].geometry.equals_exact(processing.scenes[0].geometry, 0.0)
+
+
+@pytest.mark.slow
+def test_bench_mall_graph_is_the_processing_graph(run_alg, data_dir, tmp_path):
+    """bench/replay_realdata.py builds the mall's centerline graph through the Processing chain's core functions:
+    the graph pednav:replay reads from pednav:buildcenterlinegraph's EDGES, node for node."""
+    from pednav.core.graphs.navgraph import NavGraph
+
+    replay_realdata = bench_module()
+    path = data_dir / "indoor-location-competition-20-site1-F1" / "geojson_map.json"
+    scenes, portals, edges = (str(tmp_path / f"{n}.gpkg") for n in ("scenes", "portals", "edges"))
+    run_alg("importplan", {"INPUT": [str(path)], "OUTPUT_SCENES": scenes, "OUTPUT_PORTALS": portals})
+    run_alg("buildcenterlinegraph", {"SCENES": scenes, "PORTALS": portals, "OUTPUT_EDGES": edges,
+                                     "OUTPUT_NODES": str(tmp_path / "nodes.gpkg")})
+    processing = NavGraph.from_edge_features(read_ogr(edges))
+    bench_graph = replay_realdata.build_graph("centerline", replay_realdata.ms_scenes(), nodes=False)
+    assert processing.n_edges == bench_graph.n_edges > 50
+    np.testing.assert_array_equal(processing.node_xy, bench_graph.node_xy)
+    np.testing.assert_array_equal(processing.edge_a, bench_graph.edge_a)
+    np.testing.assert_array_equal(processing.edge_length, bench_graph.edge_length)
