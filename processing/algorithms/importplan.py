@@ -75,7 +75,7 @@ class ImportPlan(PedNavAlgorithm):
         "Level of the plan, or Level field: a per-feature level (a number, or an IMDF level_id looked up in the "
         "Level table layer's id → ordinal); without either, each layer's level is the storey its file or layer "
         "name gives (EG / GF → 0, 1OG / 1.OG → 1, UG → −1, 2UG → −2, F1 → 0, B1 → −1), else the storey its floor "
-        "outline names (a floor map like the Microsoft indoor competition's: name F1 / B1, or floor_num).",
+        "outline names (name F1 / B1, floor_num).",
         "Openings (optional): door lines/polygons (IMDF opening.geojson).",
     )
     GET = ("Scenes and Portals (the same schema as Import OSM), in the project CRS.",)
@@ -88,11 +88,8 @@ class ImportPlan(PedNavAlgorithm):
         "Wall/Wa/Fassade/furniture → obstacle, NaNs → ignore; IMDF sub-categories (restroom.male) use their main "
         "category.",
         "Unknown values and null geometries are reported.",
-        "A floor map whose few outline polygons hold all the others, none of them with a role (the Microsoft indoor "
-        "competition's geojson_map.json: one floor MultiPolygon and its shops), is recognised without options: "
-        "the outlines are walkable halls, the shops obstacles (the log says so and how many); a Role map "
-        "overrides it. Such GeoJSON files, whose features carry their own crs link, are read without GDAL "
-        "(which would try to fetch every link: ~30 s offline).",
+        "A floor outline holding untyped shops (Microsoft's geojson_map.json): outline → hall, shops → obstacles, "
+        "logged; a Role map overrides it.",
     )
 
     def initAlgorithm(self, config=None):
