@@ -147,10 +147,12 @@ class ImportPlan(PedNavAlgorithm):
         """The INPUT layers as one FeatureSet (in the first one's CRS, features numbered in order), and the level
         field to use: without LEVEL / LEVEL_FIELD, each layer's storey (``layer_storey``: from its name, else
         from its floor outline) in a field ``LEVEL_FROM_NAME``."""
-        layers = [self.plan_layer(entry, parameters, context, feedback) for entry in self.input_entries(parameters)]
-        if not layers:
+        entries = self.input_entries(parameters)
+        if not entries:
             raise InputError("no floor-plan layer given", field=self.INPUT)
-        if len(layers) == 1 and not levels_from_names:
+        single = len(entries) == 1 and not levels_from_names  # the layer as it is, named INPUT in the messages
+        layers = [self.plan_layer(entry, parameters, context, feedback, single) for entry in entries]
+        if single:
             return layers[0][0], level_field
         sets = []
         for fs, names in layers:
@@ -165,13 +167,14 @@ class ImportPlan(PedNavAlgorithm):
                             for i, f in enumerate(f for fs in sets for f in fs)])
         return units, LEVEL_FROM_NAME if levels_from_names else level_field
 
-    def plan_layer(self, entry, parameters, context, feedback):
+    def plan_layer(self, entry, parameters, context, feedback, alone=False):
         """(FeatureSet, names for its storey) of one INPUT entry: a GeoJSON file whose features carry a crs link
-        read as plain JSON (``read_feature_crs_geojson``), any other layer through QGIS."""
+        read as plain JSON (``read_feature_crs_geojson``), any other layer through QGIS; named INPUT when
+        ``alone``, else INPUT (its name)."""
         if self.read_as_file(self.INPUT, entry):
             fs = read_feature_crs_geojson(entry)
             if fs is not None:
-                fs.name = f"{self.INPUT} ({fs.name})"
+                fs.name = self.INPUT if alone else f"{self.INPUT} ({fs.name})"
                 feedback.pushInfo(f"{entry}: read as plain JSON (its features carry their own crs link, which GDAL "
                                   "would try to fetch)")
                 check_coordinates_fit(CRS.from_user_input(fs.crs), shapely.total_bounds(
@@ -182,4 +185,4 @@ class ImportPlan(PedNavAlgorithm):
             raise InputError(f"cannot open '{entry}' as a vector layer", field=self.INPUT)
         layer = layers[0]
         name = Path(layer.source().split("|")[0]).stem or layer.name()
-        return feature_set(layer, f"{self.INPUT} ({name})", feedback), (name, layer.name())
+        return feature_set(layer, self.INPUT if alone else f"{self.INPUT} ({name})", feedback), (name, layer.name())
