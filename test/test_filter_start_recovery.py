@@ -10,6 +10,7 @@ from pednav.core.filter.graph_arrays import GraphArrays
 from pednav.core.filter.graph_filter import GraphParticleFilter
 from pednav.core.filter.params import FilterParams
 from pednav.core.filter.synthetic import graph_from_lines, walk
+from pednav.core.traces.model import Steps
 
 X0, Y0 = 500000.0, 5930000.0
 
@@ -124,8 +125,6 @@ def test_a_recovery_at_a_level_change_keeps_the_change():
     from pednav.core.filter.graph_filter import GraphParticleFilter
     from pednav.core.filter.params import FilterParams
     from pednav.core.filter.synthetic import graph_from_lines
-    from pednav.core.traces.model import Steps
-
     x0, y0 = 500000.0, 5930000.0
     a, b = (x0, y0), (x0 + 40, y0)
     graph = graph_from_lines([[a, b], [a, b], [b, b]], kinds=["corridor", "corridor", "elevator"],
@@ -148,8 +147,6 @@ def lift_ride_on_a_wrong_level(seed):
     """The walker rides a lift 1 → 4 at x = 30 m and walks north on level 4; the filter was told level 0 (a start
     mid-stairs, levels by waypoint heights): level 0's corridor runs on below to another lift 0 ↔ 4, 15 m further
     (the HCU Zero2four failure, docs/filter.md).  Returns (records, truth, steps before the ride)."""
-    from pednav.core.traces.model import Steps
-
     lines = [[(X0, Y0), (X0 + 30, Y0)], [(X0 + 30, Y0), (X0 + 30, Y0)], [(X0 + 30, Y0), (X0 + 30, Y0 + 30)],
              [(X0 - 5, Y0), (X0 + 42, Y0)], [(X0 + 42, Y0), (X0 + 42, Y0)], [(X0 + 42, Y0), (X0 + 90, Y0)]]
     flt = filter_on(lines, seed=seed, kinds=["corridor", "elevator", "corridor"] * 2,
@@ -188,3 +185,38 @@ def test_start_in_a_fan_of_edges_follows_the_walked_one():
         rec = filter_on(lines, seed=seed, crs="EPSG:32632").run(steps, (X0, Y0))
         cross.append(np.abs(rec["y"] - truth[:, 1])[-20:].mean())
     assert np.mean(cross) < 0.8  # γ ~ U(−30°, 30°) (before): 1.35 m
+
+
+def compass_off_after_a_ride(seed, bias_deg=25.0):
+    """Level 0: a corridor east to a lift; level 1: from the lift door A east 30 m then north 25 m (the walked way) and
+    B, 25° south of A, 30 m to a dead end.  The PDR heading is right on level 0 and ``bias_deg`` off on level 1 (another
+    floor's magnetic field): with the old compass offset B fits the heading on level 1 exactly."""
+    lift = (X0 + 20, Y0)
+    b_end = (lift[0] + 30 * np.cos(np.radians(-bias_deg)), Y0 + 30 * np.sin(np.radians(-bias_deg)))
+    flt = filter_on([[(X0, Y0), lift], [lift, lift], [lift, (X0 + 50, Y0)], [(X0 + 50, Y0), (X0 + 50, Y0 + 25)],
+                     [lift, b_end]], kinds=["corridor", "elevator", "corridor", "corridor", "corridor"],
+                    levels=[0.0, (0.0, 1.0), 1.0, 1.0, 1.0], seed=seed, crs="EPSG:32632")
+    rng = np.random.default_rng(seed)
+    a, ta, _ = walk([(X0, Y0), (lift[0] - 0.3, Y0)], heading_noise=np.radians(2), rng=rng)
+    b, tb, _ = walk([lift, (X0 + 50, Y0), (X0 + 50, Y0 + 25)], heading_noise=np.radians(2),
+                    heading_bias=np.radians(bias_deg), t0=a.t[-1] + 30, rng=rng)
+    change = np.zeros(len(a) + len(b))
+    change[len(a)] = 1
+    ride = {"t_change": float(b.t[0]), "mode": "elevator", "levels": 1}
+    steps = Steps(t=np.r_[a.t, b.t], length=np.r_[a.length, b.length], frequency=np.r_[a.frequency, b.frequency],
+                  heading=np.r_[a.heading, b.heading], height=np.zeros(len(change)), level_change=change,
+                  sigma_heading=np.radians(1.0), meta={"vertical_segments": [ride]})
+    return flt.run(steps, (X0, Y0), 0.0), np.vstack([ta, tb]), len(a)
+
+
+@pytest.mark.parametrize("seed", [1, 2, 3])
+def test_compass_offset_reopens_at_a_lift_ride(seed):
+    """After a lift ride the PDR heading is 25° off: the cloud keeps both ways (A with γ ≈ 25°, B with γ ≈ 0) until
+    B's dead end, then follows A round its corner (before, γ stayed at its level-0 value and the cloud lost itself
+    at B's dead end, 13 m from A)."""
+    rec, truth, ride = compass_off_after_a_ride(seed)
+    error = err(rec, truth)
+    north = truth[:, 1] > Y0 + 5  # 5 m past A's corner
+    assert error[ride:].mean() < 3.5  # before: 4.9–5.9 m (seeds 1–3)
+    assert error[north].mean() < 1.5  # before: 1.1–4.7 m
+    assert abs(np.degrees(rec["heading_offset"][north] + rec["beta"][north]).mean() - 25.0) < 8.0  # before: 8–9°

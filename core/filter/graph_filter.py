@@ -209,11 +209,21 @@ class GraphParticleFilter:
             return np.asarray(level, dtype=float)
         return self.g.levels[self.g.level_index(level)]
 
-    def apply_level_change(self, change):
+    def apply_level_change(self, change, ride=False):
         """Move every particle's barometric target level by ``change`` levels, snapped onto the graph's
-        levels in that direction (floor numbering of the graph need not match the barometer's count)."""
-        if change != 0:
-            self.target = snap_level_change(self.target, change, self.g.levels).astype(F32)
+        levels in that direction (floor numbering of the graph need not match the barometer's count).  At a lift
+        ``ride`` the heading offset re-opens: γ ← γ + U(−x, x), x = ``heading_offset_lift_deg`` (a steel cabin and
+        another floor's field change the compass offset: on HCU Zero2four the PDR heading is 14° off on 4OG, 20° on
+        1OG, where γ, a 0.5° per step random walk, stayed within ±3°).  Not at stairs: the cloud is then spread over
+        a landing's fan of edges, where a wide γ lets it follow edges up to x off (the reason γ starts at 0;
+        docs/filter.md, "Error budget")."""
+        if change == 0:
+            return
+        self.target = snap_level_change(self.target, change, self.g.levels).astype(F32)
+        spread = np.radians(self.p.heading_offset_lift_deg)
+        if ride and spread > 0:
+            self.gamma = (self.gamma + spread * (2.0 * self.rng.random(self.n) - 1.0)).astype(F32)
+            self._gamma_bound += spread  # see propagate
 
     def _ramp(self, size):
         """0, 1, …, size − 1 (a view of a cached arange)."""
@@ -704,7 +714,7 @@ class GraphParticleFilter:
         pos = self._positions()
         if self.use_levels:
             w, _ = normalise_log(self.logw) if ride else (None, None)
-            self.apply_level_change(level_change)
+            self.apply_level_change(level_change, ride)
             if ride and self.follow_level_change(w, pos):
                 pos = self._positions()
             if self.transfer_vertically(*pos[:3]):

@@ -56,6 +56,11 @@ class FilterParams:
                                             "walk). Chosen by leaving one walk out (docs/filter.md)."))
     heading_offset_walk_deg: float = param(0.5, "Compass offset drift per step", unit="°", check=NON_NEGATIVE,
                                            help="σ of the per-step random walk of the heading offset γ.")
+    heading_offset_lift_deg: float = param(30.0, "Compass offset change at a lift ride", unit="°", check=Range(0, 90),
+                                           help=("Graph filter: at a lift ride (a level change the PDR classes as a "
+                                                 "lift) every particle's heading offset γ moves by U(−x, x): a steel "
+                                                 "cabin and another floor's magnetic field change the compass offset "
+                                                 "(0: γ carries over)."))
     # --- GNSS update (§V.3.3.2) ---
     gnss_snr_min: float = param(25.0, "GNSS SNR min", unit="dB-Hz",
                                 help=("Rejection test: a fix is used only if its mean SNR ≥ this (§V.3.3.2.1, E. "
