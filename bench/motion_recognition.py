@@ -81,24 +81,17 @@ def datasets_of(S):
     return np.array([per_trace[t] for t in S.trace_ids], dtype=object)
 
 
-def run_pair(pair, S, dataset, augmented, seed, trees, grouping="auto"):
+def run_pair(pair, S, dataset, seed, trees, grouping="auto"):
     """Grouped CV and LODO scores of one selector-classifier pair."""
-    from sklearn.base import clone
-
     from pednav.core.motion.classifiers import make_pipeline
-    from pednav.core.motion.validation import cross_validate, score
+    from pednav.core.motion.validation import cross_validate, leave_one_dataset_out, score
 
     sel, clf = pair.split("-")
     pipe = make_pipeline(sel, clf, seed, trees)
     cv = cross_validate(pipe, S, grouping=grouping)
     real = cv.tested & ~S.simulated
-    out = {"cv": score(S.y[real], cv.pred[real]), "grouping": cv.grouping, "folds": cv.folds, "lodo": {}}
-    pred = np.full(len(S), None, dtype=object)
-    for d in sorted(set(dataset[~S.simulated])):
-        test = (dataset == d) & ~augmented
-        model = clone(pipe).fit(S.X[dataset != d], S.y[dataset != d])
-        pred[test] = model.predict(S.X[test])
-        out["lodo"][d] = score(S.y[test], pred[test])
+    out = {"cv": score(S.y[real], cv.pred[real]), "grouping": cv.grouping, "folds": cv.folds}
+    pred, out["lodo"] = leave_one_dataset_out(pipe, S, dataset)
     tested = pred != None  # noqa: E711 - elementwise on an object array
     out["lodo_all"] = score(S.y[tested], pred[tested])
     return out
@@ -144,6 +137,8 @@ def main():
     ap.add_argument("--walks", type=int, default=4, help="SIMULATED campus walks in the pool")
     ap.add_argument("--pairs", default=",".join(ALL_PAIRS))
     ap.add_argument("--augment", type=int, default=0, help="augmented copies per trace (training only)")
+    ap.add_argument("--mirror", action="store_true",
+                    help="add a vertically mirrored copy of every trace (US<->DS, EU<->ED; training only)")
     ap.add_argument("--attitude", action="store_true", help="add the AccVert, AccHor, GyroVert channels")
     ap.add_argument("--channels", default="", help="comma-separated channels instead of the pool's")
     ap.add_argument("--seed", type=int, default=0)
@@ -158,12 +153,14 @@ def main():
     from pednav.core.motion.datasets import class_counts
     from pednav.core.motion.descriptors import ATTITUDE_CHANNELS
     from pednav.core.motion.samples import build_samples
-    from pednav.core.motion.training import augment, shift_pressure
+    from pednav.core.motion.training import augment, mirror_vertical, shift_pressure
 
     t0 = time.time()
     labelled = shift_pressure(load_sets(args.pool, args.walks), 40.0, args.seed)
     if args.augment:
         labelled = labelled + augment(labelled, args.augment, seed=args.seed)
+    if args.mirror:
+        labelled = labelled + mirror_vertical(labelled)
     channels = tuple(c.strip() for c in args.channels.split(",") if c.strip()) or (
         BARO if args.pool == "baro" else NO_BARO) + (ATTITUDE_CHANNELS if args.attitude else ())
     S = build_samples(labelled, channels)
@@ -177,7 +174,7 @@ def main():
         sorted(set(dataset[~S.simulated]))) + " | all  | sens. " + " ".join(VERTICAL))
     for pair in args.pairs.split(","):
         t1 = time.time()
-        r = run_pair(pair, S, dataset, augmented, args.seed, args.trees, args.grouping)
+        r = run_pair(pair, S, dataset, args.seed, args.trees, args.grouping)
         oas = [f.oa for f in r["folds"]]
         sens = r["lodo_all"].sensitivity
         print(f"{pair:<8} | {r['grouping']:<9} {len(oas):>4}  {pct(r['cv'].oa)} ({pct(min(oas))}–{pct(max(oas))}) | "

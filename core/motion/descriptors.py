@@ -20,11 +20,18 @@ CHANNELS = ("Acc", "Mag", "Grad_Mag", "Gyro", "Pres", "Grad_Pres", "AccUpEnv", "
 #: the phone is held: vertical dynamic acceleration, horizontal acceleration norm, turn rate about the vertical.
 #: Not in the default set (the thesis's Table 6); ask for them by name.
 ATTITUDE_CHANNELS = ("AccVert", "AccHor", "GyroVert")
-ALL_CHANNELS = CHANNELS + ATTITUDE_CHANNELS
+#: Physical quantities the classes are defined by, independent of the phone's axes, gains and placement: each
+#: has its own descriptors (``PHYSICAL_DESCRIPTORS``) instead of Table 8's.  ``Vert``: barometric vertical speed
+#: (m/s, up > 0) over a few seconds; ``Step``: step cadence and periodicity of the acc norm; ``Turn``: turn
+#: rate about the vertical.  Not in the default set; ask for them by name (e.g. ``CHANNELS=Vert,Step,Turn``).
+PHYSICAL_CHANNELS = ("Vert", "Step", "Turn")
+PHYSICAL_DESCRIPTORS = {"Vert": ("Speed", "Dist"), "Step": ("Freq", "Period", "Conc"), "Turn": ("Rate", "Angle")}
+ALL_CHANNELS = CHANNELS + ATTITUDE_CHANNELS + PHYSICAL_CHANNELS
 #: The trace sensors each channel is computed from.
 CHANNEL_SENSORS = {"Acc": ("acc",), "Mag": ("mag",), "Grad_Mag": ("mag",), "Gyro": ("gyro",),
                    "Pres": ("pressure",), "Grad_Pres": ("pressure",), "AccUpEnv": ("acc",), "Grad_AccUpEnv": ("acc",),
-                   "AccVert": ("acc",), "AccHor": ("acc",), "GyroVert": ("gyro", "acc")}
+                   "AccVert": ("acc",), "AccHor": ("acc",), "GyroVert": ("gyro", "acc"),
+                   "Vert": ("pressure",), "Step": ("acc",), "Turn": ("gyro", "acc")}
 #: The trace sensor each channel is computed from (the first of its sensors).
 CHANNEL_SENSOR = {c: v[0] for c, v in CHANNEL_SENSORS.items()}
 #: Table 8 suffixes.
@@ -46,11 +53,18 @@ class FeatureDefinition:
     pressure_centre_hz: float = 0.5  # mean envelope of the filtered pressure
     gravity_hz: float = 0.3  # zero-phase low-pass of the accelerometer's axes giving gravity (attitude channels)
     nfft_min: int = 256  # zero-padding of the Fourier descriptors
+    vert_context_s: float = 4.0  # Vert_Speed: least-squares slope of the pressure over this span, centred
+    vert_long_s: float = 8.0  # Vert_Dist: height change over this span, centred (least-squares slope × span)
+    step_context_s: float = 3.0  # Step_*: the acc norm over at least this span, centred on the window
+    step_highpass_hz: float = 0.5  # Step_*: zero-phase high-pass of the acc norm (slow sway is not a step)
+    step_min_hz: float = 0.6  # Step_*: the cadence band searched (steps and strides)
+    step_max_hz: float = 3.5
     version: int = 1
 
     def columns(self):
-        """Feature names ``<channel>_<descriptor>``, channel-major (80 for all channels)."""
-        return [f"{c}_{d}" for c in self.channels for d in self.descriptors]
+        """Feature names ``<channel>_<descriptor>``, channel-major (80 for Table 6's channels; a physical
+        channel has its own descriptors, e.g. ``Vert_Speed``)."""
+        return [f"{c}_{d}" for c in self.channels for d in PHYSICAL_DESCRIPTORS.get(c, self.descriptors)]
 
     def sensors(self):
         """Trace sensors the channels need."""
@@ -65,13 +79,16 @@ class FeatureDefinition:
     @classmethod
     def from_dict(cls, d):
         d = dict(d)
-        d.setdefault("gravity_hz", cls.gravity_hz)  # files written before the attitude channels
+        for key in ("gravity_hz", "vert_context_s", "vert_long_s", "step_context_s", "step_highpass_hz",
+                    "step_min_hz", "step_max_hz"):  # files written before the attitude / physical channels
+            d.setdefault(key, getattr(cls, key))
         d["channels"] = tuple(d["channels"])
         d["descriptors"] = tuple(d["descriptors"])
         return cls(**d)
 
     def for_channels(self, channels):
-        """The same definition restricted to ``channels`` (kept in Table 6 order, then the attitude channels)."""
+        """The same definition restricted to ``channels`` (kept in Table 6 order, then the attitude and the
+        physical channels)."""
         unknown = set(channels) - set(ALL_CHANNELS)
         if unknown:
             raise InputError(f"unknown channel(s) {sorted(unknown)}; expected some of {list(ALL_CHANNELS)}")
@@ -168,10 +185,19 @@ def compute_channels(trace, definition=None, rate=None):
         centre_sos = signal.butter(definition.filter_order, definition.pressure_centre_hz, fs=rate, output="sos")
         pres = _filtfilt(centre_sos, _filtfilt(sos, norms["pressure"]))
         out.update(Pres=pres, Grad_Pres=np.gradient(pres) * rate)
-    if any(c in definition.channels for c in ATTITUDE_CHANNELS):
+    wanted = set(definition.channels)
+    if any(c in wanted for c in ATTITUDE_CHANNELS + ("Turn",)):
         out.update(_attitude_channels(series, t_grid, definition, rate))
-    rows = tuple(c for c in ALL_CHANNELS if c in out and (c in definition.channels or c == "Acc" and any(
-        e in definition.channels for e in _ENVELOPE)))
+    if "Step" in wanted:
+        high = signal.butter(definition.filter_order, definition.step_highpass_hz, btype="highpass", fs=rate,
+                             output="sos")
+        out["Step"] = _filtfilt(high, norms["acc"])  # the acc norm without its level and slow sway
+    if "Vert" in wanted:
+        out["Vert"] = out["Pres"]
+    if "Turn" in wanted:
+        out["Turn"] = out["GyroVert"]
+    rows = tuple(c for c in ALL_CHANNELS if c in out and (c in wanted or c == "Acc" and any(
+        e in wanted for e in _ENVELOPE)))
     return ChannelSignals(trace.name, t0, rate, np.vstack([out[c] for c in rows]), valid, definition, rows)
 
 
@@ -250,8 +276,10 @@ def window_features(ch, t_start, t_end, chunk_values=4_000_000):
     False (window outside the trace, shorter than 4 samples or in a sensor gap)."""
     t_start = np.asarray(t_start, dtype=float)
     t_end = np.asarray(t_end, dtype=float)
-    n_feat = len(ch.definition.channels) * len(ch.definition.descriptors)
-    X = np.full((len(t_start), n_feat), np.nan)
+    definition = ch.definition
+    table8 = [c for c in definition.channels if c not in PHYSICAL_CHANNELS]
+    n_table8 = len(table8) * len(definition.descriptors)
+    X = np.full((len(t_start), len(definition.columns())), np.nan)
     i0 = np.round((t_start - ch.t0) * ch.rate).astype(np.int64)
     length = np.round((t_end - t_start) * ch.rate).astype(np.int64)
     ok = (i0 >= 0) & (length >= 4) & (i0 + length <= ch.n)
@@ -260,15 +288,110 @@ def window_features(ch, t_start, t_end, chunk_values=4_000_000):
     invalid_cum = np.concatenate([[0], np.cumsum(~ch.valid)])
     idx = np.flatnonzero(ok)
     ok[idx] = invalid_cum[i0[idx] + length[idx]] == invalid_cum[i0[idx]]
-    for L in np.unique(length[ok]):
-        sel = np.flatnonzero(ok & (length == L))
-        view = sliding_window_view(ch.data, int(L), axis=-1)
-        step = max(1, chunk_values // (len(ch.definition.channels) * int(L)))
-        for k in range(0, len(sel), step):
-            part = sel[k:k + step]
-            w = _window_channels(view[:, i0[part], :], ch.rows, ch.definition.channels, ch.rate)
-            X[part] = _descriptors(w, ch.rate, ch.definition.nfft_min)
+    if table8:
+        for L in np.unique(length[ok]):
+            sel = np.flatnonzero(ok & (length == L))
+            view = sliding_window_view(ch.data, int(L), axis=-1)
+            step = max(1, chunk_values // (len(table8) * int(L)))
+            for k in range(0, len(sel), step):
+                part = sel[k:k + step]
+                w = _window_channels(view[:, i0[part], :], ch.rows, table8, ch.rate)
+                X[np.ix_(part, np.arange(n_table8))] = _descriptors(w, ch.rate, definition.nfft_min)
+    col = n_table8
+    sel = np.flatnonzero(ok)
+    for c in (c for c in definition.channels if c in PHYSICAL_CHANNELS):
+        k = len(PHYSICAL_DESCRIPTORS[c])
+        X[np.ix_(sel, np.arange(col, col + k))] = _PHYSICAL[c](ch, i0[sel], length[sel], chunk_values)
+        col += k
     return X, ok
+
+
+def _context(i0, length, span, n):
+    """Start and length (samples) of a span of at least ``span`` samples centred on each window, shifted
+    to lie inside the ``n`` samples of the trace (shortened only when the trace is shorter)."""
+    size = np.minimum(np.maximum(length, int(round(span))), n)
+    start = np.clip(i0 + length // 2 - size // 2, 0, n - size)
+    return start, size
+
+
+def _ls_slopes(x, start, size, rate):
+    """Least-squares slope (per s) of ``x`` over the spans [start, start + size), from cumulative sums."""
+    x = x - np.mean(x)
+    i = np.arange(len(x), dtype=float)
+    cums = [np.concatenate([[0.0], np.cumsum(v)]) for v in (x, i * x, i, i * i)]
+    sx, six, si, sii = (c[start + size] - c[start] for c in cums)
+    denom = size * sii - si * si
+    return np.where(denom > 0, (size * six - si * sx) / np.where(denom > 0, denom, 1.0), 0.0) * rate
+
+
+#: dh = −R_d T / (g p) dp: metres per hPa at pressure p (hPa), standard atmosphere at 15 °C
+_HYPSOMETRIC_M = 287.05 * 288.15 / 9.80665
+
+
+def _vertical(ch, i0, length, chunk_values):
+    """Vert_Speed: barometric vertical speed (m/s, up > 0), the least-squares slope of the pressure over
+    ``vert_context_s`` centred on the window; Vert_Dist: the height change (m) over ``vert_long_s``
+    (least-squares slope × span).  A least-squares fit over seconds, not a 2-sample gradient: it does not
+    follow the barometer's quantisation steps or a 1 Hz update clock."""
+    d = ch.definition
+    pres = ch.data[ch.rows.index("Vert")]
+    cum = np.concatenate([[0.0], np.cumsum(pres)])
+    out = []
+    for span in (d.vert_context_s, d.vert_long_s):
+        start, size = _context(i0, length, span * ch.rate, ch.n)
+        mean_hpa = (cum[start + size] - cum[start]) / size
+        out.append(-_ls_slopes(pres, start, size, ch.rate) * _HYPSOMETRIC_M / mean_hpa)
+    out[1] = out[1] * _context(i0, length, d.vert_long_s * ch.rate, ch.n)[1] / ch.rate
+    return np.column_stack(out)
+
+
+def _steps(ch, i0, length, chunk_values):
+    """Step_Freq: the dominant frequency (Hz) of the high-passed acc norm in the cadence band; Step_Period:
+    the highest local maximum of its autocorrelation at lags of one step or stride (the band's periods),
+    1 for a periodic walker whatever its amplitude, ≈ 0 for noise or fidgeting; Step_Conc: the share of the
+    band's power within ±0.25 Hz of the dominant frequency.  All three are unchanged by the sensor's gain
+    and by how the phone is held (the norm)."""
+    d = ch.definition
+    acc = ch.data[ch.rows.index("Step")]
+    start, size = _context(i0, length, d.step_context_s * ch.rate, ch.n)
+    out = np.zeros((len(i0), 3))
+    for L in np.unique(size):
+        sel = np.flatnonzero(size == L)
+        nfft = max(d.nfft_min, 1 << int(np.ceil(np.log2(2 * L))))
+        freqs = np.arange(nfft // 2 + 1) * ch.rate / nfft
+        band = (freqs >= d.step_min_hz) & (freqs <= d.step_max_hz)
+        lags = np.arange(L) / ch.rate
+        lag_band = (lags >= 1.0 / d.step_max_hz) & (lags <= 1.0 / d.step_min_hz)
+        view = sliding_window_view(acc, int(L))
+        for k in range(0, len(sel), max(1, chunk_values // nfft)):
+            part = sel[k:k + max(1, chunk_values // nfft)]
+            w = view[start[part]]
+            w = w - w.mean(axis=1, keepdims=True)
+            power = np.abs(sp_fft.rfft(w, n=nfft, axis=1)) ** 2
+            acf = sp_fft.irfft(power, n=nfft, axis=1)[:, :L]
+            acf = acf / np.maximum(acf[:, :1], 1e-300) * L / (L - np.arange(L))  # unbiased, r(0) = 1
+            peak = np.zeros(acf.shape, bool)
+            peak[:, 1:-1] = (acf[:, 1:-1] >= acf[:, :-2]) & (acf[:, 1:-1] >= acf[:, 2:])
+            out[part, 1] = np.max(np.where(peak & lag_band, acf, 0.0), axis=1)
+            in_band = np.where(band, power, 0.0)
+            f0 = freqs[np.argmax(in_band, axis=1)]
+            near = np.abs(freqs[None, :] - f0[:, None]) <= 0.25
+            total = in_band.sum(axis=1)
+            out[part, 0] = f0
+            out[part, 2] = np.where(total > 0, np.sum(in_band * near, axis=1) / np.where(total > 0, total, 1), 0)
+    return out
+
+
+def _turns(ch, i0, length, chunk_values):
+    """Turn_Rate: the mean turn rate about the vertical over the window (deg/s, unsigned); Turn_Angle: the
+    heading change over the window (deg, unsigned)."""
+    rate_v = ch.data[ch.rows.index("Turn")]
+    cum = np.concatenate([[0.0], np.cumsum(rate_v)])
+    angle = np.degrees(np.abs(cum[i0 + length] - cum[i0]) / ch.rate)
+    return np.column_stack([angle * ch.rate / length, angle])
+
+
+_PHYSICAL = {"Vert": _vertical, "Step": _steps, "Turn": _turns}
 
 
 def sliding_windows(t0, t1, length, hop):

@@ -12,6 +12,7 @@ from ..errors import InputError
 from . import CLASSES
 from .descriptors import (
     ALL_CHANNELS,
+    CHANNELS,
     DEFAULT_WINDOWS,
     FeatureDefinition,
     available_channels,
@@ -55,8 +56,9 @@ class Samples:
                        self.t_start[mask], self.t_end[mask], self.definition, list(self.notes), self.trace_groups)
 
 
-def choose_channels(labelled, channels=None):
-    """The channels to use and the traces that cannot give them: (channels, kept, notes)."""
+def choose_channels(labelled, channels=None, default_channels=None):
+    """The channels to use and the traces that cannot give them: (channels, kept, notes).  Without
+    ``channels``: those of ``default_channels`` (default: Table 6) that every trace gives."""
     if not labelled:
         raise InputError("no labelled trace to build samples from")
     if channels:
@@ -69,20 +71,22 @@ def choose_channels(labelled, channels=None):
             else:
                 kept.append(lt)
         return wanted, kept, notes
-    common = set(available_channels(labelled[0].trace))
+    default_channels = tuple(default_channels or CHANNELS)
+    common = set(available_channels(labelled[0].trace, default_channels))
     for lt in labelled[1:]:
-        common &= set(available_channels(lt.trace))
-    wanted = tuple(c for c in FeatureDefinition().channels if c in common)
+        common &= set(available_channels(lt.trace, default_channels))
+    wanted = FeatureDefinition().for_channels(common).channels
     if not wanted:
-        raise InputError("the labelled traces share no signal channel (check their sensors)")
-    dropped = sorted({c for lt in labelled for c in available_channels(lt.trace)} - common)
+        raise InputError(f"the labelled traces share none of the channels {', '.join(default_channels)} "
+                         "(check their sensors)")
+    dropped = sorted({c for lt in labelled for c in available_channels(lt.trace, default_channels)} - common)
     notes = [f"channels {', '.join(dropped)} left out: not every trace has their sensor"] if dropped else []
     return wanted, list(labelled), notes
 
 
-def build_samples(labelled, channels=None, windows=None, hop=None, progress=None):
+def build_samples(labelled, channels=None, windows=None, hop=None, progress=None, default_channels=None):
     """Samples for ``labelled`` traces (see :func:`choose_channels` for ``channels``)."""
-    channels, kept, notes = choose_channels(labelled, channels)
+    channels, kept, notes = choose_channels(labelled, channels, default_channels)
     definition = FeatureDefinition().for_channels(channels)
     windows = windows or DEFAULT_WINDOWS
     parts = []

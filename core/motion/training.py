@@ -101,14 +101,45 @@ def augment(labelled, copies=1, seed=0, rotate=True, gain=AUGMENT_GAIN, clock=AU
     return out
 
 
+#: The classes that change under a flip of the vertical: up becomes down.
+VERTICAL_MIRROR = {"US": "DS", "DS": "US", "EU": "ED", "ED": "EU"}
+
+
+def mirror_vertical(labelled):
+    """A copy of every labelled trace with a barometer as the same motion in the opposite vertical direction:
+    the pressure mirrored about its mean (p' = 2·mean − p), US ↔ DS and EU ↔ ED.  The vertical speed's sign
+    is the only thing that tells up from down in the physical channels, so a class seen going one way only
+    (descending lifts: 8 s of simulated ride outside the iPhone set) is learnt both ways.  A copy is marked
+    like an augmented one (``keys["augmented"]``, ``recording`` names its original: trained on, never
+    tested, never split from its original).  The inputs are not modified."""
+    out = []
+    for lt in labelled:
+        p = lt.trace.pressure
+        if p is None or not len(p):
+            continue
+        values = np.asarray(p.values, dtype=float)
+        name = f"{lt.trace.name}~mirror"
+        trace = replace(lt.trace, name=name, reference=None, gnss=None,
+                        meta=dict(lt.trace.meta, mirrored_from=lt.trace.name),
+                        pressure=replace(p, values=2.0 * np.nanmean(values) - values))
+        segments = [replace(seg, trace_id=name, label=VERTICAL_MIRROR.get(seg.label, seg.label)) for seg in lt.segments]
+        keys = dict(lt.keys, recording=lt.keys.get("recording") or lt.trace.name, augmented=True)
+        out.append(replace(lt, trace=trace, segments=segments, keys=keys))
+    return out
+
+
 def train_model(train, validation=None, selector="FS", classifier="RF", channels=None, selectors=None,
                 classifiers=None, windows=None, hop=None, seed=0, n_trees=500, n_splits=10, progress=None,
-                pressure_offset_hpa=0.0, online_lengths=False, grouping="auto"):
+                pressure_offset_hpa=0.0, online_lengths=False, grouping="auto", mirror=False,
+                default_channels=None):
     """Fit the ``selector``-``classifier`` model on ``train`` (LabelledTrace list) and evaluate
     every combination of ``selectors`` × ``classifiers`` (default: all 3 × 3).
     ``pressure_offset_hpa`` > 0 shifts each training trace's pressure (see :func:`shift_pressure`);
     ``online_lengths`` adds every class cut at the other online segmentation lengths (see
     :func:`_with_online_lengths`).  t_moy (E. 76) is always the mean of the class's own windows.
+    ``mirror`` adds a vertically mirrored copy of every training trace (:func:`mirror_vertical`; trained on,
+    never tested).  Without ``channels``, the channels of ``default_channels`` (default: Table 6) that
+    every trace gives.
     The cross-validation holds out whole groups at ``grouping`` (auto: the coarsest the data supports,
     see :func:`~pednav.core.motion.validation.cv_groups`), leave-one-group-out up to ``n_splits`` groups.
 
@@ -117,8 +148,10 @@ def train_model(train, validation=None, selector="FS", classifier="RF", channels
         raise InputError(f"unknown selector/classifier {selector}-{classifier}; expected one of "
                          f"{'/'.join(SELECTORS)} and {'/'.join(CLASSIFIERS)}")
     train = shift_pressure(train, pressure_offset_hpa, seed)
+    if mirror:
+        train = train + mirror_vertical(train)
     windows = dict(windows or DEFAULT_WINDOWS)
-    S = build_samples(train, channels, windows, hop)
+    S = build_samples(train, channels, windows, hop, default_channels=default_channels)
     durations = S.mean_durations()
     if online_lengths:
         S = _with_online_lengths(S, train, windows, durations, hop)
@@ -136,6 +169,7 @@ def train_model(train, validation=None, selector="FS", classifier="RF", channels
                          for k, v in class_counts(train).items()},
             "simulated_windows": int(S.simulated.sum()), "windows_total": len(S),
             "pressure_offset_hpa": float(pressure_offset_hpa), "online_lengths": bool(online_lengths),
+            "mirror": bool(mirror),
             "groups": sorted(set(S.groups)), "cv_grouping": used, "cv_groups": len(set(groups))}
     chosen = next(ev for ev in evaluations if ev.selector == selector and ev.classifier == classifier)
     meta["selected_features"] = chosen.selected

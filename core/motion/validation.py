@@ -200,6 +200,26 @@ def cross_validate(pipeline, samples, n_splits=10, progress=None, grouping="auto
     return CVResult(pred, tested, used, folds, note)
 
 
+def leave_one_dataset_out(pipeline, samples, datasets):
+    """Out-of-set predictions: for every data set with real windows, ``pipeline`` fitted on the windows of
+    every *other* set (simulated walks included; copies of a trace, augmented or mirrored, belong to their
+    original's set, so they leave with it) and tested on that set's real, non-copied windows.  Whatever the
+    pipeline chooses when it is fitted (features, thresholds, trees) is chosen without the set it is scored
+    on.  ``datasets``: the set of every window.  Returns (predictions, None where not tested;
+    {set: Scores})."""
+    datasets = np.asarray(datasets, dtype=object)
+    copies = {tid for tid, labels in samples.trace_groups.items() if labels.get("augmented")}
+    original = ~np.isin(samples.trace_ids, list(copies)) if copies else np.ones(len(samples), bool)
+    pred = np.full(len(samples), None, dtype=object)
+    per_set = {}
+    for d in sorted(set(datasets[~samples.simulated])):
+        test = (datasets == d) & original & ~samples.simulated
+        model = clone(pipeline).fit(samples.X[datasets != d], samples.y[datasets != d])
+        pred[test] = model.predict(samples.X[test])
+        per_set[d] = score(samples.y[test], pred[test])
+    return pred, per_set
+
+
 def evaluate(train, validation=None, selectors=tuple(SELECTORS), classifiers=CLASSIFIERS, seed=0, n_trees=500,
              n_splits=10, progress=None, grouping="auto"):
     """Every selector × classifier: grouped CV on ``train`` (see :func:`cross_validate`), then a fit on
