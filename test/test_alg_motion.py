@@ -72,20 +72,35 @@ def trained(tmp_path_factory):
 
 
 def test_trainmotionmodel_online_options(run_alg, trained, tmp_path):
-    """PRESSURE_OFFSET_HPA and ONLINE_LENGTHS reach train_model: the defaults (40 hPa, on) are recorded in the
-    model; turned off, the model has fewer windows (no extra lengths) and no offset."""
+    """PRESSURE_OFFSET_HPA, ONLINE_LENGTHS, MIRROR and CHANNELS reach train_model: the defaults (40 hPa, on, on,
+    the physical channels) are recorded in the model; turned off, the model has fewer windows (no extra lengths,
+    no mirrored copies), no offset, and CHANNELS=table6 gives the thesis's channels."""
     from pednav.core.motion.model import load_model
 
-    default = load_model(trained["OUTPUT_MODEL"]).meta
-    assert default["pressure_offset_hpa"] == 40.0 and default["online_lengths"] is True
+    default = load_model(trained["OUTPUT_MODEL"])
+    assert default.meta["pressure_offset_hpa"] == 40.0 and default.meta["online_lengths"] is True
+    assert default.meta["mirror"] is True and default.channels == ("Vert", "Step", "Turn")  # the physical channels
     res = run_alg("trainmotionmodel", {"TRAINING": str(WALKS / "campus_tour"),
                                        "VALIDATION": str(WALKS / "campus_tour_back"), "SELECTOR": 2, "CLASSIFIER": 0,
                                        "TREES": 5, "EVALUATE_ALL": False, "PRESSURE_OFFSET_HPA": 0,
-                                       "ONLINE_LENGTHS": False, "OUTPUT_MODEL": str(tmp_path / "m.skops"),
+                                       "ONLINE_LENGTHS": False, "MIRROR": False, "CHANNELS": "table6",
+                                       "OUTPUT_MODEL": str(tmp_path / "m.skops"),
                                        "OUTPUT_REPORT": str(tmp_path / "r.html")})
-    off = load_model(res["OUTPUT_MODEL"]).meta
-    assert off["pressure_offset_hpa"] == 0.0 and off["online_lengths"] is False
-    assert off["windows_total"] < default["windows_total"]
+    off = load_model(res["OUTPUT_MODEL"])
+    assert off.meta["pressure_offset_hpa"] == 0.0 and off.meta["online_lengths"] is False and not off.meta["mirror"]
+    assert off.meta["windows_total"] < default.meta["windows_total"]
+    assert off.channels[:2] == ("Acc", "Mag") and len(off.definition.columns()) == 10 * len(off.channels)
+
+
+def test_trainmotionmodel_defaults_to_the_winner_of_grouped_validation(provider):
+    """FS-SVM on the physical channels, mirrored (docs/motion.md, "Physical channels"); MI stays selectable."""
+    from pednav.core.motion import CLASSIFIER_NAMES, SELECTOR_NAMES
+
+    alg = provider.algorithm("trainmotionmodel")
+    assert SELECTOR_NAMES[alg.parameterDefinition("SELECTOR").defaultValue()] == "FS"
+    assert CLASSIFIER_NAMES[alg.parameterDefinition("CLASSIFIER").defaultValue()] == "SVM"
+    assert alg.parameterDefinition("MIRROR").defaultValue() is True
+    assert not alg.parameterDefinition("CHANNELS").defaultValue()  # empty: the physical channels
 
 
 def test_trainmotionmodel_writes_model_and_report(provider, trained):

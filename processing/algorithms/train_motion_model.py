@@ -15,6 +15,8 @@ from qgis.core import (
 from ...core.errors import InputError
 from ...core.motion import CLASSIFIER_NAMES, SELECTOR_NAMES
 from ...core.motion.datasets import GROUPINGS, load_many
+from ...core.motion.descriptors import CHANNELS as TABLE6_CHANNELS
+from ...core.motion.descriptors import PHYSICAL_CHANNELS
 from ...core.sizes import check_tree_count
 from ..base import PedNavAlgorithm, progress_callback
 
@@ -35,6 +37,7 @@ class TrainMotionModel(PedNavAlgorithm):
     GROUPING = "GROUPING"
     PRESSURE_OFFSET_HPA = "PRESSURE_OFFSET_HPA"
     ONLINE_LENGTHS = "ONLINE_LENGTHS"
+    MIRROR = "MIRROR"
     OUTPUT_MODEL = "OUTPUT_MODEL"
     OUTPUT_REPORT = "OUTPUT_REPORT"
 
@@ -52,10 +55,13 @@ class TrainMotionModel(PedNavAlgorithm):
         "Validation data (optional): the same, unseen in training; else the held-out fraction of the training "
         "groups.",
         "Labels CSV (optional): trace_id,t_start,t_end,class.",
-        "Feature selection / Classifier: default FS-RF, the pair that wins both leave-one-phone-out and "
-        "leave-one-dataset-out validation on the real labelled sets (docs/motion.md, Validation).",
-        "Channels (optional): some of Acc, Mag, Grad_Mag, Gyro, Pres, Grad_Pres, AccUpEnv, Grad_AccUpEnv (a trace "
-        "lacking one is left out); empty: those every trace gives (never filled with zeros).",
+        "Feature selection / Classifier: default FS-SVM on the physical channels, the pair that wins both "
+        "leave-one-phone-out and leave-one-dataset-out validation on the real labelled sets (docs/motion.md, "
+        "Validation); FS-RF on CHANNELS=table6 was the default before.",
+        "Channels (optional): some of Vert, Step, Turn (physical: vertical speed, step cadence, turn rate), Acc, Mag, "
+        "Grad_Mag, Gyro, Pres, Grad_Pres, AccUpEnv, Grad_AccUpEnv (Table 6), AccVert, AccHor, GyroVert (a trace "
+        "lacking one is left out); empty (default): the physical channels every trace gives; table6: the thesis's "
+        "channels every trace gives (never filled with zeros).",
         "Evaluate every combination: also score every other selector × classifier.",
         "Cross-validation grouping: what every fold holds out whole (phone, user, day or recording); auto "
         "(default): the coarsest with ≥ 3 groups in which every class occurs in ≥ 2.",
@@ -69,10 +75,11 @@ class TrainMotionModel(PedNavAlgorithm):
     )
     NOTES = ("Advanced: Pressure offset per trace (± 40 hPa) and Train at every online window length (on) keep a "
              "model from recognising a data set by its pressure, or a window by its length (see Method); turn both "
-             "off to reproduce the thesis's offline tables.",)
+             "off, Mirror up and down off and CHANNELS=table6 to reproduce the thesis's offline tables.",)
     METHOD = (
-        "Thesis §IV.3–IV.4, §VI.1. 8 signal channels (Table 6) × 10 descriptors (Table 8) per window, constant and "
-        "duplicate columns dropped, standardised, selected by PCA, Fisher score or mutual information, classified "
+        "Thesis §IV.3–IV.4, §VI.1. Per window: the physical channels' descriptors (default, below) or, with "
+        "CHANNELS=table6, 8 signal channels (Table 6) × 10 descriptors (Table 8); constant and duplicate columns "
+        "dropped, standardised, selected by PCA, Fisher score or mutual information, classified "
         "by Random Forest (TREES trees, 2/3 of the features per split), a neural network (one hidden layer of 20) "
         "or an SVM. Geometric macro-means: E. 62–63. Cross-validation: leave-one-group-out up to 10 groups, else 10 "
         "grouped folds; groups as the data says them (iPhone set: day; Galaxy set: user; other traces: their "
@@ -82,7 +89,14 @@ class TrainMotionModel(PedNavAlgorithm):
         "and the POI resets segment the signal; without it a model tends to recognise a window's length rather "
         "than the motion. Pressure offset: each training trace's pressure is shifted by a seeded offset in ± this "
         "many hPa (default 40; 0: off), so that the absolute pressure (site altitude, weather) cannot tell one "
-        "data set from another."
+        "data set from another. Physical channels (default): Vert_Speed, the barometric vertical speed (m/s, a "
+        "least-squares slope over 4 s centred on the window) and Vert_Dist, the height change over 8 s; Step_Freq, "
+        "Step_Period, Step_Conc, the cadence (dominant frequency in 0.6–3.5 Hz), autocorrelation periodicity and "
+        "spectral concentration of the high-passed acc norm over ≥ 3 s; Turn_Rate, Turn_Angle about the vertical: "
+        "unchanged by the phone's axes and gains; the centred spans look up to 3.25 s past a 1.5 s window. "
+        "Mirror up and down (on): every training trace with a barometer is also trained on mirrored "
+        "(pressure flipped about its mean, US↔DS, EU↔ED), so a class seen one way only is learnt both ways; the "
+        "copies are never tested."
     )
 
     def initAlgorithm(self, config=None):
@@ -97,7 +111,7 @@ class TrainMotionModel(PedNavAlgorithm):
         self.addParameter(QgsProcessingParameterEnum(self.SELECTOR, self.tr("Feature selection"), SELECTOR_NAMES,
                                                      defaultValue=SELECTOR_NAMES.index("FS")))
         self.addParameter(QgsProcessingParameterEnum(self.CLASSIFIER, self.tr("Classifier"), CLASSIFIER_NAMES,
-                                                     defaultValue=CLASSIFIER_NAMES.index("RF")))
+                                                     defaultValue=CLASSIFIER_NAMES.index("SVM")))
         self.addParameter(QgsProcessingParameterString(self.CHANNELS, self.tr("Channels"), optional=True))
         self.addParameter(QgsProcessingParameterNumber(self.TREES, self.tr("Random-forest trees"),
                                                        QgsProcessingParameterNumber.Integer, 500, minValue=1))
@@ -111,7 +125,8 @@ class TrainMotionModel(PedNavAlgorithm):
                                               QgsProcessingParameterNumber.Double, 40.0, minValue=0.0)
         online = QgsProcessingParameterBoolean(self.ONLINE_LENGTHS, self.tr("Train at every online window length"),
                                                True)
-        for p in (offset, online):
+        mirror = QgsProcessingParameterBoolean(self.MIRROR, self.tr("Mirror up and down"), True)
+        for p in (offset, online, mirror):
             p.setFlags(p.flags() | QgsProcessingParameterDefinition.FlagAdvanced)
             self.addParameter(p)
         self.addParameter(QgsProcessingParameterFileDestination(self.OUTPUT_MODEL, self.tr("Model file"),
@@ -143,6 +158,9 @@ class TrainMotionModel(PedNavAlgorithm):
         classifier = CLASSIFIER_NAMES[self.parameterAsEnum(parameters, self.CLASSIFIER, context)]
         channels = [c.strip() for c in self.parameterAsString(parameters, self.CHANNELS, context).split(",")
                     if c.strip()] or None
+        default_channels = PHYSICAL_CHANNELS
+        if channels is not None and [c.lower() for c in channels] == ["table6"]:
+            channels, default_channels = None, TABLE6_CHANNELS
         every = self.parameterAsBool(parameters, self.EVALUATE_ALL, context)
         model, evaluations, S, V, report = train_model(
             train, validation, selector, classifier, channels, selectors=None if every else [selector],
@@ -150,6 +168,7 @@ class TrainMotionModel(PedNavAlgorithm):
             n_trees=self.parameterAsInt(parameters, self.TREES, context), progress=progress_callback(feedback, 0, 95),
             pressure_offset_hpa=self.parameterAsDouble(parameters, self.PRESSURE_OFFSET_HPA, context),
             online_lengths=self.parameterAsBool(parameters, self.ONLINE_LENGTHS, context),
+            mirror=self.parameterAsBool(parameters, self.MIRROR, context), default_channels=default_channels,
             grouping=GROUPING_NAMES[self.parameterAsEnum(parameters, self.GROUPING, context)])
         feedback.pushInfo(f"cross-validation grouped by {model.meta['cv_grouping']} ({model.meta['cv_groups']} "
                           "groups)")
