@@ -23,6 +23,7 @@ training part and its OA on the held-out part; HTML reports in ``--out``.
     nice -n 10 .venv/bin/python bench/motion_recognition.py [--trees 100] [--pool baro|all] [--walks 4]
         [--pairs MI-SVM,PCA-RF,...] [--augment 0] [--attitude] [--channels Gyro,Pres,...] [--grouping auto] [--seed 0]
     nice -n 10 .venv/bin/python bench/motion_recognition.py --splits [--trees 500] [--only iphone] [--out DIR]
+        [--channels Vert,Step,Turn] [--mirror]
 """
 
 import argparse
@@ -117,7 +118,9 @@ def fixed_splits(args):
         t0 = time.time()
         train = [lt for lt in sets if not held_out(lt)]
         val = [lt for lt in sets if held_out(lt)]
-        _, evs, S, V, report = train_model(train, val, "MI", "RF", n_trees=args.trees, seed=args.seed)
+        channels = [c.strip() for c in args.channels.split(",") if c.strip()] or None
+        _, evs, S, V, report = train_model(train, val, "MI", "RF", channels, n_trees=args.trees, seed=args.seed,
+                                           mirror=args.mirror)
         (args.out / f"{name}.html").write_text(report, encoding="utf-8")
         print(f"\n== {name}: channels {', '.join(S.definition.channels)}; train {len(S)} windows, CV grouped by "
               f"{evs[0].grouping} ({len(evs[0].folds)} folds); validation {len(V)} windows "

@@ -93,12 +93,13 @@ def test_trainmotionmodel_online_options(run_alg, trained, tmp_path):
 
 
 def test_trainmotionmodel_defaults_to_the_winner_of_grouped_validation(provider):
-    """FS-SVM on the physical channels, mirrored (docs/motion.md, "Physical channels"); MI stays selectable."""
+    """FS, classifier auto (the SVM on the physical channels with a barometer, else the RF on Table 6), mirrored
+    (docs/motion.md, "Physical channels"); the thesis's pairs stay selectable."""
     from pednav.core.motion import CLASSIFIER_NAMES, SELECTOR_NAMES
 
     alg = provider.algorithm("trainmotionmodel")
     assert SELECTOR_NAMES[alg.parameterDefinition("SELECTOR").defaultValue()] == "FS"
-    assert CLASSIFIER_NAMES[alg.parameterDefinition("CLASSIFIER").defaultValue()] == "SVM"
+    assert [*CLASSIFIER_NAMES, "auto"][alg.parameterDefinition("CLASSIFIER").defaultValue()] == "auto"
     assert alg.parameterDefinition("MIRROR").defaultValue() is True
     assert not alg.parameterDefinition("CHANNELS").defaultValue()  # empty: the physical channels
 

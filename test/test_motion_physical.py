@@ -135,3 +135,16 @@ def test_leave_one_dataset_out_never_fits_on_the_set_it_scores_nor_on_its_copies
         assert any("~mirror" in t for t in seen)  # the other sets' copies are trained on
     copies = np.char.find(S.trace_ids.astype(str), "~mirror") >= 0
     assert all(p is None for p in pred[copies]) and all(p is not None for p in pred[~copies])  # never tested
+
+
+def test_default_recipe_is_physical_with_a_barometer_and_table6_without():
+    from pednav.core.motion.training import default_recipe
+
+    data = [labelled("w", "NW", 0.0, "a", "p1")]
+    assert default_recipe(data)[1:3] == (feat.PHYSICAL_CHANNELS, "SVM")
+    no_baro = [LabelledTrace(Trace(name="g", source="c", acc=data[0].trace.acc, gyro=data[0].trace.gyro),
+                             data[0].segments, "g", "g")]
+    assert default_recipe(data + no_baro)[1:3] == (feat.CHANNELS, "RF")
+    assert default_recipe(data, ["table6"])[:3] == (None, feat.CHANNELS, "RF")
+    assert default_recipe(data, ["Vert", "Step"])[::2] == (["Vert", "Step"], "SVM")
+    assert default_recipe(data, ["Acc", "Vert"])[2] == "RF"

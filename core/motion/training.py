@@ -10,7 +10,7 @@ from sklearn.model_selection import GroupShuffleSplit
 from ..errors import InputError
 from .classifiers import CLASSIFIERS
 from .datasets import class_counts, group_at
-from .descriptors import DEFAULT_WINDOWS
+from .descriptors import CHANNELS, DEFAULT_WINDOWS, PHYSICAL_CHANNELS
 from .model import MotionModel
 from .samples import Samples, build_samples
 from .selection import SELECTORS
@@ -126,6 +126,25 @@ def mirror_vertical(labelled):
         keys = dict(lt.keys, recording=lt.keys.get("recording") or lt.trace.name, augmented=True)
         out.append(replace(lt, trace=trace, segments=segments, keys=keys))
     return out
+
+
+def default_recipe(labelled, channels=None):
+    """The default channels and classifier for ``labelled``, as grouped validation chose them
+    (docs/motion.md, "Physical channels"): with a barometer in every trace, the physical channels and the SVM
+    (leave-one-dataset-out 72 % against 66 % for the RF); else Table 6's channels and the RF (without the
+    vertical speed, the cadence and the turn rate alone score 17 % against 50 % on the pool with the Galaxy
+    set).  With ``channels`` given (a list, or ``["table6"]``), the SVM only for physical channels with Vert.
+    Returns (channels or None, default_channels, classifier, note)."""
+    if channels and [c.lower() for c in channels] == ["table6"]:
+        return None, CHANNELS, "RF", "Table 6's channels every trace gives, the RF"
+    if channels:
+        physical = "Vert" in channels and set(channels) <= set(PHYSICAL_CHANNELS)
+        return list(channels), None, "SVM" if physical else "RF", f"channels {', '.join(channels)}"
+    if labelled and all(lt.trace.pressure is not None and len(lt.trace.pressure) for lt in labelled):
+        return None, PHYSICAL_CHANNELS, "SVM", ("default: the physical channels and the SVM (every trace has a "
+                                                "barometer)")
+    return None, CHANNELS, "RF", ("default: Table 6's channels and the RF (some training trace has no barometer, "
+                                  "which the physical channels need)")
 
 
 def train_model(train, validation=None, selector="FS", classifier="RF", channels=None, selectors=None,

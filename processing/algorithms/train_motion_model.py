@@ -15,12 +15,11 @@ from qgis.core import (
 from ...core.errors import InputError
 from ...core.motion import CLASSIFIER_NAMES, SELECTOR_NAMES
 from ...core.motion.datasets import GROUPINGS, load_many
-from ...core.motion.descriptors import CHANNELS as TABLE6_CHANNELS
-from ...core.motion.descriptors import PHYSICAL_CHANNELS
 from ...core.sizes import check_tree_count
 from ..base import PedNavAlgorithm, progress_callback
 
 GROUPING_NAMES = ["auto", *GROUPINGS]
+CLASSIFIER_OPTIONS = [*CLASSIFIER_NAMES, "auto"]  # auto last: scripts that pass an index keep their classifier
 
 
 class TrainMotionModel(PedNavAlgorithm):
@@ -55,13 +54,15 @@ class TrainMotionModel(PedNavAlgorithm):
         "Validation data (optional): the same, unseen in training; else the held-out fraction of the training "
         "groups.",
         "Labels CSV (optional): trace_id,t_start,t_end,class.",
-        "Feature selection / Classifier: default FS-SVM on the physical channels, the pair that wins both "
-        "leave-one-phone-out and leave-one-dataset-out validation on the real labelled sets (docs/motion.md, "
-        "Validation); FS-RF on CHANNELS=table6 was the default before.",
+        "Feature selection / Classifier: default FS and auto: the SVM on the physical channels when every "
+        "training trace has a barometer, else the RF on Table 6's channels, the pairs that win both "
+        "leave-one-phone-out and leave-one-dataset-out validation on the real labelled sets with and without a "
+        "barometer (docs/motion.md, Validation); FS-RF on Table 6 was the default before.",
         "Channels (optional): some of Vert, Step, Turn (physical: vertical speed, step cadence, turn rate), Acc, Mag, "
         "Grad_Mag, Gyro, Pres, Grad_Pres, AccUpEnv, Grad_AccUpEnv (Table 6), AccVert, AccHor, GyroVert (a trace "
-        "lacking one is left out); empty (default): the physical channels every trace gives; table6: the thesis's "
-        "channels every trace gives (never filled with zeros).",
+        "lacking one is left out); empty (default): the physical channels when every trace has a barometer, else "
+        "Table 6's channels every trace gives; table6: the thesis's channels every trace gives (never filled with "
+        "zeros).",
         "Evaluate every combination: also score every other selector × classifier.",
         "Cross-validation grouping: what every fold holds out whole (phone, user, day or recording); auto "
         "(default): the coarsest with ≥ 3 groups in which every class occurs in ≥ 2.",
@@ -110,8 +111,8 @@ class TrainMotionModel(PedNavAlgorithm):
                                                        maxValue=0.8))
         self.addParameter(QgsProcessingParameterEnum(self.SELECTOR, self.tr("Feature selection"), SELECTOR_NAMES,
                                                      defaultValue=SELECTOR_NAMES.index("FS")))
-        self.addParameter(QgsProcessingParameterEnum(self.CLASSIFIER, self.tr("Classifier"), CLASSIFIER_NAMES,
-                                                     defaultValue=CLASSIFIER_NAMES.index("SVM")))
+        self.addParameter(QgsProcessingParameterEnum(self.CLASSIFIER, self.tr("Classifier"), CLASSIFIER_OPTIONS,
+                                                     defaultValue=CLASSIFIER_OPTIONS.index("auto")))
         self.addParameter(QgsProcessingParameterString(self.CHANNELS, self.tr("Channels"), optional=True))
         self.addParameter(QgsProcessingParameterNumber(self.TREES, self.tr("Random-forest trees"),
                                                        QgsProcessingParameterNumber.Integer, 500, minValue=1))
@@ -136,7 +137,7 @@ class TrainMotionModel(PedNavAlgorithm):
 
     def process(self, parameters, context, feedback):
         from ...core.motion.model import save_model  # scikit-learn and skops: imported when a model is trained
-        from ...core.motion.training import split_unseen, train_model
+        from ...core.motion.training import default_recipe, split_unseen, train_model
 
         check_tree_count(self.parameterAsDouble(parameters, self.TREES, context))  # before any data is read
         labels = self.parameterAsFile(parameters, self.LABELS, context) or None
@@ -155,12 +156,14 @@ class TrainMotionModel(PedNavAlgorithm):
         for n in notes:
             feedback.pushInfo(n)
         selector = SELECTOR_NAMES[self.parameterAsEnum(parameters, self.SELECTOR, context)]
-        classifier = CLASSIFIER_NAMES[self.parameterAsEnum(parameters, self.CLASSIFIER, context)]
+        classifier = CLASSIFIER_OPTIONS[self.parameterAsEnum(parameters, self.CLASSIFIER, context)]
         channels = [c.strip() for c in self.parameterAsString(parameters, self.CHANNELS, context).split(",")
                     if c.strip()] or None
-        default_channels = PHYSICAL_CHANNELS
-        if channels is not None and [c.lower() for c in channels] == ["table6"]:
-            channels, default_channels = None, TABLE6_CHANNELS
+        channels, default_channels, auto_classifier, recipe = default_recipe(train, channels)
+        if classifier == "auto":
+            classifier = auto_classifier
+            recipe += f"; classifier auto: {classifier}"
+        feedback.pushInfo(recipe)
         every = self.parameterAsBool(parameters, self.EVALUATE_ALL, context)
         model, evaluations, S, V, report = train_model(
             train, validation, selector, classifier, channels, selectors=None if every else [selector],
