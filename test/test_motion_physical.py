@@ -148,3 +148,11 @@ def test_default_recipe_is_physical_with_a_barometer_and_table6_without():
     assert default_recipe(data, ["table6"])[:3] == (None, feat.CHANNELS, "RF")
     assert default_recipe(data, ["Vert", "Step"])[::2] == (["Vert", "Step"], "SVM")
     assert default_recipe(data, ["Acc", "Vert"])[2] == "RF"
+
+
+def test_a_feature_definition_written_before_the_physical_channels_reads_as_the_code_s():
+    """Model files saved before this change have no vert_/step_ keys: they load with the code's values."""
+    stored = feat.FeatureDefinition().to_dict()
+    for key in ("vert_context_s", "vert_long_s", "step_context_s", "step_highpass_hz", "step_min_hz", "step_max_hz"):
+        stored.pop(key)
+    assert feat.FeatureDefinition.from_dict(stored) == feat.FeatureDefinition()
