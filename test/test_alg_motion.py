@@ -79,7 +79,8 @@ def test_trainmotionmodel_online_options(run_alg, trained, tmp_path):
 
     default = load_model(trained["OUTPUT_MODEL"])
     assert default.meta["pressure_offset_hpa"] == 40.0 and default.meta["online_lengths"] is True
-    assert default.meta["mirror"] is True and default.channels == ("Vert", "Step", "Turn")  # the physical channels
+    assert default.meta["mirror"] is True  # and the physical channels, with the magnetometer the walk has:
+    assert default.channels == ("Mag", "Grad_Mag", "Vert", "Step", "Turn")
     res = run_alg("trainmotionmodel", {"TRAINING": str(WALKS / "campus_tour"),
                                        "VALIDATION": str(WALKS / "campus_tour_back"), "SELECTOR": 2, "CLASSIFIER": 0,
                                        "TREES": 5, "EVALUATE_ALL": False, "PRESSURE_OFFSET_HPA": 0,

@@ -141,12 +141,15 @@ def test_default_recipe_is_physical_with_a_barometer_and_table6_without():
     from pednav.core.motion.training import default_recipe
 
     data = [labelled("w", "NW", 0.0, "a", "p1")]
-    assert default_recipe(data)[1:3] == (feat.PHYSICAL_CHANNELS, "SVM")
+    assert default_recipe(data)[1:3] == (feat.PHYSICAL_CHANNELS + ("Mag", "Grad_Mag"), "SVM")
+    assert build_samples(data, default_channels=default_recipe(data)[1]).definition.channels == \
+        feat.PHYSICAL_CHANNELS  # no magnetometer here: Mag is left out, with a note
     no_baro = [LabelledTrace(Trace(name="g", source="c", acc=data[0].trace.acc, gyro=data[0].trace.gyro),
                              data[0].segments, "g", "g")]
     assert default_recipe(data + no_baro)[1:3] == (feat.CHANNELS, "RF")
     assert default_recipe(data, ["table6"])[:3] == (None, feat.CHANNELS, "RF")
     assert default_recipe(data, ["Vert", "Step"])[::2] == (["Vert", "Step"], "SVM")
+    assert default_recipe(data, ["Vert", "Step", "Mag"])[2] == "SVM"
     assert default_recipe(data, ["Acc", "Vert"])[2] == "RF"
 
 

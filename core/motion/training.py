@@ -128,21 +128,28 @@ def mirror_vertical(labelled):
     return out
 
 
+#: The default channels with a barometer in every trace: the physical ones, and the magnetic field's norm and
+#: gradient where every trace has a magnetometer (building entries and exits are a change of the magnetic
+#: environment: without them no door is recognised, and the sample walks lose their door resets).
+PHYSICAL_DEFAULT = PHYSICAL_CHANNELS + ("Mag", "Grad_Mag")
+
+
 def default_recipe(labelled, channels=None):
     """The default channels and classifier for ``labelled``, as grouped validation chose them
-    (docs/motion.md, "Physical channels"): with a barometer in every trace, the physical channels and the SVM
-    (leave-one-dataset-out 72 % against 66 % for the RF); else Table 6's channels and the RF (without the
-    vertical speed, the cadence and the turn rate alone score 17 % against 50 % on the pool with the Galaxy
-    set).  With ``channels`` given (a list, or ``["table6"]``), the SVM only for physical channels with Vert.
-    Returns (channels or None, default_channels, classifier, note)."""
+    (docs/motion.md, "Physical channels"): with a barometer in every trace, :data:`PHYSICAL_DEFAULT` (those
+    every trace gives) and the SVM (leave-one-dataset-out 72 % against 66 % for the RF); else Table 6's
+    channels and the RF (without the vertical speed, the cadence and the turn rate alone score 17 % against
+    50 % on the pool with the Galaxy set).  With ``channels`` given (a list, or ``["table6"]``), the SVM only
+    for channels with Vert among :data:`PHYSICAL_DEFAULT`.  Returns (channels or None, default_channels,
+    classifier, note)."""
     if channels and [c.lower() for c in channels] == ["table6"]:
         return None, CHANNELS, "RF", "Table 6's channels every trace gives, the RF"
     if channels:
-        physical = "Vert" in channels and set(channels) <= set(PHYSICAL_CHANNELS)
+        physical = "Vert" in channels and set(channels) <= set(PHYSICAL_DEFAULT)
         return list(channels), None, "SVM" if physical else "RF", f"channels {', '.join(channels)}"
     if labelled and all(lt.trace.pressure is not None and len(lt.trace.pressure) for lt in labelled):
-        return None, PHYSICAL_CHANNELS, "SVM", ("default: the physical channels and the SVM (every trace has a "
-                                                "barometer)")
+        return None, PHYSICAL_DEFAULT, "SVM", ("default: the physical channels (with Mag, Grad_Mag where every "
+                                               "trace has a magnetometer) and the SVM (every trace has a barometer)")
     return None, CHANNELS, "RF", ("default: Table 6's channels and the RF (some training trace has no barometer, "
                                   "which the physical channels need)")
 

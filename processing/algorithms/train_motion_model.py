@@ -60,9 +60,9 @@ class TrainMotionModel(PedNavAlgorithm):
         "barometer (docs/motion.md, Validation); FS-RF on Table 6 was the default before.",
         "Channels (optional): some of Vert, Step, Turn (physical: vertical speed, step cadence, turn rate), Acc, Mag, "
         "Grad_Mag, Gyro, Pres, Grad_Pres, AccUpEnv, Grad_AccUpEnv (Table 6), AccVert, AccHor, GyroVert (a trace "
-        "lacking one is left out); empty (default): the physical channels when every trace has a barometer, else "
-        "Table 6's channels every trace gives; table6: the thesis's channels every trace gives (never filled with "
-        "zeros).",
+        "lacking one is left out); empty (default): the physical channels (and Mag, Grad_Mag where every trace has "
+        "a magnetometer) when every trace has a barometer, else Table 6's channels every trace gives; table6: "
+        "the thesis's channels every trace gives (never filled with zeros).",
         "Evaluate every combination: also score every other selector × classifier.",
         "Cross-validation grouping: what every fold holds out whole (phone, user, day or recording); auto "
         "(default): the coarsest with ≥ 3 groups in which every class occurs in ≥ 2.",
