@@ -54,15 +54,10 @@ class TrainMotionModel(PedNavAlgorithm):
         "Validation data (optional): the same, unseen in training; else the held-out fraction of the training "
         "groups.",
         "Labels CSV (optional): trace_id,t_start,t_end,class.",
-        "Feature selection / Classifier: default FS and auto: the SVM on the physical channels when every "
-        "training trace has a barometer, else the RF on Table 6's channels, the pairs that win both "
-        "leave-one-phone-out and leave-one-dataset-out validation on the real labelled sets with and without a "
-        "barometer (docs/motion.md, Validation); FS-RF on Table 6 was the default before.",
-        "Channels (optional): some of Vert, Step, Turn (physical: vertical speed, step cadence, turn rate), Acc, Mag, "
-        "Grad_Mag, Gyro, Pres, Grad_Pres, AccUpEnv, Grad_AccUpEnv (Table 6), AccVert, AccHor, GyroVert (a trace "
-        "lacking one is left out); empty (default): the physical channels (and Mag, Grad_Mag where every trace has "
-        "a magnetometer) when every trace has a barometer, else Table 6's channels every trace gives; table6: "
-        "the thesis's channels every trace gives (never filled with zeros).",
+        "Feature selection / Classifier: default FS and auto (SVM with a barometer in every trace, else RF).",
+        "Channels (optional): names such as Vert, Step, Turn, Acc, Mag, Pres (docs/motion.md; a trace lacking one is "
+        "left out); empty: the physical ones (+ Mag, Grad_Mag) with a barometer in every trace, else the thesis's; "
+        "table6: the thesis's (never zero-filled).",
         "Evaluate every combination: also score every other selector × classifier.",
         "Cross-validation grouping: what every fold holds out whole (phone, user, day or recording); auto "
         "(default): the coarsest with ≥ 3 groups in which every class occurs in ≥ 2.",
@@ -74,9 +69,9 @@ class TrainMotionModel(PedNavAlgorithm):
         "Do_Entry+Do_Exit, EU+ED merged) in cross-validation and validation, the grouping, overall accuracy (OA) "
         "per fold, geometric macro-means, confusion matrices. Simulated traces are marked.",
     )
-    NOTES = ("Advanced: Pressure offset per trace (± 40 hPa) and Train at every online window length (on) keep a "
-             "model from recognising a data set by its pressure, or a window by its length (see Method); turn both "
-             "off, Mirror up and down off and CHANNELS=table6 to reproduce the thesis's offline tables.",)
+    NOTES = ("Advanced: Pressure offset per trace (± 40 hPa), Train at every online window length and Mirror up "
+             "and down (on) train for online use on unseen data (see Method); 0 / off and CHANNELS=table6: the "
+             "thesis's offline tables.",)
     METHOD = (
         "Thesis §IV.3–IV.4, §VI.1. Per window: the physical channels' descriptors (default, below) or, with "
         "CHANNELS=table6, 8 signal channels (Table 6) × 10 descriptors (Table 8); constant and duplicate columns "
@@ -97,7 +92,10 @@ class TrainMotionModel(PedNavAlgorithm):
         "unchanged by the phone's axes and gains; the centred spans look up to 3.25 s past a 1.5 s window. "
         "Mirror up and down (on): every training trace with a barometer is also trained on mirrored "
         "(pressure flipped about its mean, US↔DS, EU↔ED), so a class seen one way only is learnt both ways; the "
-        "copies are never tested."
+        "copies are never tested. Classifier auto: the SVM on the physical channels (with Mag, Grad_Mag where every "
+        "trace has a magnetometer) when every training trace has a barometer, else the RF on Table 6's channels: "
+        "the pairs that win leave-one-phone-out and leave-one-dataset-out validation with and without a barometer "
+        "(docs/motion.md, Physical channels); FS-RF on Table 6 was the default before."
     )
 
     def initAlgorithm(self, config=None):
