@@ -23,7 +23,8 @@ ATTITUDE_CHANNELS = ("AccVert", "AccHor", "GyroVert")
 #: Physical quantities the classes are defined by, independent of the phone's axes, gains and placement: each
 #: has its own descriptors (``PHYSICAL_DESCRIPTORS``) instead of Table 8's.  ``Vert``: barometric vertical speed
 #: (m/s, up > 0) over a few seconds; ``Step``: step cadence and periodicity of the acc norm; ``Turn``: turn
-#: rate about the vertical.  Not in the default set; ask for them by name (e.g. ``CHANNELS=Vert,Step,Turn``).
+#: rate about the vertical.  Not in FeatureDefinition's default (Table 6); pednav:trainmotionmodel's default when
+#: every trace has a barometer (core.motion.training.default_recipe).
 PHYSICAL_CHANNELS = ("Vert", "Step", "Turn")
 PHYSICAL_DESCRIPTORS = {"Vert": ("Speed", "Dist"), "Step": ("Freq", "Period", "Conc"), "Turn": ("Rate", "Angle")}
 ALL_CHANNELS = CHANNELS + ATTITUDE_CHANNELS + PHYSICAL_CHANNELS
@@ -333,16 +334,21 @@ def _vertical(ch, i0, length, chunk_values):
     ``vert_context_s`` centred on the window; Vert_Dist: the height change (m) over ``vert_long_s``
     (least-squares slope × span).  A least-squares fit over seconds, not a 2-sample gradient: it does not
     follow the barometer's quantisation steps or a 1 Hz update clock."""
-    d = ch.definition
     pres = ch.data[ch.rows.index("Vert")]
     cum = np.concatenate([[0.0], np.cumsum(pres)])
-    out = []
-    for span in (d.vert_context_s, d.vert_long_s):
-        start, size = _context(i0, length, span * ch.rate, ch.n)
+
+    def speed_over(span_s):
+        start, size = _context(i0, length, span_s * ch.rate, ch.n)
         mean_hpa = (cum[start + size] - cum[start]) / size
-        out.append(-_ls_slopes(pres, start, size, ch.rate) * _HYPSOMETRIC_M / mean_hpa)
-    out[1] = out[1] * _context(i0, length, d.vert_long_s * ch.rate, ch.n)[1] / ch.rate
-    return np.column_stack(out)
+        return -_ls_slopes(pres, start, size, ch.rate) * _HYPSOMETRIC_M / mean_hpa, size / ch.rate
+
+    speed, _ = speed_over(ch.definition.vert_context_s)
+    long_speed, long_span = speed_over(ch.definition.vert_long_s)
+    return np.column_stack([speed, long_speed * long_span])
+
+
+#: Step_Conc: the half-width of the band around the dominant frequency whose power is counted
+_CONCENTRATION_HZ = 0.25
 
 
 def _steps(ch, i0, length, chunk_values):
@@ -375,7 +381,7 @@ def _steps(ch, i0, length, chunk_values):
             out[part, 1] = np.max(np.where(peak & lag_band, acf, 0.0), axis=1)
             in_band = np.where(band, power, 0.0)
             f0 = freqs[np.argmax(in_band, axis=1)]
-            near = np.abs(freqs[None, :] - f0[:, None]) <= 0.25
+            near = np.abs(freqs[None, :] - f0[:, None]) <= _CONCENTRATION_HZ
             total = in_band.sum(axis=1)
             out[part, 0] = f0
             out[part, 2] = np.where(total > 0, np.sum(in_band * near, axis=1) / np.where(total > 0, total, 1), 0)
