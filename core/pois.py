@@ -10,16 +10,22 @@ of stairs, ``E`` elevators, ``Do`` building access doors.
   oriented end of the other kind is not used (a multi-level stairwell joins every lower portal to every
   upper one);
 - ``Do``: every building entrance portal (centre of the threshold);
-- ``Co``: where the walkable direction turns by more than ``corner_angle`` along corridors, halls,
-  footways and sidewalks: bends of the graph's edge polylines (they bend at the obstacle corners) and
-  nodes joining exactly two such edges; on each level the two closest corners are merged until no two
-  are closer than ``merge`` (a cluster is one POI: its member nearest the cluster centroid), so that a
-  corner detection is not ambiguous.  A corner carries its turn ``angle`` (0–180°) and the azimuths
-  ``arm_a`` / ``arm_b`` (degrees clockwise from grid north) of the two ways leaving it, so that a turn of
-  the walker can be matched by its size and side (core/motion/detection.py).
+- ``Co``: where the graph's walkable ways turn by more than ``corner_angle`` along corridors, halls,
+  footways and sidewalks, i.e. where a walker following the graph turns: inside an edge, the sharpest point
+  of each bend measured by chords ``CORNER_ARM`` m long (a skeleton's centreline bends smoothly across a
+  hall, a portal graph's edges bend at obstacle corners); at a node, where a walker arriving along one of
+  its ways must turn (every other way but the way back turns by that much: a bend, a T junction reached
+  from its stem, a door onto a corridor; a crossing or a node of an open hall's mesh lets the walker go
+  straight on: no corner).  On each level the two closest corners are merged until no two are closer than
+  ``merge`` (a cluster is one POI: its member nearest the cluster centroid), so that a corner detection is
+  not ambiguous.  A corner carries its turn ``angle`` (0–180°) and the azimuths ``arm_a`` / ``arm_b``
+  (degrees clockwise from grid north) of the two ways leaving it, so that a turn of the walker can be
+  matched by its size and side (core/motion/detection.py); a node where the walker may turn several ways
+  has none of them (any turn matches there).
 """
 
 import numpy as np
+import shapely
 from shapely.geometry import Point
 
 from .angles import azimuth_deg
@@ -30,18 +36,23 @@ from .graphs.common import scene_centre, vertical_links
 POI_FIELDS = [("poi_id", str), ("type", str), ("level", float), ("source", str), ("x", float), ("y", float),
               ("angle", float), ("arm_a", float), ("arm_b", float)]
 CORNER_KINDS = ("corridor", "hall", "footway", "sidewalk", "square", "open_area")
-PASS_THROUGH = ("corridor_end", "junction", "crossing")
 MIN_REVERSAL = 20.0  # degrees: a turn closer than this to 180° is a way back, not a corner
+CORNER_ANGLE = 40.0  # degrees: a corner turns by more than the walker's turn detector's threshold (turn_min_deg)
 CORNER_MERGE = 4.0  # m: corners of one level all closer than this to each other are one POI
+CORNER_ARM = 3.0  # m: a way's direction at a corner is the chord to its point this far along it
+CORNER_STEP = 0.5  # m: edges are scanned for bends every this far
+MIN_CHORD = 1.0  # m: a chord shorter than this (an edge's end) gives no direction
 ELEVATOR_MERGE = 1.5  # m: elevator centres of one level closer than this are one shaft (split polygons)
 
 
-def _turn(d_in, d_out):
-    """Turn angle (degrees, 0–180) between an incoming and an outgoing direction."""
-    return abs((azimuth_deg(*d_out) - azimuth_deg(*d_in) + 180.0) % 360.0 - 180.0)
+def _turns(d_in, d_out):
+    """Turn angles (degrees, 0–180) between incoming and outgoing directions ((2,) or (n, 2) arrays)."""
+    d_in, d_out = np.asarray(d_in, float), np.asarray(d_out, float)
+    return np.abs((azimuth_deg(d_out[..., 0], d_out[..., 1]) - azimuth_deg(d_in[..., 0], d_in[..., 1]) + 180.0)
+                  % 360.0 - 180.0)
 
 
-def extract_pois(scene_set, graph, corner_angle=60.0, merge=CORNER_MERGE):
+def extract_pois(scene_set, graph, corner_angle=CORNER_ANGLE, merge=CORNER_MERGE):
     """POI records (metric CRS): list of dicts with ``type``, ``level``, ``source``, ``x``, ``y``."""
     if not (0.0 < corner_angle < 180.0):
         raise InputError(f"CORNER_ANGLE must be between 0 and 180 degrees, got {corner_angle}", field="CORNER_ANGLE")
@@ -59,7 +70,7 @@ def _poi(kind, xy, level, source, arms=None):
     out = {"type": kind, "level": float(level), "source": source, "x": float(xy[0]), "y": float(xy[1]),
            "angle": None, "arm_a": None, "arm_b": None}
     if arms is not None:
-        out.update(angle=float(_turn(-np.asarray(arms[0], float), arms[1])), arm_a=float(azimuth_deg(*arms[0])),
+        out.update(angle=float(_turns(-np.asarray(arms[0], float), arms[1])), arm_a=float(azimuth_deg(*arms[0])),
                    arm_b=float(azimuth_deg(*arms[1])))
     return out
 
@@ -118,32 +129,14 @@ def _stairs_ends(scene_set, graph):
 
 
 def _corners(graph, corner_angle, merge):
-    found = []
+    """Co where the graph's walkable ways turn (:func:`_edge_turns`, :func:`_junction_turns`), merged per level."""
     horizontal = (graph.edge_level_from == graph.edge_level_to) & np.isin(graph.edge_kind, CORNER_KINDS)
-    ends = {}
-    for j in np.flatnonzero(horizontal):
-        c = np.asarray(graph.edge_geometry[j].coords)
-        if len(c) >= 3:
-            d = np.diff(c, axis=0)
-            for k in range(1, len(c) - 1):
-                if _turn(d[k - 1], d[k]) > corner_angle:
-                    found.append((c[k], graph.edge_level_from[j], f"bend of edge {int(graph.edge_id[j])}",
-                                  (-d[k - 1], d[k])))
-        a, b = int(graph.edge_a[j]), int(graph.edge_b[j])
-        ends.setdefault(a, []).append(c[1] - c[0])  # leaving a
-        ends.setdefault(b, []).append(c[-2] - c[-1])  # leaving b
-    index = graph.node_index()
-    for node, dirs in ends.items():
-        # a pass-through node (not a door or a dead end) where the way turns, without turning back
-        if len(dirs) != 2 or graph.node_kind[index[node]] not in PASS_THROUGH:
-            continue
-        if corner_angle < _turn(-dirs[0], dirs[1]) < 180.0 - MIN_REVERSAL:
-            i = index[node]
-            found.append((graph.node_xy[i], graph.node_level[i], f"node {node}", (dirs[0], dirs[1])))
+    found = _edge_turns(graph, np.flatnonzero(horizontal), corner_angle) + \
+        _junction_turns(graph, np.flatnonzero(horizontal), corner_angle)
     out = []
     for level in sorted({float(lv) for _, lv, _, _ in found}):
         on = [(xy, src, arms) for xy, lv, src, arms in found if float(lv) == level]
-        # many edges bend at the same obstacle vertex: one point per position (1 cm) before merging
+        # several ways turn at one point (a junction, stacked bends): one point per position (1 cm) before merging
         _, first = np.unique(np.round([xy for xy, _, _ in on], 2), axis=0, return_index=True)
         on = [on[i] for i in np.sort(first)]
         for members in _merge_close(np.array([xy for xy, _, _ in on], dtype=float), merge):
@@ -151,6 +144,67 @@ def _corners(graph, corner_angle, merge):
             src += f" (+{len(members) - 1} merged)" if len(members) > 1 else ""
             out.append(_poi("Co", xy, level, src, arms))
     return out
+
+
+def _edge_turns(graph, rows, corner_angle, arm=CORNER_ARM, step=CORNER_STEP):
+    """Turns inside edge polylines: at every vertex and every ``step`` m along an edge, the turn between the
+    chords to the points ``arm`` m before and after (clipped at the edge's ends; points within ``MIN_CHORD``
+    of an end are left to :func:`_junction_turns`); the sharpest point of each run turning by more than
+    ``corner_angle`` (less than a way back) is a corner, its arms the chords before the bend's first point and
+    after its last.  Chords, not the
+    polyline's own segments: a skeleton's centreline zigzags every few decimetres and a smooth bend of a hall
+    turns over metres."""
+    found = []
+    for j in rows:
+        line = graph.edge_geometry[j]
+        length = float(line.length)
+        if length < 2 * MIN_CHORD:
+            continue
+        vertices = shapely.line_locate_point(line, shapely.points(np.asarray(line.coords)[1:-1]))
+        s = np.unique(np.concatenate([np.arange(MIN_CHORD, length - MIN_CHORD + 1e-9, step), vertices]))
+        s = s[(s >= MIN_CHORD) & (s <= length - MIN_CHORD)]
+        p, a, b = (shapely.get_coordinates(shapely.line_interpolate_point(line, v))
+                   for v in (s, np.maximum(s - arm, 0.0), np.minimum(s + arm, length)))
+        turn = _turns(p - a, b - p)
+        sharp = (turn > corner_angle) & (turn < 180.0 - MIN_REVERSAL)
+        edges = np.diff(np.concatenate([[0], sharp.astype(np.int8), [0]]))
+        for lo, hi in zip(np.flatnonzero(edges == 1), np.flatnonzero(edges == -1)):
+            k = lo + int(np.argmax(turn[lo:hi]))
+            # the ways before and after the whole bend (as the walker's turn compares the headings before and
+            # after its fast part): a smooth bend keeps its full angle
+            arms = (a[lo] - p[lo], b[hi - 1] - p[hi - 1])
+            found.append((p[k], graph.edge_level_from[j], f"bend of edge {int(graph.edge_id[j])}", arms))
+    return found
+
+
+def _junction_turns(graph, rows, corner_angle, arm=CORNER_ARM):
+    """Turns at nodes: each way's direction is the chord to its point ``arm`` m from the node; a node is a
+    corner when a walker arriving along one of its ways must turn, every other way (but a way back, within
+    ``MIN_REVERSAL`` of 180°) turning by more than ``corner_angle``: a bend, a T junction reached from its
+    stem, a door opening onto a corridor.  It carries the arms of that turn when there is one, no angle and
+    arms (any turn matches) when the walker may turn several ways.  A crossing, or a node inside an open
+    hall's mesh, always lets the walker go straight on: a turn there locates nothing, it is no corner."""
+    leaving = {}
+    for j in rows:
+        line = graph.edge_geometry[j]
+        d = min(arm, float(line.length))
+        for node, at in ((int(graph.edge_a[j]), d), (int(graph.edge_b[j]), float(line.length) - d)):
+            leaving.setdefault(node, []).append(np.asarray(line.interpolate(at).coords[0]))
+    index = graph.node_index()
+    found = []
+    for node, ends in leaving.items():
+        i = index[node]
+        dirs = np.asarray(ends) - np.asarray(graph.node_xy[i], float)
+        turn = _turns(-dirs[:, None], dirs[None, :])  # arriving along way a (rows), leaving along way b
+        onward = turn < 180.0 - MIN_REVERSAL
+        np.fill_diagonal(onward, False)
+        forced = onward.any(axis=1) & np.all(~onward | (turn > corner_angle), axis=1)
+        pairs = {tuple(sorted((a, b))) for a in np.flatnonzero(forced) for b in np.flatnonzero(onward[a])}
+        if pairs:
+            (a, b), = pairs if len(pairs) == 1 else ((None, None),)
+            found.append((graph.node_xy[i], graph.node_level[i], f"node {node}",
+                          None if a is None else (dirs[a], dirs[b])))
+    return found
 
 
 def _merge_close(xy, merge):

@@ -190,7 +190,8 @@ def test_close_corners_of_a_dense_graph_are_one_poi():
     assert len(at_l) == 2 and corner_spacing(old) < 1.5  # before (merge 1 m): two POIs 1.4 m apart at one corner
     pois = extract_pois(ss, graph)
     corners = [(round(p["x"], 1), round(p["y"], 1)) for p in pois if p["type"] == "Co"]
-    assert len(corners) == 3  # the L's inner corner, and the two bends of the far way
+    # the L's inner corner, the door (8.5, 12) where the way north turns east, and the two bends of the far way
+    assert sorted(corners) == [(8.5, 12.0), (8.6, 1.2), (20.0, 12.0), (20.0, 20.0)]
     assert (8.6, 1.2) in corners  # the member nearest the centroid of the four
     assert "merged" in next(p["source"] for p in pois if (round(p["x"], 1), round(p["y"], 1)) == (8.6, 1.2))
     assert corner_spacing(pois) >= CORNER_MERGE
@@ -247,7 +248,9 @@ def test_hcu_lift_stairs_and_corners(hcu):
     assert (0.0, *np.round(graph.node_xy[a], 3)) in of_type(pois, "DS")
     assert (1.0, *np.round(graph.node_xy[b], 3)) in of_type(pois, "US")
     corners = [p for p in pois if p["type"] == "Co"]
-    assert 50 <= len(corners) < 104  # 104 before, three of them within 3.2 m at one corner
+    # 104 once (three within 3.2 m at one corner), 70 from the edge bends alone; now also the doors and
+    # junctions where a walker must turn, still no two closer than CORNER_MERGE
+    assert 100 <= len(corners) < 200
     assert corner_spacing(pois) >= CORNER_MERGE
 
 
@@ -263,3 +266,46 @@ def test_apb_pois(data_dir):
     # the entrance at the top of outdoor steps (node 8109446493) is also a top of stairs
     assert any(p["type"] == "US" and p["source"] == "portal n8109446493" for p in pois)
     assert corner_spacing(pois) >= CORNER_MERGE
+
+
+def walker_turns_graph():
+    """A hall graph as a skeleton gives it: a way zigzagging ±0.15 m every 0.3 m along a straight line (no
+    turn), a smooth quarter circle of radius 3 m (a 90° right turn over 4.7 m, 4.7° per vertex), a door at the
+    stem of a T onto a corridor, and a crossing of two straight ways."""
+    asm = GraphAssembly("EPSG:32632", "centerline")
+
+    def way(a, b, coords, kind="hall"):
+        asm.add_edge(a, b, [asm.node_xy[a], *coords, asm.node_xy[b]], "H", kind, True, 0.0, 0.0)
+
+    x = np.arange(0.3, 30.0, 0.3)
+    z0, z1 = asm.add_node((0.0, 0.0), 0.0, "skeleton", "z0"), asm.add_node((30.0, 0.0), 0.0, "skeleton", "z1")
+    way(z0, z1, np.column_stack([x, 0.15 * (-1.0) ** np.arange(len(x))]))
+    phi = np.radians(np.linspace(0.0, 90.0, 21))[1:-1]  # north along x = 50, bending east, centre (53, 20)
+    a0, a1 = asm.add_node((50.0, 10.0), 0.0, "skeleton", "a0"), asm.add_node((63.0, 23.0), 0.0, "skeleton", "a1")
+    way(a0, a1, [(50.0, 20.0), *np.column_stack([53.0 - 3.0 * np.cos(phi), 20.0 + 3.0 * np.sin(phi)]),
+                 (53.0, 23.0)])
+    door, west, east = (asm.add_node(xy, 0.0, k, r) for xy, k, r in
+                        (((100.0, 0.0), "door", "d"), ((90.0, 0.0), "corridor_end", "w"),
+                         ((110.0, 0.0), "corridor_end", "e")))
+    room = asm.add_node((100.0, -8.0), 0.0, "skeleton", "r")
+    way(room, door, [], "corridor")
+    way(door, west, [], "corridor")
+    way(door, east, [], "corridor")
+    hub = asm.add_node((150.0, 0.0), 0.0, "junction", "x")
+    for i, xy in enumerate(((140.0, 0.0), (160.0, 0.0), (150.0, -10.0), (150.0, 10.0))):
+        way(hub, asm.add_node(xy, 0.0, "corridor_end", f"x{i}"), [], "corridor")
+    return asm.finish(load_profiles())[0]
+
+
+def test_corners_are_where_a_walker_following_the_graph_turns():
+    pois = [p for p in extract_pois(SceneSet(FRAME, [], []), walker_turns_graph()) if p["type"] == "Co"]
+    bend = [p for p in pois if 48 < p["x"] < 56]
+    door = [p for p in pois if 95 < p["x"] < 105]
+    # the smooth bend is one corner, at its middle (50.9, 22.1), of 90° with its arms south and east;
+    # before: none (each vertex turns 4.7°), and 17 corners along the zigzag (every vertex turns 90°)
+    assert len(bend) == 1 and np.hypot(bend[0]["x"] - 50.88, bend[0]["y"] - 22.12) < 0.3
+    assert bend[0]["angle"] == pytest.approx(90.0, abs=10.0)
+    assert sorted([round(bend[0]["arm_a"] / 45) * 45 % 360, round(bend[0]["arm_b"] / 45) * 45 % 360]) == [90, 180]
+    # the door at the T's stem: the walker turns left or right there, so no single angle (any turn matches)
+    assert [(p["x"], p["y"], p["angle"], p["arm_a"]) for p in door] == [(100.0, 0.0, None, None)]
+    assert len(pois) == 2  # nothing on the zigzag, nothing at the crossing (straight on is possible)

@@ -2,6 +2,7 @@
 
 from qgis.core import QgsProcessingParameterFeatureSink, QgsProcessingParameterNumber, QgsWkbTypes
 
+from ...core.pois import CORNER_ANGLE as DEFAULT_CORNER_ANGLE
 from ...core.pois import CORNER_MERGE as DEFAULT_CORNER_MERGE
 from ...core.pois import POI_FIELDS, extract_pois, poi_features
 from ..base import PedNavAlgorithm, write_features
@@ -33,7 +34,8 @@ class ExtractPois(PedNavAlgorithm):
     GIVE = (
         "Scenes / Portals: layers from Import OSM, Import CAD plan or Import floor plan.",
         "Graph edges / Graph nodes: the graph built from them.",
-        "Corner angle (degrees, default 60): the smallest turn of the walkable direction that makes a corner.",
+        f"Corner angle (degrees, default {DEFAULT_CORNER_ANGLE:g}, the turn detector's threshold): the smallest turn "
+        "of the walkable ways that makes a corner.",
         f"Corner merge distance (m, default {DEFAULT_CORNER_MERGE:g}, at most {MAX_CORNER_MERGE:g}; 0 keeps them "
         "all): on each level corners closer than this are merged into one POI, so that a corner detection is not "
         "ambiguous.",
@@ -44,16 +46,21 @@ class ExtractPois(PedNavAlgorithm):
         "E: the centre of each elevator shaft, one per level it serves.",
         "US / DS: the top / bottom of stairs, with the level of that end.",
         "Do: each building entrance (the centre of the threshold).",
-        "Co: corners along corridors, halls, footways and sidewalks.",
+        "Co: corners along corridors, halls, footways and sidewalks, where a walker following the graph turns, with "
+        "their angle and the azimuths of their two ways (arm_a, arm_b; empty where the walker may turn several "
+        "ways).",
     )
     METHOD = (
         "Thesis §IV.4.2.1, Table 5. E: every level the graph's elevator edges reach (a shaft drawn on each floor "
         "plan, even labelled as a room on some, is one lift) or where a portal opens into it; centres closer than "
         "1.5 m on one level are one shaft. US / DS: the upper / lower end of every vertical stairs edge, and the "
         "top / bottom ends of flights oriented by incline (a bottom only on the lowest level of its flight, a top "
-        "only on the highest; an edge end that is an oriented end of the other kind is not used). Co: bends of "
-        "the edge polylines (they bend at obstacle corners) and graph nodes joining two such edges, where the "
-        "direction turns by more than CORNER_ANGLE; on each level the two closest corners are merged until none "
+        "only on the highest; an edge end that is an oriented end of the other kind is not used). Co: where the "
+        "graph's ways turn by more than CORNER_ANGLE: the sharpest point of each bend of an edge, measured by 3 m "
+        "chords (a skeleton's centreline bends smoothly across a hall), and the nodes where a walker arriving "
+        "along one way must turn (every other way but the way back turns by that much: a bend, a T junction from "
+        "its stem, a door onto a corridor; not a crossing or an open hall's mesh, where straight on is possible); "
+        "on each level the two closest corners are merged until none "
         "is closer than CORNER_MERGE, each cluster giving one POI (its member nearest the cluster centroid)."
     )
 
@@ -61,7 +68,8 @@ class ExtractPois(PedNavAlgorithm):
         add_scene_inputs(self)
         add_graph_inputs(self)
         self.addParameter(QgsProcessingParameterNumber(self.CORNER_ANGLE, self.tr("Corner angle (degrees)"),
-                                                       QgsProcessingParameterNumber.Double, 60.0, minValue=1.0,
+                                                       QgsProcessingParameterNumber.Double, DEFAULT_CORNER_ANGLE,
+                                                       minValue=1.0,
                                                        maxValue=179.0))
         self.addParameter(QgsProcessingParameterNumber(self.CORNER_MERGE, self.tr("Corner merge distance (m)"),
                                                        QgsProcessingParameterNumber.Double, DEFAULT_CORNER_MERGE,
