@@ -91,6 +91,19 @@ def as_turns(cands, keep):
                  c.confidence or 1.0, c.t) for c, k in zip(cands, keep) if k]
 
 
+def corner_distances(trace, truth, graph, db, params):
+    """Distance (m) from each true turn (the reference's position at it) to the nearest map corner on its level
+    whose angle is within ``angle_tolerance_deg`` of the turn's size (inf: none)."""
+    from pednav.core.trajectory_evaluation import MetricReference
+
+    x, y, lv, _ = MetricReference.from_reference(trace.reference, graph.crs).at(np.array([tr.t for tr in truth]))
+    out = []
+    for tr, px, py, level in zip(truth, x, y, lv):
+        _, d = db.matching("Co", px, py, level, (tr.angle, np.nan, params.angle_tolerance_deg))
+        out.append(float(d[0]) if len(d) else np.inf)
+    return np.array(out)
+
+
 def reference_positions(trace, crs):
     from pednav.core.trajectory_evaluation import MetricReference
 
@@ -123,6 +136,7 @@ def score(name, trace, steps, site, params, model, detail):
     if site is not None:
         graph, pois = site
         db, _ = pois.map_matched(graph, params.max_match_m)
+        row["corner_m"] = corner_distances(trace, truth, graph, db, params)
         rows = detect_pois(trace, None, db, reference_positions(trace, graph.crs), params, steps=steps)
         ok = [not c.reason and rw["accepted"] for c, rw in zip(cands, rows)]
         acc = [c for c, k in zip(cands, ok) if k]
@@ -198,8 +212,10 @@ def main():
     from pednav.core.pdr import run_pdr
 
     t0 = time.perf_counter()
-    given = {"turn_min_deg": args.turn_min_deg, "corner_max_jump_m": args.corner_max_jump}
-    params = DetectionParams(**{k: v for k, v in given.items() if v is not None})
+    given = {"turn_min_deg": args.turn_min_deg, "corner_max_jump_m": args.corner_max_jump,
+             "corner_sigma_m": args.corner_sigma, "corner_share": args.corner_share, "corner_floor": args.corner_floor,
+             "corner_min_consistency": args.min_consistency, "corner_reset_radius_m": args.corner_spread}
+    params = DetectionParams(corner_measure=not args.reset, **{k: v for k, v in given.items() if v is not None})
     model = None
     if args.classifier:
         from motion_replay import train
@@ -222,11 +238,15 @@ def main():
                 row.update(base=base.mean(), reset=reset.mean(), better=int(np.sum(reset < base)), runs=len(base),
                            resets=acc.mean())
         rows.append(row)
-        print(f"  {name}: {row}", flush=True)
+        print(f"  {name}: " + ", ".join(f"{k} {_value(v)}" for k, v in row.items()), flush=True)
     _print_table(rows, model is not None, not args.no_replay)
     _print_pooled(rows)
     print(f"({time.perf_counter() - t0:.0f} s; R = {params.radius_m:g} m, turn_min_deg {params.turn_min_deg:g}, "
-          f"corner_max_jump_m {params.corner_max_jump_m:g}, seeds {args.seeds}, {args.particles} particles)")
+          + (f"corner measurement σ {params.corner_sigma_m:g} m, floor {params.corner_floor:g}, share "
+             f"{params.corner_share:g}, min consistency {params.corner_min_consistency:g}, spread "
+             f"{params.corner_reset_radius_m:g} m" if params.corner_measure else
+             f"corner resets, corner_max_jump_m {params.corner_max_jump_m:g}")
+          + f", seeds {args.seeds}, {args.particles} particles)")
 
 
 def _arguments():
@@ -244,6 +264,12 @@ def _arguments():
     ap.add_argument("--turn-min-deg", type=float, help="DetectionParams.turn_min_deg (default: its default)")
     ap.add_argument("--corner-max-jump", type=float, help="DetectionParams.corner_max_jump_m (default: its default)")
     ap.add_argument("--walks", help="only the walks whose name contains one of these comma-separated words")
+    ap.add_argument("--reset", action="store_true", help="a turn resets the filter at its nearest corner (before "
+                    "the corner measurement: DetectionParams.corner_measure off)")
+    for name, what in (("corner-sigma", "corner_sigma_m"), ("corner-share", "corner_share"),
+                       ("corner-floor", "corner_floor"), ("min-consistency", "corner_min_consistency"),
+                       ("corner-spread", "corner_reset_radius_m")):
+        ap.add_argument(f"--{name}", type=float, help=f"DetectionParams.{what} (default: its default)")
     return ap.parse_args()
 
 
@@ -251,7 +277,7 @@ def _print_table(rows, classifier, replay):
     """The Markdown table of the walks: turns, corner events, accepted ones (and the classifier's Co, and the
     replay errors)."""
     head = ("| walk | true turns | turns | precision | recall | corner events | precision | recall | accepted |"
-            " precision | recall |"
+            " precision | recall | turn → map corner (m), median / max |"
             + (" classifier Co | precision | recall |" if classifier else "")
             + (" replay mean, no resets (m) | with corner resets (m) | runs better | resets/run |" if replay
                else ""))
@@ -260,13 +286,24 @@ def _print_table(rows, classifier, replay):
     for r in rows:
         line = (f"| {r['walk']} | {r['truth']} | {r['turns']} | {fmt(r['Pt'])} | {fmt(r['Rt'])} | "
                 f"{r['detected']} | {fmt(r['P'])} | {fmt(r['R'])} | "
-                f"{r.get('accepted', '–')} | {fmt(r.get('Pa'))} | {fmt(r.get('Ra'))} |")
+                f"{r.get('accepted', '–')} | {fmt(r.get('Pa'))} | {fmt(r.get('Ra'))} | "
+                f"{_distances(r.get('corner_m'))} |")
         if classifier:
             line += f" {r['classifier']} | {fmt(r['Pc'])} | {fmt(r['Rc'])} |"
         if replay:
             line += (f" {fmt(r.get('base'), False)} | {fmt(r.get('reset'), False)} | "
                      + (f"{r['better']}/{r['runs']} | {r['resets']:.1f} |" if "base" in r else "– | – |"))
         print(line)
+
+
+def _value(v):
+    return f"{v:.2f}" if isinstance(v, float) else _distances(v) if isinstance(v, np.ndarray) else str(v)
+
+
+def _distances(d):
+    if d is None or not len(d):
+        return "–"
+    return f"{np.median(d):.1f} / {np.max(d):.1f}"
 
 
 def _print_pooled(rows):

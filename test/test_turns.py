@@ -214,16 +214,66 @@ def test_corners_cut_by_the_walker_are_turns():
         assert np.sign([tr.angle for tr in turns]).tolist() == [1.0, -1.0, 1.0]
 
 
-def test_a_turn_corner_far_from_the_estimate_is_not_a_reset():
+@pytest.mark.parametrize("measure", [True, False])
+def test_a_turn_corner_far_from_the_estimate_is_not_a_reset(measure):
     """The map's corner of the first turn is drawn 9 m up the next corridor (within R = 12 m, turning the same
-    way): its reset point disagrees with the cloud (> corner_max_jump_m), so it is rejected; the second is used."""
+    way): it disagrees with the cloud (as a measurement: the cloud holds too little near it; as a reset: its
+    reset point is farther than corner_max_jump_m), so it is rejected; the second is used."""
     steps, _, _ = walk(PATH, heading_noise=np.radians(3), rng=np.random.default_rng(5))
     db = corner_db()
     db.y[0] += 9.0
-    params = DetectionParams(radius_m=12.0)
+    params = DetectionParams(radius_m=12.0, corner_measure=measure)
     obs = POIObserver(candidates_for(None, None, params, steps), db, params, steps=steps)
     _, rec = replay(steps, obs)
     first, second = obs.detections
     assert first["poi_id"] == "c1" and not first["accepted"] and first["jump"] > params.corner_max_jump_m
     assert "disagrees with the cloud" in first["reason"]
     assert second["poi_id"] == "c2" and second["accepted"] and rec["observations"].sum() == 1
+
+
+def test_a_wrong_corner_does_not_move_a_right_cloud():
+    """The map lacks the first turn's corner but has one 7 m before it on the corridor, turning the same way
+    (under corner_max_jump_m, so a reset accepted it): as a reset, the cloud moved onto it and the error of
+    the next 15 steps grew from 0.1 to 2.6–2.9 m; as a measurement (the default) the cloud keeps its place."""
+    steps, truth, _ = walk(PATH, heading_noise=np.radians(3), rng=np.random.default_rng(5))
+    wrong = POIDatabase.from_records([{"poi_id": "w", "type": "Co", "level": "0", "x": X0 + 53, "y": Y0,
+                                       "angle": 90.0, "arm_a": 270.0, "arm_b": 0.0}])
+
+    def error_after(params, seed):
+        cands = candidates_for(None, None, params, steps)
+        obs = POIObserver(cands, wrong, params, steps=steps)
+        _, rec = replay(steps, obs, seed)
+        k = int(np.searchsorted(steps.t, cands[0].t))
+        assert obs.detections[0]["poi_id"] == "w" and obs.detections[0]["jump"] == pytest.approx(7.0, abs=0.5)
+        return float(np.hypot(rec["x"] - truth[:, 0], rec["y"] - truth[:, 1])[k:k + 15].mean()), obs.detections[0]
+
+    for seed in (1, 2):
+        err, row = error_after(DetectionParams(radius_m=12.0), seed)
+        assert err < 0.5 and row["accepted"] and row["corners"] == 1 and 0.05 < row["consistency"] < 0.1
+        assert error_after(DetectionParams(radius_m=12.0, corner_measure=False), seed)[0] > 2.0  # the reset
+
+
+def test_a_turn_measures_every_matching_corner_and_gives_a_lost_cloud_a_foothold():
+    """Two corners turning like the walker, 6 m apart: the measurement weighs the cloud toward both (the
+    nearest alone was the reset's); a cloud 4 m off a lone right corner gets a share of particles there."""
+    from pednav.core.motion.detection import CornerMeasurement
+
+    g = graph_from_lines([PATH], crs="EPSG:32632")
+    flt = GraphParticleFilter(GraphArrays.from_navgraph(g), FilterParams(), 2000, np.random.default_rng(1))
+    flt.initialise(X0 + 30, Y0, start_sigma=20.0)  # spread along the first corridor, x 0…60
+    corners = ((X0 + 20, Y0), (X0 + 26, Y0))
+    row = {}
+    assert CornerMeasurement(0, *corners[0], 3.0, 0.0, "test", points=corners, sigma=2.0, floor=0.01, share=0.0,
+                             min_consistency=0.05, row=row).apply_to(flt)
+    x = flt._positions()[0] + flt.g.origin[0]
+    w = np.exp(flt.logw.astype(float))
+    near = [w[np.abs(x - cx) < 2.0].sum() for cx, _ in corners]
+    assert min(near) > 0.25 and sum(near) > 0.6  # both corners hold the weight (within 1 σ), about equally
+    lost = GraphParticleFilter(GraphArrays.from_navgraph(g), FilterParams(), 2000, np.random.default_rng(2))
+    lost.initialise(X0 + 40, Y0, start_sigma=0.5)
+    row = {}
+    assert CornerMeasurement(0, X0 + 36, Y0, 2.0, 0.0, "test", points=((X0 + 36, Y0),), sigma=1.0, floor=0.05,
+                             share=0.3, min_consistency=0.0, row=row).apply_to(lost)
+    x = lost._positions()[0] + lost.g.origin[0]
+    at_corner = np.mean(np.abs(x - (X0 + 36)) <= 2.0)
+    assert 0.2 < at_corner < 0.45 and row["consistency"] < 0.05  # ≈ 0.3 × (1 − consistency) re-drawn there

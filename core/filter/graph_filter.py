@@ -771,7 +771,10 @@ class GraphParticleFilter:
         keep = bool(observer.keep_consistent)
         applied = 0
         for ob in observer.observe(step, float(t), xy, level) or ():
-            if self.reset_at(ob.x, ob.y, ob.radius, ob.level, keep):
+            measure = getattr(ob, "apply_to", None)  # a measurement (a turn's corners: core/motion/detection.py)
+            if measure is not None:
+                applied += bool(measure(self))
+            elif self.reset_at(ob.x, ob.y, ob.radius, ob.level, keep):
                 applied += 1
             else:
                 LOG.info("step %d: observation %s has no graph edge within %.1f m; ignored", step, ob.source, ob.radius)

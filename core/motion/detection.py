@@ -24,6 +24,8 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from ..errors import InputError
+from ..filter.common import normalise_log
+from ..filter.observations import PositionObservation
 from ..levels import parse_levels
 from ..parameters import POSITIVE, OneOf, Range, settings
 from . import CLASS_TO_POI, MERGED, POI_TYPES, SEQUENCE_TO_POI
@@ -38,7 +40,8 @@ SAME_LEVEL_POIS = {"Co": "corner", "Do": "door"}  # passed on one level: searche
 DETECTION_FIELDS = [("step", int), ("time", float), ("class", str), ("type", str), ("rho", float),
                     ("window_s", float), ("kind", str), ("search_x", float), ("search_y", float), ("found", bool),
                     ("poi_id", str), ("poi_x", float), ("poi_y", float), ("distance", float), ("accepted", bool),
-                    ("jump", float), ("reason", str), ("angle", float), ("confidence", float), ("poi_angle", float)]
+                    ("jump", float), ("reason", str), ("angle", float), ("confidence", float), ("poi_angle", float),
+                    ("corners", int), ("consistency", float)]
 
 
 @settings("detection parameter")
@@ -54,6 +57,11 @@ class DetectionParams:
     corner_reset_radius_m: float = 6.0  # the same for a turn (SIMULATED walks): corner POIs are 2–6 m off the turn
     corner_max_jump_m: float = 8.0  # a turn's corner reset point farther than this from the estimate disagrees
     # with the cloud (corners are ambiguous and placed 2–6 m off the turn): rejected (SIMULATED campus walks 0–3)
+    corner_measure: bool = True  # a turn is a measurement (CornerMeasurement) of every matching corner, not a reset
+    corner_sigma_m: float = 3.0  # its likelihood: N(distance to the nearest matching corner; 0, σ²) + a floor
+    corner_share: float = 0.4  # at most this share of the particles is re-drawn at the corners (1 − consistency)
+    corner_min_consistency: float = 0.05  # a turn whose corners the cloud holds less of than this is not applied
+    corner_floor: float = 0.05  # the likelihood's floor far from every corner (a false turn, a corner not on the map)
     max_match_m: float = 3.0  # a POI farther than this from every graph edge of its level is not used
     lift_speed_mps: float = 0.35  # an E event needs this barometric vertical speed (stairs climb slower)
     flight_rise_m: float = 1.5  # a top/bottom of stairs needs this height change over flight_span_s (30 % at
@@ -76,6 +84,8 @@ class DetectionParams:
         """The ranges checked when the settings are made (see :func:`~pednav.core.parameters.settings`)."""
         ranges = {"hop_s": POSITIVE, "radius_m": POSITIVE, "reset_radius_m": POSITIVE,
                   "corner_reset_radius_m": POSITIVE, "corner_max_jump_m": POSITIVE, "max_match_m": POSITIVE,
+                  "corner_sigma_m": POSITIVE, "corner_share": Range(0, 1), "corner_min_consistency": Range(0, 1),
+                  "corner_floor": Range(0, 1, lo_open=True),
                   "rho_band": Range(0, 1, hi_open=True), "confirm": Range(1), "corners": OneOf(CORNER_SOURCES),
                   "turn_min_deg": POSITIVE, "turn_rate_deg_s": POSITIVE, "turn_side_s": POSITIVE,
                   "turn_smooth_s": POSITIVE, "turn_grid_s": POSITIVE, "angle_tolerance_deg": POSITIVE,
@@ -343,23 +353,28 @@ class POIDatabase:
         out = np.where(arrive[rows, along] <= 45.0, signed, size)
         return np.nan_to_num(out, nan=0.0)
 
-    def nearest(self, poi_type, x, y, radius, level=np.nan, turn=None):
-        """(index, distance) of the nearest POI of ``poi_type`` within ``radius`` on ``level`` (NaN: any), or
-        (None, distance to the nearest of that type on that level or None).  A POI on another level is never
-        returned: the barometer says which level the walker is on, and a reset there would contradict it.
-        ``turn``: (signed angle, incoming direction, tolerance) in degrees: only corners turning like it
-        (:meth:`corner_mismatch`)."""
+    def matching(self, poi_type, x, y, level=np.nan, turn=None):
+        """(indices, distances from (x, y)) of the POIs of ``poi_type`` on ``level`` (NaN: any), nearest first.  A
+        POI on another level is never one: the barometer says which level the walker is on, and a reset there
+        would contradict it.  ``turn``: (signed angle, incoming direction, tolerance) in degrees: only corners
+        turning like it (:meth:`corner_mismatch`)."""
         cand = np.flatnonzero(self.types == poi_type)
         if turn is not None and poi_type == "Co" and len(cand):
             cand = cand[self.corner_mismatch(cand, turn[0], turn[1]) <= turn[2]]
         if np.isfinite(level):
             cand = np.array([i for i in cand if not self.levels[i] or any(_same_level(lv, level)
                                                                         for lv in self.levels[i])], dtype=int)
+        d = np.hypot(self.x[cand] - x, self.y[cand] - y)
+        order = np.argsort(d, kind="stable")
+        return cand[order], d[order]
+
+    def nearest(self, poi_type, x, y, radius, level=np.nan, turn=None):
+        """(index, distance) of the nearest POI of :meth:`matching` within ``radius``, or (None, distance to the
+        nearest of them or None)."""
+        cand, d = self.matching(poi_type, x, y, level, turn)
         if not len(cand):
             return None, None
-        d = np.hypot(self.x[cand] - x, self.y[cand] - y)
-        k = int(np.argmin(d))
-        return (int(cand[k]), float(d[k])) if d[k] <= radius else (None, float(d[k]))
+        return (int(cand[0]), float(d[0])) if d[0] <= radius else (None, float(d[0]))
 
 
 def _same_level(a, b):
@@ -383,6 +398,56 @@ def _optional_number(attrs, name, where, poi_id):
                          "or empty", field=name, feature=poi_id) from exc
 
 
+@dataclass(frozen=True)
+class CornerMeasurement(PositionObservation):
+    """A turn applied as a measurement of the map corners it matches (``points``: their reset points, metric),
+    not a reset to one of them (:meth:`apply_to`, which the graph filter calls instead of ``reset_at``; a filter
+    without it takes the nearest, (x, y), as a reset).  ``row``: the detection row, told the outcome."""
+
+    points: tuple  # then DetectionParams.corner_sigma_m, corner_floor, corner_share, corner_min_consistency
+    sigma: float
+    floor: float
+    share: float
+    min_consistency: float
+    row: dict = None
+
+    def apply_to(self, flt):
+        """Weigh the particles of ``flt`` (a GraphParticleFilter) by floor + N(d; 0, σ²), d the distance to the
+        nearest corner (0 off the level), when the cloud is consistent with the corners: the prior mass of that
+        Gaussian term (the consistency) ≥ ``min_consistency`` (else nothing changes: the turn or its corners
+        disagree with the cloud); then re-draw a share ``share`` × (1 − consistency) of the resampled particles
+        around the corners, each in proportion to the weight near it.  A wrong corner far from a right cloud
+        moves nothing; a right one near a lost cloud gains it a foothold.  Returns whether it was applied."""
+        x, y, lv, _ = flt._positions()
+        pts = np.asarray(self.points, float).reshape(-1, 2) - flt.g.origin
+        near = np.exp(-0.5 * ((x[:, None] - pts[:, 0]) ** 2 + (y[:, None] - pts[:, 1]) ** 2) / self.sigma ** 2)
+        if np.isfinite(self.level):
+            near[np.abs(lv - self.level) >= 0.5] = 0.0
+        w, _ = normalise_log(flt.logw.astype(float))
+        consistency = float(w @ near.max(axis=1))
+        if self.row is not None:
+            self.row["consistency"] = consistency
+        if consistency < self.min_consistency:
+            if self.row is not None:
+                self.row.update(accepted=False, reason=f"consistency {consistency:.3f} < {self.min_consistency:g} near "
+                                                       "the turn's corners: it disagrees with the cloud")
+            return False
+        w = w * (self.floor + near.max(axis=1))
+        w /= w.sum()
+        count = int(flt.rng.binomial(flt.n, self.share * (1.0 - consistency)))
+        if count == 0:
+            with np.errstate(divide="ignore"):
+                flt.logw = np.log(w).astype(flt.logw.dtype)
+            return True
+        mass = w @ near
+        flt._resample_to_uniform(w)
+        fresh = flt.rng.choice(flt.n, count, replace=False)
+        corner = flt.rng.choice(len(pts), count, p=mass / mass.sum() if mass.sum() > 0 else None)
+        for c in np.unique(corner):
+            flt._place(*self.points[c], self.radius, self.level, fresh[corner == c])
+        return True
+
+
 @dataclass
 class POIObserver:
     """The filter's observer (``observe(step_index, t, estimate_xy, level)``): turns events
@@ -402,8 +467,6 @@ class POIObserver:
         return self.params.keep_consistent
 
     def observe(self, step_index, t, estimate_xy, level):
-        from ..filter.observations import PositionObservation
-
         out = []
         self._history.append((float(t), estimate_xy, level))
         while self._next < len(self.candidates) and self.candidates[self._next].t <= t:
@@ -435,6 +498,9 @@ class POIObserver:
             if not jump <= self.params.radius_m:
                 row.update(accepted=False, reason=f"reset point {jump:.1f} m from the estimate > R")
                 continue
+            if cand.kind == "turn" and self.params.corner_measure:
+                out.append(self._corner_measurement(cand, step_index, row, then_xy, level, heading_in, (dx, dy)))
+                continue
             if cand.kind == "turn" and jump > self.params.corner_max_jump_m:
                 row.update(accepted=False, reason=f"corner reset point {jump:.1f} m from the estimate > "
                                                   f"{self.params.corner_max_jump_m:g} m: it disagrees with the cloud")
@@ -445,6 +511,21 @@ class POIObserver:
             out.append(PositionObservation(step_index, rx, ry, radius, float(level),
                                            f"poi:{cand.poi_type}:{row['poi_id']}"))
         return out
+
+    def _corner_measurement(self, cand, step_index, row, search_xy, level, heading_in, displacement):
+        """The turn ``cand`` as a :class:`CornerMeasurement` of every corner within R of ``search_xy`` turning like
+        it, each carried forward by the PDR ``displacement`` walked since the turn."""
+        p = self.params
+        idx, dist = self.pois.matching("Co", search_xy[0], search_xy[1], level,
+                                       (cand.angle, heading_in, p.angle_tolerance_deg))
+        idx = idx[dist <= p.radius_m]
+        points = tuple((float(self.pois.x[i] + displacement[0]), float(self.pois.y[i] + displacement[1]))
+                       for i in idx)
+        row["corners"] = len(points)
+        radius = p.corner_reset_radius_m + 0.1 * float(np.hypot(*displacement))
+        return CornerMeasurement(step_index, *points[0], radius, float(level), f"poi:Co:{row['poi_id']}",
+                                 points=points, sigma=p.corner_sigma_m, floor=p.corner_floor, share=p.corner_share,
+                                 min_consistency=p.corner_min_consistency, row=row)
 
     def _at(self, t):
         """The (t, estimate, level) recorded at the last step at or before ``t`` (the first one if none)."""
@@ -474,7 +555,8 @@ class POIObserver:
         row = {"step": step_index, "t": cand.t, "cls": cand.cls, "poi_type": cand.poi_type, "rho": cand.rho,
                "window_s": cand.length, "kind": cand.kind, "search_x": None, "search_y": None, "found": False,
                "poi_id": None, "poi_x": None, "poi_y": None, "distance": None, "accepted": False, "jump": None,
-               "reason": cand.reason, "angle": cand.angle, "confidence": cand.confidence, "poi_angle": None}
+               "reason": cand.reason, "angle": cand.angle, "confidence": cand.confidence, "poi_angle": None,
+               "corners": None, "consistency": None}
         self.detections.append(row)
         if estimate_xy is not None and all(v is not None and np.isfinite(v) for v in estimate_xy):
             row["search_x"], row["search_y"] = float(estimate_xy[0]), float(estimate_xy[1])
@@ -645,7 +727,8 @@ def detection_records(rows, to_output=None):
                  "window_s": r["window_s"], "kind": r["kind"], "found": r["found"],
                  "poi_id": None if r["poi_id"] is None else str(r["poi_id"]), "distance": r["distance"],
                  "accepted": r["accepted"], "jump": r["jump"], "reason": r["reason"], "angle": r.get("angle"),
-                 "confidence": r.get("confidence"), "poi_angle": r.get("poi_angle")}
+                 "confidence": r.get("confidence"), "poi_angle": r.get("poi_angle"), "corners": r.get("corners"),
+                 "consistency": r.get("consistency")}
         for a, b in (("search_x", "search_y"), ("poi_x", "poi_y")):
             x, y = r[a], r[b]
             if x is not None and to_output is not None:
