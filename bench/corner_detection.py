@@ -169,10 +169,11 @@ def score(name, trace, steps, site, params, model, detail):
     return row
 
 
-def replay_errors(trace, steps, height, site, params, seeds, particles, model, every=0, sigma=0.0):
+def replay_errors(trace, steps, height, site, params, seeds, particles, model, every=0, sigma=0.0, diagnose=None):
     """(mean errors without, with corner resets, accepted resets per run) over ``seeds`` and, with ``every``
     > 0, over starts every ``every`` steps (bench/anywhere.py: the reference there plus a seeded N(0, σ²)
-    start error per axis; the replay starts there)."""
+    start error per axis; the replay starts there).  ``diagnose``: a walk name: print every accepted corner
+    detection of the runs from the reference's start (:func:`print_diagnosis`)."""
     from anywhere import slice_steps, start_error, start_indices
 
     from pednav.core.motion.detection import replay_observer
@@ -192,12 +193,36 @@ def replay_errors(trace, steps, height, site, params, seeds, particles, model, e
                 dx, dy = start_error(seed, i, sigma)
                 start = (float(x[0]) + dx, float(y[0]) + dy, float(lv[0]))
             cfg = ReplayConfig(particles=particles, seed=seed, height=height)
-            base.append(run_replay(trace, graph, cfg, steps=run_steps, start=start).stats["graph"]["mean"])
+            without = run_replay(trace, graph, cfg, steps=run_steps, start=start)
             obs, _ = replay_observer(trace, graph, pois, model, params, steps)
-            reset.append(run_replay(trace, graph, cfg, steps=run_steps, start=start,
-                                    observer=obs).stats["graph"]["mean"])
+            with_resets = run_replay(trace, graph, cfg, steps=run_steps, start=start, observer=obs)
+            base.append(without.stats["graph"]["mean"])
+            reset.append(with_resets.stats["graph"]["mean"])
             acc.append(sum(r["accepted"] for r in obs.detections))
+            if diagnose and i is None:
+                print_diagnosis(diagnose, seed, ref, obs, without.error["graph"], with_resets.error["graph"], params)
     return np.array(base), np.array(reset), np.array(acc)
+
+
+def print_diagnosis(name, seed, ref, obs, err_without, err_with, params, before=3, after=10):
+    """One line per accepted corner detection: the error (m) over the ``before`` steps before its decision and
+    the ``after`` steps from it, without and with the corner measurements (the runs are the same until the first
+    one), its matching corners and consistency, and whether its nearest corner (to the estimate at the turn)
+    is the right one: the matching corner nearest the reference at the turn."""
+    for r in obs.detections:
+        if r["kind"] != "turn" or not r["accepted"]:
+            continue
+        k = int(r["step"])
+        x, y, lv, _ = ref.at(np.array([r["event_t"]]))
+        idx, d = obs.pois.matching("Co", x[0], y[0], lv[0], (r["angle"], np.nan, params.angle_tolerance_deg))
+        right = obs.pois.ids[idx[0]] if len(idx) else None
+        print(f"    {name} seed {seed} t={r['t']:6.1f} {r['angle']:+4.0f}° step {k}: error before "
+              f"{np.nanmean(err_without[max(k - before, 0):k]):.2f}, after without "
+              f"{np.nanmean(err_without[k:k + after]):.2f} / with {np.nanmean(err_with[k:k + after]):.2f} m; "
+              f"nearest {r['poi_id']} of {r.get('corners')} "
+              f"(consistency {r.get('consistency') or float('nan'):.3f}); "
+              + (f"right corner {right} ({d[0]:.1f} m from the truth): {'yes' if right == r['poi_id'] else 'NO'}"
+                 if right is not None else "no matching corner near the truth"))
 
 
 def fmt(v, pct=True):
@@ -233,7 +258,7 @@ def main():
         row = score(name, trace, steps, maps.get(site), params, model, args.detail)
         if site is not None and not args.no_replay:
             base, reset, acc = replay_errors(trace, steps, height, maps[site], params, args.seeds, args.particles,
-                                             model, args.every, args.start_sigma)
+                                             model, args.every, args.start_sigma, args.diagnose and name)
             if len(base):  # a walk too short for any start (--every) has no replay row
                 row.update(base=base.mean(), reset=reset.mean(), better=int(np.sum(reset < base)), runs=len(base),
                            resets=acc.mean())
@@ -261,6 +286,8 @@ def _arguments():
     ap.add_argument("--classifier", action="store_true", help="also score the classifier's Co class "
                     "(model trained as bench/motion_replay.py does) and use its other POIs in the replay")
     ap.add_argument("--detail", action="store_true")
+    ap.add_argument("--diagnose", action="store_true", help="print the error before / after every accepted corner "
+                    "detection of the replays from the reference's start, and whether its corner is the right one")
     ap.add_argument("--turn-min-deg", type=float, help="DetectionParams.turn_min_deg (default: its default)")
     ap.add_argument("--corner-max-jump", type=float, help="DetectionParams.corner_max_jump_m (default: its default)")
     ap.add_argument("--walks", help="only the walks whose name contains one of these comma-separated words")

@@ -309,3 +309,36 @@ def test_corners_are_where_a_walker_following_the_graph_turns():
     # the door at the T's stem: the walker turns left or right there, so no single angle (any turn matches)
     assert [(p["x"], p["y"], p["angle"], p["arm_a"]) for p in door] == [(100.0, 0.0, None, None)]
     assert len(pois) == 2  # nothing on the zigzag, nothing at the crossing (straight on is possible)
+
+
+@pytest.mark.realdata
+def test_mall_corners_lie_where_the_walkers_turn(data_dir):
+    """The Microsoft mall (centerline graph of the floor minus the shops): a corner of the turn's size within
+    3 m of 5 of the 9 turns ≥ 60° of the two traces' waypoints (before: none within 14 m, 3 corners in all)."""
+    from pednav.core.motion.detection import DetectionParams, POIDatabase
+    from pednav.core.motion.turns import reference_spans, reference_turns, within
+    from pednav.core.traces import load_trace
+    from pednav.core.trajectory_evaluation import MetricReference
+
+    sys.path.insert(0, str(REPO / "bench"))
+    try:
+        from replay_realdata import MS, build_graph, ms_scenes, ms_walkable
+    finally:
+        sys.path.remove(str(REPO / "bench"))
+    frame, walk = ms_walkable()
+    mall = ms_scenes(frame, walk)
+    graph = build_graph("centerline", mall)
+    db = POIDatabase.from_records([dict(p, poi_id=i, level="0") for i, p in enumerate(extract_pois(mall, graph))])
+    distances = []
+    for name in ("5dd9ef979191710006b57086", "5dd9efa99191710006b57090"):
+        trace = load_trace(MS / "path_data_files" / f"{name}.txt")
+        x, y, _ = trace.reference.to_metric()
+        spans = reference_spans(trace.reference.t, x, y, trace.reference.level, landmarks=True)
+        turns = [tr for tr in reference_turns(trace.reference.t, x, y, DetectionParams(turn_min_deg=60.0))
+                 if within([tr.t], spans, 1.0)[0]]
+        ref = MetricReference.from_reference(trace.reference, graph.crs)
+        px, py, _, _ = ref.at(np.array([tr.t for tr in turns]))
+        for tr, cx, cy in zip(turns, px, py):
+            _, d = db.matching("Co", cx, cy, 0.0, (tr.angle, np.nan, 35.0))
+            distances.append(d[0] if len(d) else np.inf)
+    assert len(distances) == 9 and np.sum(np.array(distances) <= 3.0) >= 5, np.round(distances, 1)

@@ -552,7 +552,8 @@ class POIObserver:
         """Record ``cand`` searched around ``estimate_xy``; returns (row, POI index or None).  A turn
         (``cand.angle``) matches only corners turning like it, to its side when ``heading_in`` (degrees, the
         walker's direction of travel before it) is known."""
-        row = {"step": step_index, "t": cand.t, "cls": cand.cls, "poi_type": cand.poi_type, "rho": cand.rho,
+        row = {"step": step_index, "t": cand.t, "event_t": cand.t if cand.event_t is None else cand.event_t,
+               "cls": cand.cls, "poi_type": cand.poi_type, "rho": cand.rho,
                "window_s": cand.length, "kind": cand.kind, "search_x": None, "search_y": None, "found": False,
                "poi_id": None, "poi_x": None, "poi_y": None, "distance": None, "accepted": False, "jump": None,
                "reason": cand.reason, "angle": cand.angle, "confidence": cand.confidence, "poi_angle": None,
