@@ -219,7 +219,7 @@ def print_diagnosis(name, seed, ref, obs, err_without, err_with, params, before=
         print(f"    {name} seed {seed} t={r['t']:6.1f} {r['angle']:+4.0f}° step {k}: error before "
               f"{np.nanmean(err_without[max(k - before, 0):k]):.2f}, after without "
               f"{np.nanmean(err_without[k:k + after]):.2f} / with {np.nanmean(err_with[k:k + after]):.2f} m; "
-              f"nearest {r['poi_id']} of {r.get('corners')} "
+              f"nearest {r['poi_id']} of {r.get('matches')} "
               f"(consistency {r.get('consistency') or float('nan'):.3f}); "
               + (f"right corner {right} ({d[0]:.1f} m from the truth): {'yes' if right == r['poi_id'] else 'NO'}"
                  if right is not None else "no matching corner near the truth"))

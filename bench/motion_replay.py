@@ -15,7 +15,8 @@ without and with resets, accepted / rejected detections and the largest jump, an
 detection moves the estimate to a POI farther than R.
 
     .venv/bin/python bench/motion_replay.py [--particles 1000] [--seeds 1 2] [--trees 100] [--train-walks 8]
-        [--test-walks 4] [--radius 10] [--no-keep] [--settle S] [--no-ipin] [--corner-reset] [--no-hcu] [--detail]
+        [--test-walks 4] [--radius 10] [--no-keep] [--settle S] [--no-ipin] [--corner-reset] [--poi-measure]
+        [--no-hcu] [--detail]
 """
 
 import argparse
@@ -163,6 +164,8 @@ def main():
     ap.add_argument("--settle", type=float, default=None, help="settle_s of a top/bottom of stairs (0: off)")
     ap.add_argument("--corner-reset", action="store_true", help="a turn resets the filter at its nearest corner "
                     "(DetectionParams.corner_measure off: before the corner measurement)")
+    ap.add_argument("--poi-measure", action="store_true", help="the other POIs (lifts, stairs, doors) as "
+                    "measurements too (DetectionParams.poi_measure)")
     ap.add_argument("--no-hcu", action="store_true")
     ap.add_argument("--no-ipin", action="store_true", help="train without the real IPIN 2023 logs")
     ap.add_argument("--detail", action="store_true", help="print every accepted / no-POI detection")
@@ -171,7 +174,7 @@ def main():
 
     given = {"min_probability": args.min_probability, "settle_s": args.settle, "confirm": args.confirm}
     params = DetectionParams(radius_m=args.radius, keep_consistent=not args.no_keep,
-                             corner_measure=not args.corner_reset,
+                             corner_measure=not args.corner_reset, poi_measure=args.poi_measure,
                              **{k: v for k, v in given.items() if v is not None})
     t0 = time.perf_counter()
     model = train(args.train_walks, args.trees, not args.no_ipin)

@@ -249,21 +249,21 @@ def test_a_wrong_corner_does_not_move_a_right_cloud():
 
     for seed in (1, 2):
         err, row = error_after(DetectionParams(radius_m=12.0), seed)
-        assert err < 0.5 and row["accepted"] and row["corners"] == 1 and 0.05 < row["consistency"] < 0.1
+        assert err < 0.5 and row["accepted"] and row["matches"] == 1 and 0.05 < row["consistency"] < 0.1
         assert error_after(DetectionParams(radius_m=12.0, corner_measure=False), seed)[0] > 2.0  # the reset
 
 
 def test_a_turn_measures_every_matching_corner_and_gives_a_lost_cloud_a_foothold():
     """Two corners turning like the walker, 6 m apart: the measurement weighs the cloud toward both (the
     nearest alone was the reset's); a cloud 4 m off a lone right corner gets a share of particles there."""
-    from pednav.core.motion.detection import CornerMeasurement
+    from pednav.core.motion.detection import POIMeasurement
 
     g = graph_from_lines([PATH], crs="EPSG:32632")
     flt = GraphParticleFilter(GraphArrays.from_navgraph(g), FilterParams(), 2000, np.random.default_rng(1))
     flt.initialise(X0 + 30, Y0, start_sigma=20.0)  # spread along the first corridor, x 0…60
     corners = ((X0 + 20, Y0), (X0 + 26, Y0))
     row = {}
-    assert CornerMeasurement(0, *corners[0], 3.0, 0.0, "test", points=corners, sigma=2.0, floor=0.01, share=0.0,
+    assert POIMeasurement(0, *corners[0], 3.0, 0.0, "test", points=corners, sigma=2.0, floor=0.01, share=0.0,
                              min_consistency=0.05, row=row).apply_to(flt)
     x = flt._positions()[0] + flt.g.origin[0]
     w = np.exp(flt.logw.astype(float))
@@ -272,7 +272,7 @@ def test_a_turn_measures_every_matching_corner_and_gives_a_lost_cloud_a_foothold
     lost = GraphParticleFilter(GraphArrays.from_navgraph(g), FilterParams(), 2000, np.random.default_rng(2))
     lost.initialise(X0 + 40, Y0, start_sigma=0.5)
     row = {}
-    assert CornerMeasurement(0, X0 + 36, Y0, 2.0, 0.0, "test", points=((X0 + 36, Y0),), sigma=1.0, floor=0.05,
+    assert POIMeasurement(0, X0 + 36, Y0, 2.0, 0.0, "test", points=((X0 + 36, Y0),), sigma=1.0, floor=0.05,
                              share=0.3, min_consistency=0.0, row=row).apply_to(lost)
     x = lost._positions()[0] + lost.g.origin[0]
     at_corner = np.mean(np.abs(x - (X0 + 36)) <= 2.0)

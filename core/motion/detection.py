@@ -41,7 +41,7 @@ DETECTION_FIELDS = [("step", int), ("time", float), ("class", str), ("type", str
                     ("window_s", float), ("kind", str), ("search_x", float), ("search_y", float), ("found", bool),
                     ("poi_id", str), ("poi_x", float), ("poi_y", float), ("distance", float), ("accepted", bool),
                     ("jump", float), ("reason", str), ("angle", float), ("confidence", float), ("poi_angle", float),
-                    ("corners", int), ("consistency", float)]
+                    ("matches", int), ("consistency", float)]
 
 
 @settings("detection parameter")
@@ -57,7 +57,8 @@ class DetectionParams:
     corner_reset_radius_m: float = 6.0  # the same for a turn (SIMULATED walks): corner POIs are 2–6 m off the turn
     corner_max_jump_m: float = 8.0  # a turn's corner reset point farther than this from the estimate disagrees
     # with the cloud (corners are ambiguous and placed 2–6 m off the turn): rejected (SIMULATED campus walks 0–3)
-    corner_measure: bool = True  # a turn is a measurement (CornerMeasurement) of every matching corner, not a reset
+    corner_measure: bool = True  # a turn is a measurement (POIMeasurement) of every matching corner, not a reset
+    poi_measure: bool = False  # the other POIs (lifts, stairs ends, doors) too, with the same settings
     corner_sigma_m: float = 3.0  # its likelihood: N(distance to the nearest matching corner; 0, σ²) + a floor
     corner_share: float = 0.4  # at most this share of the particles is re-drawn at the corners (1 − consistency)
     corner_min_consistency: float = 0.05  # a turn whose corners the cloud holds less of than this is not applied
@@ -399,10 +400,11 @@ def _optional_number(attrs, name, where, poi_id):
 
 
 @dataclass(frozen=True)
-class CornerMeasurement(PositionObservation):
-    """A turn applied as a measurement of the map corners it matches (``points``: their reset points, metric),
-    not a reset to one of them (:meth:`apply_to`, which the graph filter calls instead of ``reset_at``; a filter
-    without it takes the nearest, (x, y), as a reset).  ``row``: the detection row, told the outcome."""
+class POIMeasurement(PositionObservation):
+    """A detection applied as a measurement of the map POIs it matches (a turn: the corners turning like it;
+    ``points``: their reset points, metric), not a reset to one of them (:meth:`apply_to`, which the graph
+    filter calls instead of ``reset_at``; a filter without it takes the nearest, (x, y), as a reset).  ``row``:
+    the detection row, told the outcome."""
 
     points: tuple  # then DetectionParams.corner_sigma_m, corner_floor, corner_share, corner_min_consistency
     sigma: float
@@ -413,10 +415,10 @@ class CornerMeasurement(PositionObservation):
 
     def apply_to(self, flt):
         """Weigh the particles of ``flt`` (a GraphParticleFilter) by floor + N(d; 0, σ²), d the distance to the
-        nearest corner (0 off the level), when the cloud is consistent with the corners: the prior mass of that
-        Gaussian term (the consistency) ≥ ``min_consistency`` (else nothing changes: the turn or its corners
+        nearest of ``points`` (0 off the level), when the cloud is consistent with them: the prior mass of that
+        Gaussian term (the consistency) ≥ ``min_consistency`` (else nothing changes: the detection or its POIs
         disagree with the cloud); then re-draw a share ``share`` × (1 − consistency) of the resampled particles
-        around the corners, each in proportion to the weight near it.  A wrong corner far from a right cloud
+        around the points, each in proportion to the weight near it.  A wrong corner far from a right cloud
         moves nothing; a right one near a lost cloud gains it a foothold.  Returns whether it was applied."""
         x, y, lv, _ = flt._positions()
         pts = np.asarray(self.points, float).reshape(-1, 2) - flt.g.origin
@@ -430,7 +432,7 @@ class CornerMeasurement(PositionObservation):
         if consistency < self.min_consistency:
             if self.row is not None:
                 self.row.update(accepted=False, reason=f"consistency {consistency:.3f} < {self.min_consistency:g} near "
-                                                       "the turn's corners: it disagrees with the cloud")
+                                                       "its POIs: it disagrees with the cloud")
             return False
         w = w * (self.floor + near.max(axis=1))
         w /= w.sum()
@@ -498,8 +500,8 @@ class POIObserver:
             if not jump <= self.params.radius_m:
                 row.update(accepted=False, reason=f"reset point {jump:.1f} m from the estimate > R")
                 continue
-            if cand.kind == "turn" and self.params.corner_measure:
-                out.append(self._corner_measurement(cand, step_index, row, then_xy, level, heading_in, (dx, dy)))
+            if self.params.corner_measure if cand.kind == "turn" else self.params.poi_measure:
+                out.append(self._measurement(cand, step_index, row, then_xy, level, heading_in, (dx, dy)))
                 continue
             if cand.kind == "turn" and jump > self.params.corner_max_jump_m:
                 row.update(accepted=False, reason=f"corner reset point {jump:.1f} m from the estimate > "
@@ -512,18 +514,19 @@ class POIObserver:
                                            f"poi:{cand.poi_type}:{row['poi_id']}"))
         return out
 
-    def _corner_measurement(self, cand, step_index, row, search_xy, level, heading_in, displacement):
-        """The turn ``cand`` as a :class:`CornerMeasurement` of every corner within R of ``search_xy`` turning like
-        it, each carried forward by the PDR ``displacement`` walked since the turn."""
+    def _measurement(self, cand, step_index, row, search_xy, level, heading_in, displacement):
+        """``cand`` as a :class:`POIMeasurement` of every POI of its type within R of ``search_xy`` (a turn:
+        every corner turning like it), each carried forward by the PDR ``displacement`` walked since the event."""
         p = self.params
-        idx, dist = self.pois.matching("Co", search_xy[0], search_xy[1], level,
-                                       (cand.angle, heading_in, p.angle_tolerance_deg))
+        turn = None if cand.angle is None else (cand.angle, heading_in, p.angle_tolerance_deg)
+        idx, dist = self.pois.matching(cand.poi_type, search_xy[0], search_xy[1], level, turn)
         idx = idx[dist <= p.radius_m]
         points = tuple((float(self.pois.x[i] + displacement[0]), float(self.pois.y[i] + displacement[1]))
                        for i in idx)
-        row["corners"] = len(points)
-        radius = p.corner_reset_radius_m + 0.1 * float(np.hypot(*displacement))
-        return CornerMeasurement(step_index, *points[0], radius, float(level), f"poi:Co:{row['poi_id']}",
+        row["matches"] = len(points)
+        spread = p.corner_reset_radius_m if cand.kind == "turn" else p.reset_radius_m
+        radius = spread + 0.1 * float(np.hypot(*displacement))
+        return POIMeasurement(step_index, *points[0], radius, float(level), f"poi:{cand.poi_type}:{row['poi_id']}",
                                  points=points, sigma=p.corner_sigma_m, floor=p.corner_floor, share=p.corner_share,
                                  min_consistency=p.corner_min_consistency, row=row)
 
@@ -557,7 +560,7 @@ class POIObserver:
                "window_s": cand.length, "kind": cand.kind, "search_x": None, "search_y": None, "found": False,
                "poi_id": None, "poi_x": None, "poi_y": None, "distance": None, "accepted": False, "jump": None,
                "reason": cand.reason, "angle": cand.angle, "confidence": cand.confidence, "poi_angle": None,
-               "corners": None, "consistency": None}
+               "matches": None, "consistency": None}
         self.detections.append(row)
         if estimate_xy is not None and all(v is not None and np.isfinite(v) for v in estimate_xy):
             row["search_x"], row["search_y"] = float(estimate_xy[0]), float(estimate_xy[1])
@@ -728,7 +731,7 @@ def detection_records(rows, to_output=None):
                  "window_s": r["window_s"], "kind": r["kind"], "found": r["found"],
                  "poi_id": None if r["poi_id"] is None else str(r["poi_id"]), "distance": r["distance"],
                  "accepted": r["accepted"], "jump": r["jump"], "reason": r["reason"], "angle": r.get("angle"),
-                 "confidence": r.get("confidence"), "poi_angle": r.get("poi_angle"), "corners": r.get("corners"),
+                 "confidence": r.get("confidence"), "poi_angle": r.get("poi_angle"), "matches": r.get("matches"),
                  "consistency": r.get("consistency")}
         for a, b in (("search_x", "search_y"), ("poi_x", "poi_y")):
             x, y = r[a], r[b]
