@@ -57,7 +57,7 @@ class DetectionParams:
     corner_reset_radius_m: float = 6.0  # the same for a turn (SIMULATED walks): corner POIs are 2–6 m off the turn
     corner_max_jump_m: float = 8.0  # a turn's corner reset point farther than this from the estimate disagrees
     # with the cloud (corners are ambiguous and placed 2–6 m off the turn): rejected (SIMULATED campus walks 0–3)
-    corner_measure: bool = True  # a turn is a measurement (POIMeasurement) of every matching corner, not a reset
+    corner_measure: bool = True  # a corner event is a measurement (POIMeasurement) of every matching corner
     poi_measure: bool = False  # the other POIs (lifts, stairs ends, doors) too, with the same settings
     corner_sigma_m: float = 3.0  # its likelihood: N(distance to the nearest matching corner; 0, σ²) + a floor
     corner_share: float = 0.4  # at most this share of the particles is re-drawn at the corners (1 − consistency)
@@ -500,7 +500,7 @@ class POIObserver:
             if not jump <= self.params.radius_m:
                 row.update(accepted=False, reason=f"reset point {jump:.1f} m from the estimate > R")
                 continue
-            if self.params.corner_measure if cand.kind == "turn" else self.params.poi_measure:
+            if self.params.corner_measure if cand.poi_type == "Co" else self.params.poi_measure:
                 out.append(self._measurement(cand, step_index, row, then_xy, level, heading_in, (dx, dy)))
                 continue
             if cand.kind == "turn" and jump > self.params.corner_max_jump_m:
