@@ -8,7 +8,6 @@ import pytest
 import skops.io as sio
 
 from pednav.core.errors import InputError
-from pednav.core.filter.observations import PositionObservation
 from pednav.core.motion.datasets import from_simulated
 from pednav.core.motion.detection import (
     DetectionParams,
@@ -111,8 +110,9 @@ def test_observer_returns_observations_and_records_every_candidate():
              Candidate(9.0, "EU", "E", 1.0, 1.5, "class"), Candidate(12.0, "Co", "Co", 1.0, 1.8, "class")]
     obs = POIObserver(cands, pois(), DetectionParams(radius_m=12.0))
     assert obs.observe(0, 4.0, (0.0, 0.0), 0.0) == []
-    out = obs.observe(1, 6.5, (1.0, 0.0), 0.0)
-    assert out == [PositionObservation(1, 10.0, 0.0, 1.5, 0.0, "poi:Co:c1")]
+    out = obs.observe(1, 6.5, (1.0, 0.0), 0.0)  # a corner: a measurement of every corner within R, c1 only here
+    assert [(o.step, o.x, o.y, o.radius, o.level, o.source, o.points) for o in out] == [
+        (1, 10.0, 0.0, 1.5, 0.0, "poi:Co:c1", ((10.0, 0.0),))]
     out = obs.observe(2, 9.5, (0.0, 0.0), 0.0)
     assert out == []  # the elevator is 30 m away: outside R
     out = obs.observe(3, 20.0, (40.0, 0.0), 0.0)
