@@ -90,6 +90,19 @@ def as_turns(cands, keep):
                  c.confidence or 1.0, c.t) for c, k in zip(cands, keep) if k]
 
 
+def corner_distances(trace, truth, graph, db, params):
+    """Distance (m) from each true turn (the reference's position at it) to the nearest map corner on its level
+    whose angle is within ``angle_tolerance_deg`` of the turn's size (inf: none)."""
+    from pednav.core.trajectory_evaluation import MetricReference
+
+    x, y, lv, _ = MetricReference.from_reference(trace.reference, graph.crs).at(np.array([tr.t for tr in truth]))
+    out = []
+    for tr, px, py, level in zip(truth, x, y, lv):
+        _, d = db.matching("Co", px, py, level, (tr.angle, np.nan, params.angle_tolerance_deg))
+        out.append(float(d[0]) if len(d) else np.inf)
+    return np.array(out)
+
+
 def reference_positions(trace, crs):
     from pednav.core.trajectory_evaluation import MetricReference
 
@@ -122,6 +135,7 @@ def score(name, trace, steps, site, params, model, detail):
     if site is not None:
         graph, pois = site
         db, _ = pois.map_matched(graph, params.max_match_m)
+        row["corner_m"] = corner_distances(trace, truth, graph, db, params)
         rows = detect_pois(trace, None, db, reference_positions(trace, graph.crs), params, steps=steps)
         ok = [not c.reason and rw["accepted"] for c, rw in zip(cands, rows)]
         acc = [c for c, k in zip(cands, ok) if k]
@@ -154,10 +168,11 @@ def score(name, trace, steps, site, params, model, detail):
     return row
 
 
-def replay_errors(trace, steps, height, site, params, seeds, particles, model, every=0, sigma=0.0):
+def replay_errors(trace, steps, height, site, params, seeds, particles, model, every=0, sigma=0.0, diagnose=None):
     """(mean errors without, with corner resets, accepted resets per run) over ``seeds`` and, with ``every``
     > 0, over starts every ``every`` steps (bench/anywhere.py: the reference there plus a seeded N(0, σ²)
-    start error per axis; the replay starts there)."""
+    start error per axis; the replay starts there).  ``diagnose``: a walk name: print every accepted corner
+    detection of the runs from the reference's start (:func:`print_diagnosis`)."""
     from anywhere import slice_steps, start_error, start_indices
 
     from pednav.core.motion.detection import replay_observer
@@ -177,12 +192,36 @@ def replay_errors(trace, steps, height, site, params, seeds, particles, model, e
                 dx, dy = start_error(seed, i, sigma)
                 start = (float(x[0]) + dx, float(y[0]) + dy, float(lv[0]))
             cfg = ReplayConfig(particles=particles, seed=seed, height=height)
-            base.append(run_replay(trace, graph, cfg, steps=run_steps, start=start).stats["graph"]["mean"])
+            without = run_replay(trace, graph, cfg, steps=run_steps, start=start)
             obs, _ = replay_observer(trace, graph, pois, model, params, steps)
-            reset.append(run_replay(trace, graph, cfg, steps=run_steps, start=start,
-                                    observer=obs).stats["graph"]["mean"])
+            with_resets = run_replay(trace, graph, cfg, steps=run_steps, start=start, observer=obs)
+            base.append(without.stats["graph"]["mean"])
+            reset.append(with_resets.stats["graph"]["mean"])
             acc.append(sum(r["accepted"] for r in obs.detections))
+            if diagnose and i is None:
+                print_diagnosis(diagnose, seed, ref, obs, without.error["graph"], with_resets.error["graph"], params)
     return np.array(base), np.array(reset), np.array(acc)
+
+
+def print_diagnosis(name, seed, ref, obs, err_without, err_with, params, before=3, after=10):
+    """One line per accepted corner detection: the error (m) over the ``before`` steps before its decision and
+    the ``after`` steps from it, without and with the corner measurements (the runs are the same until the first
+    one), its matching corners and consistency, and whether its nearest corner (to the estimate at the turn)
+    is the right one: the matching corner nearest the reference at the turn."""
+    for r in obs.detections:
+        if r["kind"] != "turn" or not r["accepted"]:
+            continue
+        k = int(r["step"])
+        x, y, lv, _ = ref.at(np.array([r["event_t"]]))
+        idx, d = obs.pois.matching("Co", x[0], y[0], lv[0], (r["angle"], np.nan, params.angle_tolerance_deg))
+        right = obs.pois.ids[idx[0]] if len(idx) else None
+        print(f"    {name} seed {seed} t={r['t']:6.1f} {r['angle']:+4.0f}° step {k}: error before "
+              f"{np.nanmean(err_without[max(k - before, 0):k]):.2f}, after without "
+              f"{np.nanmean(err_without[k:k + after]):.2f} / with {np.nanmean(err_with[k:k + after]):.2f} m; "
+              f"nearest {r['poi_id']} of {r.get('matches')} "
+              f"(consistency {r.get('consistency') or float('nan'):.3f}); "
+              + (f"right corner {right} ({d[0]:.1f} m from the truth): {'yes' if right == r['poi_id'] else 'NO'}"
+                 if right is not None else "no matching corner near the truth"))
 
 
 def fmt(v, pct=True):
@@ -197,8 +236,10 @@ def main():
     from pednav.core.pdr import run_pdr
 
     t0 = time.perf_counter()
-    given = {"turn_min_deg": args.turn_min_deg, "corner_max_jump_m": args.corner_max_jump}
-    params = DetectionParams(**{k: v for k, v in given.items() if v is not None})
+    given = {"turn_min_deg": args.turn_min_deg, "corner_max_jump_m": args.corner_max_jump,
+             "corner_sigma_m": args.corner_sigma, "corner_share": args.corner_share, "corner_floor": args.corner_floor,
+             "corner_min_consistency": args.min_consistency, "corner_reset_radius_m": args.corner_spread}
+    params = DetectionParams(corner_measure=not args.reset, **{k: v for k, v in given.items() if v is not None})
     model = None
     if args.classifier:
         from motion_replay import train
@@ -216,16 +257,20 @@ def main():
         row = score(name, trace, steps, maps.get(site), params, model, args.detail)
         if site is not None and not args.no_replay:
             base, reset, acc = replay_errors(trace, steps, height, maps[site], params, args.seeds, args.particles,
-                                             model, args.every, args.start_sigma)
+                                             model, args.every, args.start_sigma, args.diagnose and name)
             if len(base):  # a walk too short for any start (--every) has no replay row
                 row.update(base=base.mean(), reset=reset.mean(), better=int(np.sum(reset < base)), runs=len(base),
                            resets=acc.mean())
         rows.append(row)
-        print(f"  {name}: {row}", flush=True)
+        print(f"  {name}: " + ", ".join(f"{k} {_value(v)}" for k, v in row.items()), flush=True)
     _print_table(rows, model is not None, not args.no_replay)
     _print_pooled(rows)
     print(f"({time.perf_counter() - t0:.0f} s; R = {params.radius_m:g} m, turn_min_deg {params.turn_min_deg:g}, "
-          f"corner_max_jump_m {params.corner_max_jump_m:g}, seeds {args.seeds}, {args.particles} particles)")
+          + (f"corner measurement σ {params.corner_sigma_m:g} m, floor {params.corner_floor:g}, share "
+             f"{params.corner_share:g}, min consistency {params.corner_min_consistency:g}, spread "
+             f"{params.corner_reset_radius_m:g} m" if params.corner_measure else
+             f"corner resets, corner_max_jump_m {params.corner_max_jump_m:g}")
+          + f", seeds {args.seeds}, {args.particles} particles)")
 
 
 def _arguments():
@@ -240,9 +285,17 @@ def _arguments():
     ap.add_argument("--classifier", action="store_true", help="also score the classifier's Co class "
                     "(model trained as bench/motion_replay.py does) and use its other POIs in the replay")
     ap.add_argument("--detail", action="store_true")
+    ap.add_argument("--diagnose", action="store_true", help="print the error before / after every accepted corner "
+                    "detection of the replays from the reference's start, and whether its corner is the right one")
     ap.add_argument("--turn-min-deg", type=float, help="DetectionParams.turn_min_deg (default: its default)")
     ap.add_argument("--corner-max-jump", type=float, help="DetectionParams.corner_max_jump_m (default: its default)")
     ap.add_argument("--walks", help="only the walks whose name contains one of these comma-separated words")
+    ap.add_argument("--reset", action="store_true", help="a turn resets the filter at its nearest corner (before "
+                    "the corner measurement: DetectionParams.corner_measure off)")
+    for name, what in (("corner-sigma", "corner_sigma_m"), ("corner-share", "corner_share"),
+                       ("corner-floor", "corner_floor"), ("min-consistency", "corner_min_consistency"),
+                       ("corner-spread", "corner_reset_radius_m")):
+        ap.add_argument(f"--{name}", type=float, help=f"DetectionParams.{what} (default: its default)")
     return ap.parse_args()
 
 
@@ -250,7 +303,7 @@ def _print_table(rows, classifier, replay):
     """The Markdown table of the walks: turns, corner events, accepted ones (and the classifier's Co, and the
     replay errors)."""
     head = ("| walk | true turns | turns | precision | recall | corner events | precision | recall | accepted |"
-            " precision | recall |"
+            " precision | recall | turn → map corner (m), median / max |"
             + (" classifier Co | precision | recall |" if classifier else "")
             + (" replay mean, no resets (m) | with corner resets (m) | runs better | resets/run |" if replay
                else ""))
@@ -259,13 +312,24 @@ def _print_table(rows, classifier, replay):
     for r in rows:
         line = (f"| {r['walk']} | {r['truth']} | {r['turns']} | {fmt(r['Pt'])} | {fmt(r['Rt'])} | "
                 f"{r['detected']} | {fmt(r['P'])} | {fmt(r['R'])} | "
-                f"{r.get('accepted', '–')} | {fmt(r.get('Pa'))} | {fmt(r.get('Ra'))} |")
+                f"{r.get('accepted', '–')} | {fmt(r.get('Pa'))} | {fmt(r.get('Ra'))} | "
+                f"{_distances(r.get('corner_m'))} |")
         if classifier:
             line += f" {r['classifier']} | {fmt(r['Pc'])} | {fmt(r['Rc'])} |"
         if replay:
             line += (f" {fmt(r.get('base'), False)} | {fmt(r.get('reset'), False)} | "
                      + (f"{r['better']}/{r['runs']} | {r['resets']:.1f} |" if "base" in r else "– | – |"))
         print(line)
+
+
+def _value(v):
+    return f"{v:.2f}" if isinstance(v, float) else _distances(v) if isinstance(v, np.ndarray) else str(v)
+
+
+def _distances(d):
+    if d is None or not len(d):
+        return "–"
+    return f"{np.median(d):.1f} / {np.max(d):.1f}"
 
 
 def _print_pooled(rows):
