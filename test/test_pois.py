@@ -322,11 +322,10 @@ def test_mall_corners_lie_where_the_walkers_turn(data_dir):
 
     sys.path.insert(0, str(REPO / "bench"))
     try:
-        from replay_realdata import MS, build_graph, ms_scenes, ms_walkable
+        from replay_realdata import MS, build_graph, ms_scenes
     finally:
         sys.path.remove(str(REPO / "bench"))
-    frame, walk = ms_walkable()
-    mall = ms_scenes(frame, walk)
+    mall = ms_scenes()
     graph = build_graph("centerline", mall)
     db = POIDatabase.from_records([dict(p, poi_id=i, level="0") for i, p in enumerate(extract_pois(mall, graph))])
     distances = []
