@@ -12,7 +12,7 @@ Wall tests are vectorised: one STRtree query of all step segments against
 the wall segments of the level.
 """
 
-from collections import defaultdict, deque
+from collections import defaultdict
 
 import numpy as np
 import shapely
@@ -27,6 +27,7 @@ from ..levels import parse_levels
 from ..log import get_logger
 from ..progress import no_progress
 from .common import StepRecords, count_hypotheses, normalise_log, snap_level_change, systematic_resample
+from .graph_filter import EvidenceMonitor
 
 LOG = get_logger("filter")
 
@@ -232,8 +233,7 @@ class SurfaceParticleFilter:
         self.k, self.gamma = np.zeros(n), np.zeros(n)
         self._fresh_motion(np.arange(n), 0.0)
         self.logw = np.full(n, -np.log(n))
-        self.w_slow = self.w_fast = None  # augmented MCL: averages of the step evidence (refresh_motion)
-        self.history = deque(maxlen=max(int(p.lost_window), 1))  # log step evidence since the last recovery
+        self.monitor = EvidenceMonitor(p)  # the lost-window test and the w_fast / w_slow averages, as the graph filter
         return level
 
     def _fresh_motion(self, idx, gamma_centre):
@@ -277,42 +277,34 @@ class SurfaceParticleFilter:
         return float(w_before @ np.exp(ll))
 
     def recover(self, last, level_change, evidence, fix):
-        """A full re-spread when no particle is left with a weight (those alive hit a wall, and the ones killed
-        earlier, weight 0 until the next resampling, cannot count, even where they now walk without crossing one)
-        or when the cloud is lost: the geometric mean of its step evidence over ``lost_window`` steps below
-        ``lost_likelihood`` (as the graph filter).  Around the GNSS fix ``fix`` (x, y, σ) when this step has one,
-        else around the last estimate ``last`` (x, y, level) within ``recovery_radius``, on the level this step's
-        barometric change leads to; fresh k and γ (those of the lost cloud failed).  Returns whether it did."""
+        """A full re-spread when the :class:`~pednav.core.filter.graph_filter.EvidenceMonitor` (the graph filter's)
+        says the cloud is lost: no particle is left with a weight (those alive hit a wall, and the ones killed
+        earlier, weight 0 until the next resampling, cannot count, even where they now walk without crossing one),
+        or the geometric mean of its step evidence over ``lost_window`` steps is below ``lost_likelihood``.  Around
+        the GNSS fix ``fix`` (x, y, σ) when this step has one, else around the last estimate ``last`` (x, y, level)
+        within ``recovery_radius``, on the level this step's barometric change leads to; fresh k and γ (those of
+        the lost cloud failed).  Returns whether it did."""
         p = self.p
-        self.history.append(np.log(evidence) if evidence > 0 else -np.inf)
-        lost = len(self.history) == self.history.maxlen and p.lost_likelihood > 0 and \
-            float(np.mean(self.history)) < np.log(p.lost_likelihood)
-        if np.isfinite(self.logw).any() and not lost:
+        alive = 0.0 if np.isfinite(self.logw).any() else -np.inf  # the best particle's log likelihood, as to vanish
+        if not self.monitor.lost(np.log(evidence) if evidence > 0 else -np.inf, alive):
             return False
-        self.history.clear()
         level = float(snap_level_change(np.array([last[2]]), level_change, self.level_values)[0])
         x, y, sigma = (fix[0], fix[1], fix[2]) if fix is not None else (last[0], last[1], p.recovery_radius / 2.0)
         self._spread(x, y, sigma, level, np.arange(self.n))
         self._fresh_motion(np.arange(self.n), float(np.mean(self.gamma)))
         self.logw = np.full(self.n, -np.log(self.n))
-        self.w_slow = self.w_fast = None
         return True
 
-    def refresh_motion(self, evidence):
-        """Augmented MCL on the motion parameters (Thrun et al., Probabilistic Robotics §8.3.5): w_fast and w_slow,
-        the short- and long-term averages of the step evidence Σω·L (``recovery_fast``, ``recovery_slow``); when
-        w_fast falls below w_slow, a Binomial(Np, 1 − w_fast/w_slow) number of particles draw a fresh step scale
-        k ~ N(1, σk) and heading offset γ ~ γ̄ ± γmax (γ̄ the cloud's mean), where they are.  Walls kill the
-        particles whose step vector is wrong; when the PDR heading's error changes (a magnetic disturbance, gyro
-        drift) the whole cloud's γ is wrong, and the walls then select short steps (a particle's drift into the
-        wall per step is k·s·sin ε), so k collapses and the cloud lags along every corridor: fresh (k, γ) lets the
-        particles whose motion fits take over.  Returns their number."""
-        p = self.p
-        if self.w_slow is None:
-            self.w_slow = self.w_fast = evidence
-        self.w_slow += p.recovery_slow * (evidence - self.w_slow)
-        self.w_fast += p.recovery_fast * (evidence - self.w_fast)
-        share = 0.0 if self.w_slow <= 0 else 1.0 - self.w_fast / self.w_slow
+    def refresh_motion(self, recovered):
+        """Augmented MCL on the motion parameters (Thrun et al., Probabilistic Robotics §8.3.5): the monitor's
+        w_fast and w_slow, the short- and long-term averages of the step evidence Σω·L (``recovery_fast``,
+        ``recovery_slow``); when w_fast falls below w_slow, a Binomial(Np, 1 − w_fast/w_slow) number of particles
+        draw a fresh step scale k ~ N(1, σk) and heading offset γ ~ γ̄ ± γmax (γ̄ the cloud's mean), where they are.
+        Walls kill the particles whose step vector is wrong; when the PDR heading's error changes (a magnetic
+        disturbance, gyro drift) the whole cloud's γ is wrong, and the walls then select short steps (a particle's
+        drift into the wall per step is k·s·sin ε), so k collapses and the cloud lags along every corridor: fresh
+        (k, γ) lets the particles whose motion fits take over.  Returns their number (0 on a step that recovered)."""
+        share = self.monitor.injection_share(recovered)
         count = int(self.rng.binomial(self.n, min(share, 1.0))) if share > 0 else 0
         if count:
             self._fresh_motion(self.rng.choice(self.n, count, replace=False), float(np.mean(self.gamma)))
@@ -384,7 +376,7 @@ class SurfaceParticleFilter:
                 rec.set(i, likelihood=0.0 if recovered else evidence, observations=len(observations), gnss_fix=fi)
                 self._record_details(rec, i, w, estimate, cloud)
             rec.set(i, resampled=self.resample(w, neff))
-            refreshed = 0 if recovered else self.refresh_motion(evidence)
+            refreshed = self.refresh_motion(recovered)
             if records:
                 rec.set(i, injected=self.n if recovered else refreshed)
             last = (mx, my, lvl)
