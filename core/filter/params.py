@@ -118,8 +118,9 @@ class FilterParams:
                                       help="Surface filter baseline: σ of the initial scatter.")
     surface_heading_offset_deg: float = param(30.0, "Surface filter: compass offset range", unit="°",
                                               check=Range(0, 90),
-                                              help=("Surface filter and map model: initial magnetometer offset γ ~ "
-                                                    "U(−x, x) per particle."))
+                                              help=("Surface filter and map model: bound of the magnetometer "
+                                                    "offset γ: drawn at the start from N(0, σθ_PDR(t1)²) clipped to "
+                                                    "±x, and within γ̄ ± x when fresh (recovery, augmented MCL)."))
     # --- the replay's "map" model: surface particles with the graph as a prior (docs/filter.md) ---
     graph_prior_sigma: float = param(1.0, "Map model: distance scale to the graph", unit="m", check=POSITIVE,
                                      help=("Map model (walkable polygons and graph): particles move freely inside the"

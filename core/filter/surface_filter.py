@@ -222,25 +222,35 @@ class SurfaceParticleFilter:
             ll -= 0.5 * ((x1 - fix[0]) ** 2 + (y1 - fix[1]) ** 2) / fix[2] ** 2
         return ll
 
-    def initialise(self, start_xy, start_level, sigma):
+    def initialise(self, start_xy, start_level, sigma, heading_sigma):
         """Particles N(start, σ²) inside the walkable area of the start level, step scale k¹ ~ N(1, σk) (E. 120),
-        heading offset γ ~ U(−γmax, γmax), equal weights; returns the start level."""
+        heading offset γ ~ N(0, σθ²) with σθ = ``heading_sigma`` the PDR's stated heading uncertainty at the start
+        (σθ_PDR(t1), E. 125), clipped to ±γmax; equal weights; returns the start level.
+
+        γ is drawn from what the PDR states, not from U(−γmax, γmax): a wider prior lets the walls pick the γ that
+        steers a cloud started off the walker's line back between them, and a good PDR is then followed with a
+        wrong γ̂ (simulated walks with PDR heading errors of 1–4°: γ̂ 10–20°, the map model worse than PDR only).
+        A larger offset is found by :meth:`refresh_motion` (fresh γ within γ̄ ± γmax when the evidence drops)."""
         p, n = self.p, self.n
         sx, sy = float(start_xy[0]), float(start_xy[1])
         level = self._level_of(sx, sy, start_level)
         self.x, self.y, self.level = np.zeros(n), np.zeros(n), np.zeros(n)
         self._spread(sx, sy, sigma, level, np.arange(n))
         self.k, self.gamma = np.zeros(n), np.zeros(n)
-        self._fresh_motion(np.arange(n), 0.0)
+        self._fresh_motion(np.arange(n), 0.0, heading_sigma)
         self.logw = np.full(n, -np.log(n))
         self.monitor = EvidenceMonitor(p)  # the lost-window test and the w_fast / w_slow averages, as the graph filter
         return level
 
-    def _fresh_motion(self, idx, gamma_centre):
-        """k ~ N(1, σk) (E. 120) and γ ~ U(centre − γmax, centre + γmax) for the particles ``idx``."""
+    def _fresh_motion(self, idx, gamma_centre, gamma_sigma=None):
+        """k ~ N(1, σk) (E. 120) and γ ~ U(centre − γmax, centre + γmax) for the particles ``idx``; with
+        ``gamma_sigma``, γ ~ N(centre, gamma_sigma²) clipped to that range."""
         p, m = self.p, len(idx)
+        bound = np.radians(p.surface_heading_offset_deg)
         self.k[idx] = np.clip(1.0 + p.sigma_k_init * self.rng.standard_normal(m), p.k_min, p.k_max)
-        self.gamma[idx] = gamma_centre + np.radians(p.surface_heading_offset_deg) * (2.0 * self.rng.random(m) - 1.0)
+        offset = bound * (2.0 * self.rng.random(m) - 1.0) if gamma_sigma is None else \
+            np.clip(float(gamma_sigma) * self.rng.standard_normal(m), -bound, bound)
+        self.gamma[idx] = gamma_centre + offset
 
     def predict(self, length, heading, level_change):
         """One PDR step (E. 114): k and γ random walks, x ← x + (k·s + n_s)·(sin, cos)(θ_PDR − γ + n_θ), the level
@@ -353,8 +363,10 @@ class SurfaceParticleFilter:
         heading = np.asarray(steps.heading, dtype=float)
         change = np.nan_to_num(np.asarray(steps.level_change, dtype=float), nan=0.0)
         fix_at = gnss.at_steps(t) if gnss is not None else np.full(n_steps, -1)
+        heading_sigma = steps.sigma_heading if self.p.sigma_heading_drift_deg < 0 else \
+            np.radians(self.p.sigma_heading_drift_deg)  # σθ_PDR(t1), as the graph filter's E. 125
         level = self.initialise(start_xy, start_level,
-                                self.p.surface_init_sigma if start_sigma is None else float(start_sigma))
+                                self.p.surface_init_sigma if start_sigma is None else float(start_sigma), heading_sigma)
         cloud_size = min(cloud_size, self.n)
         rec = StepRecords(n_steps, cloud_size if records else 0)
         cloud = np.random.default_rng(0).choice(self.n, cloud_size, replace=False)
