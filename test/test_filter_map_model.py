@@ -27,16 +27,13 @@ UTM = "EPSG:32632"
 
 def corridor_case(offset):
     """An L-shaped corridor 2 m wide (60 m east, then 30 m north) whose graph was drawn ``offset`` m to the side of
-    it (outside its walls); the walker goes along its middle with a heading bias of 6° and a scale of 1.08, the PDR
-    stating σθ_PDR(t1) = 5° as pednav:pdr does (the synthetic walk's own 1° would deny its 6° bias, and the map
-    model draws γ from it)."""
+    it (outside its walls); the walker goes along its middle with a heading bias of 6° and a scale of 1.08."""
     path = [(X0, Y0), (X0 + 60, Y0), (X0 + 60, Y0 + 30)]
     corridor = LineString(path).buffer(1.0, cap_style="flat", join_style="mitre")
     g = graph_from_lines([[(X0, Y0 - offset), (X0 + 60 + offset, Y0 - offset)],
                           [(X0 + 60 + offset, Y0 - offset), (X0 + 60 + offset, Y0 + 30)]], crs=UTM)
     steps, truth, _ = walk(path, scale=1.08, heading_bias=np.radians(6), heading_noise=np.radians(2),
                            rng=np.random.default_rng(4))
-    steps = replace(steps, sigma_heading=np.radians(5.0))
     ref = Reference(t=steps.t, x=truth[:, 0], y=truth[:, 1], level=np.zeros(len(truth)), crs=UTM)
     return g, steps, ref, {0.0: corridor}, path[0]
 
@@ -188,7 +185,7 @@ def test_doors_the_walkable_polygons_leave_closed_are_opened_at_the_graph_nodes(
 
 
 def test_a_good_pdr_along_a_wall_does_not_teach_the_cloud_a_heading_offset():
-    """An exact PDR (scale 1, no bias, 2° noise, σθ_PDR(t1) 5° as pednav:pdr states it) walked 0.5 m from the north
+    """An exact PDR (scale 1, no bias, 2° noise) walked 0.5 m from the north
     wall of a hall 10 m wide: the wall cuts the start cloud, and among heading offsets γ ~ U(−30°, 30°) it kills
     those steering north, so γ̂ learnt 10–20° from the wall alone and the surface filter ended 4.3 m off (seeds 1–4,
     max |γ̂| 12.5° on average; PDR only 0.06 m).  γ now starts from the PDR's stated heading uncertainty: γ̂ stays
@@ -199,7 +196,6 @@ def test_a_good_pdr_along_a_wall_does_not_teach_the_cloud_a_heading_offset():
     for seed in range(1, 5):
         steps, truth, _ = walk([(X0, Y0), (X0 + 60, Y0)], heading_noise=np.radians(2),
                                rng=np.random.default_rng(seed))
-        steps = replace(steps, sigma_heading=np.radians(5.0))
         ref = Reference(t=steps.t, x=truth[:, 0], y=truth[:, 1], level=np.zeros(len(truth)), crs=UTM)
         r = run_replay(None, g, ReplayConfig(particles=1000, seed=seed), reference=ref, start=(X0, Y0),
                        start_sigma=1.5, steps=steps, walkable={0.0: hall})

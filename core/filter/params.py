@@ -119,8 +119,13 @@ class FilterParams:
     surface_heading_offset_deg: float = param(30.0, "Surface filter: compass offset range", unit="°",
                                               check=Range(0, 90),
                                               help=("Surface filter and map model: bound of the magnetometer "
-                                                    "offset γ: drawn at the start from N(0, σθ_PDR(t1)²) clipped to "
-                                                    "±x, and within γ̄ ± x when fresh (recovery, augmented MCL)."))
+                                                    "offset γ: ±x at the start, γ̄ ± x when drawn fresh (recovery, "
+                                                    "augmented MCL)."))
+    surface_heading_offset_sigma_deg: float = param(5.0, "Surface filter: compass offset at the start", unit="°",
+                                                    check=NON_NEGATIVE,
+                                                    help=("Surface filter and map model: γ ~ N(0, σ²) at the start, "
+                                                          "clipped to the range above (σθ_PDR(t1), the heading "
+                                                          "uncertainty pednav:pdr states)."))
     # --- the replay's "map" model: surface particles with the graph as a prior (docs/filter.md) ---
     graph_prior_sigma: float = param(1.0, "Map model: distance scale to the graph", unit="m", check=POSITIVE,
                                      help=("Map model (walkable polygons and graph): particles move freely inside the"

@@ -224,12 +224,13 @@ class SurfaceParticleFilter:
 
     def initialise(self, start_xy, start_level, sigma, heading_sigma):
         """Particles N(start, σ²) inside the walkable area of the start level, step scale k¹ ~ N(1, σk) (E. 120),
-        heading offset γ ~ N(0, σθ²) with σθ = ``heading_sigma`` the PDR's stated heading uncertainty at the start
-        (σθ_PDR(t1), E. 125), clipped to ±γmax; equal weights; returns the start level.
+        heading offset γ ~ N(0, σγ²) with σγ = ``heading_sigma`` (``surface_heading_offset_sigma_deg``, 5°: the
+        heading uncertainty σθ_PDR(t1) pednav:pdr states), clipped to ±γmax; equal weights; returns the start level.
 
-        γ is drawn from what the PDR states, not from U(−γmax, γmax): a wider prior lets the walls pick the γ that
-        steers a cloud started off the walker's line back between them, and a good PDR is then followed with a
-        wrong γ̂ (simulated walks with PDR heading errors of 1–4°: γ̂ 10–20°, the map model worse than PDR only).
+        γ is drawn from the PDR's heading uncertainty, not from U(−γmax, γmax): a wider prior lets the walls pick
+        the γ that steers a cloud started off the walker's line back between them, and a good PDR is then followed
+        with a wrong γ̂ (simulated walks with PDR heading errors of 1–4°: γ̂ 10–20°, the map model worse than PDR
+        only).
         A larger offset is found by :meth:`refresh_motion` (fresh γ within γ̄ ± γmax when the evidence drops)."""
         p, n = self.p, self.n
         sx, sy = float(start_xy[0]), float(start_xy[1])
@@ -363,10 +364,9 @@ class SurfaceParticleFilter:
         heading = np.asarray(steps.heading, dtype=float)
         change = np.nan_to_num(np.asarray(steps.level_change, dtype=float), nan=0.0)
         fix_at = gnss.at_steps(t) if gnss is not None else np.full(n_steps, -1)
-        heading_sigma = steps.sigma_heading if self.p.sigma_heading_drift_deg < 0 else \
-            np.radians(self.p.sigma_heading_drift_deg)  # σθ_PDR(t1), as the graph filter's E. 125
         level = self.initialise(start_xy, start_level,
-                                self.p.surface_init_sigma if start_sigma is None else float(start_sigma), heading_sigma)
+                                self.p.surface_init_sigma if start_sigma is None else float(start_sigma),
+                                np.radians(self.p.surface_heading_offset_sigma_deg))
         cloud_size = min(cloud_size, self.n)
         rec = StepRecords(n_steps, cloud_size if records else 0)
         cloud = np.random.default_rng(0).choice(self.n, cloud_size, replace=False)
