@@ -229,7 +229,7 @@ class SurfaceParticleFilter:
 
         γ is drawn from the PDR's heading uncertainty, not from U(−γmax, γmax): a wider prior lets the walls pick
         the γ that steers a cloud started off the walker's line back between them, and a good PDR is then followed
-        with a wrong γ̂ (simulated walks with PDR heading errors of 1–4°: γ̂ 10–20°, the map model worse than PDR
+        with a wrong γ̂ (simulated walks with PDR heading errors of 1–9°: γ̂ 10–20°, the map model worse than PDR
         only).
         A larger offset is found by :meth:`refresh_motion` (fresh γ within γ̄ ± γmax when the evidence drops)."""
         p, n = self.p, self.n
