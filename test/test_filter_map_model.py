@@ -181,3 +181,25 @@ def test_doors_the_walkable_polygons_leave_closed_are_opened_at_the_graph_nodes(
                    steps=steps, walkable={0.0: shapely.union_all(rooms)})
     assert r.filtered["recovered"].sum() == 0 and r.surface["recovered"].sum() == 0
     assert r.stats["graph"]["mean"] < 1.0 and r.stats["surface"]["mean"] < 1.0
+
+
+
+def test_a_good_pdr_along_a_wall_does_not_teach_the_cloud_a_heading_offset():
+    """An exact PDR (scale 1, no bias, 2° noise) walked 0.5 m from the north
+    wall of a hall 10 m wide: the wall cuts the start cloud, and among heading offsets γ ~ U(−30°, 30°) it kills
+    those steering north, so γ̂ learnt 10–20° from the wall alone and the surface filter ended 4.3 m off (seeds 1–4,
+    max |γ̂| 12.5° on average; PDR only 0.06 m).  γ now starts from the PDR's stated heading uncertainty: γ̂ stays
+    within a few degrees, the surface filter 2.7 m (the wall still cuts the cloud's position)."""
+    hall = shapely.box(X0 - 1, Y0 - 9.5, X0 + 61, Y0 + 0.5)
+    g = graph_from_lines([[(X0, Y0 - 4.5), (X0 + 60, Y0 - 4.5)]], crs=UTM)
+    offsets, surface = [], []
+    for seed in range(1, 5):
+        steps, truth, _ = walk([(X0, Y0), (X0 + 60, Y0)], heading_noise=np.radians(2),
+                               rng=np.random.default_rng(seed))
+        ref = Reference(t=steps.t, x=truth[:, 0], y=truth[:, 1], level=np.zeros(len(truth)), crs=UTM)
+        r = run_replay(None, g, ReplayConfig(particles=1000, seed=seed), reference=ref, start=(X0, Y0),
+                       start_sigma=1.5, steps=steps, walkable={0.0: hall})
+        offsets.append(np.degrees(np.abs(r.filtered["heading_offset"])).max())
+        surface.append(r.stats["surface"]["mean"])
+    assert np.mean(offsets) < 6.0 and max(offsets) < 10.0, offsets
+    assert np.mean(surface) < 3.5, surface

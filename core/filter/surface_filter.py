@@ -12,7 +12,7 @@ Wall tests are vectorised: one STRtree query of all step segments against
 the wall segments of the level.
 """
 
-from collections import defaultdict, deque
+from collections import defaultdict
 
 import numpy as np
 import shapely
@@ -27,6 +27,7 @@ from ..levels import parse_levels
 from ..log import get_logger
 from ..progress import no_progress
 from .common import StepRecords, count_hypotheses, normalise_log, snap_level_change, systematic_resample
+from .graph_filter import EvidenceMonitor
 
 LOG = get_logger("filter")
 
@@ -231,26 +232,36 @@ class SurfaceParticleFilter:
             ll -= 0.5 * ((x1 - fix[0]) ** 2 + (y1 - fix[1]) ** 2) / fix[2] ** 2
         return ll
 
-    def initialise(self, start_xy, start_level, sigma):
+    def initialise(self, start_xy, start_level, sigma, heading_sigma):
         """Particles N(start, σ²) inside the walkable area of the start level, step scale k¹ ~ N(1, σk) (E. 120),
-        heading offset γ ~ U(−γmax, γmax), equal weights; returns the start level."""
+        heading offset γ ~ N(0, σγ²) with σγ = ``heading_sigma`` (``surface_heading_offset_sigma_deg``, 5°: the
+        heading uncertainty σθ_PDR(t1) pednav:pdr states), clipped to ±γmax; equal weights; returns the start level.
+
+        γ is drawn from the PDR's heading uncertainty, not from U(−γmax, γmax): a wider prior lets the walls pick
+        the γ that steers a cloud started off the walker's line back between them, and a good PDR is then followed
+        with a wrong γ̂ (simulated walks with PDR heading errors of 1–9°: γ̂ 10–20°, the map model worse than PDR
+        only).
+        A larger offset is found by :meth:`refresh_motion` (fresh γ within γ̄ ± γmax when the evidence drops)."""
         p, n = self.p, self.n
         sx, sy = float(start_xy[0]), float(start_xy[1])
         level = self._level_of(sx, sy, start_level)
         self.x, self.y, self.level = np.zeros(n), np.zeros(n), np.zeros(n)
         self._spread(sx, sy, sigma, level, np.arange(n))
         self.k, self.gamma = np.zeros(n), np.zeros(n)
-        self._fresh_motion(np.arange(n), 0.0)
+        self._fresh_motion(np.arange(n), 0.0, heading_sigma)
         self.logw = np.full(n, -np.log(n))
-        self.w_slow = self.w_fast = None  # augmented MCL: averages of the step evidence (refresh_motion)
-        self.history = deque(maxlen=max(int(p.lost_window), 1))  # log step evidence since the last recovery
+        self.monitor = EvidenceMonitor(p)  # the lost-window test and the w_fast / w_slow averages, as the graph filter
         return level
 
-    def _fresh_motion(self, idx, gamma_centre):
-        """k ~ N(1, σk) (E. 120) and γ ~ U(centre − γmax, centre + γmax) for the particles ``idx``."""
+    def _fresh_motion(self, idx, gamma_centre, gamma_sigma=None):
+        """k ~ N(1, σk) (E. 120) and γ ~ U(centre − γmax, centre + γmax) for the particles ``idx``; with
+        ``gamma_sigma``, γ ~ N(centre, gamma_sigma²) clipped to that range."""
         p, m = self.p, len(idx)
+        bound = np.radians(p.surface_heading_offset_deg)
         self.k[idx] = np.clip(1.0 + p.sigma_k_init * self.rng.standard_normal(m), p.k_min, p.k_max)
-        self.gamma[idx] = gamma_centre + np.radians(p.surface_heading_offset_deg) * (2.0 * self.rng.random(m) - 1.0)
+        offset = bound * (2.0 * self.rng.random(m) - 1.0) if gamma_sigma is None else \
+            np.clip(float(gamma_sigma) * self.rng.standard_normal(m), -bound, bound)
+        self.gamma[idx] = gamma_centre + offset
 
     def predict(self, length, heading, level_change):
         """One PDR step (E. 114): k and γ random walks, x ← x + (k·s + n_s)·(sin, cos)(θ_PDR − γ + n_θ), the level
@@ -287,42 +298,34 @@ class SurfaceParticleFilter:
         return float(w_before @ np.exp(ll))
 
     def recover(self, last, level_change, evidence, fix):
-        """A full re-spread when no particle is left with a weight (those alive hit a wall, and the ones killed
-        earlier, weight 0 until the next resampling, cannot count, even where they now walk without crossing one)
-        or when the cloud is lost: the geometric mean of its step evidence over ``lost_window`` steps below
-        ``lost_likelihood`` (as the graph filter).  Around the GNSS fix ``fix`` (x, y, σ) when this step has one,
-        else around the last estimate ``last`` (x, y, level) within ``recovery_radius``, on the level this step's
-        barometric change leads to; fresh k and γ (those of the lost cloud failed).  Returns whether it did."""
+        """A full re-spread when the :class:`~pednav.core.filter.graph_filter.EvidenceMonitor` (the graph filter's)
+        says the cloud is lost: no particle is left with a weight (those alive hit a wall, and the ones killed
+        earlier, weight 0 until the next resampling, cannot count, even where they now walk without crossing one),
+        or the geometric mean of its step evidence over ``lost_window`` steps is below ``lost_likelihood``.  Around
+        the GNSS fix ``fix`` (x, y, σ) when this step has one, else around the last estimate ``last`` (x, y, level)
+        within ``recovery_radius``, on the level this step's barometric change leads to; fresh k and γ (those of
+        the lost cloud failed).  Returns whether it did."""
         p = self.p
-        self.history.append(np.log(evidence) if evidence > 0 else -np.inf)
-        lost = len(self.history) == self.history.maxlen and p.lost_likelihood > 0 and \
-            float(np.mean(self.history)) < np.log(p.lost_likelihood)
-        if np.isfinite(self.logw).any() and not lost:
+        alive = 0.0 if np.isfinite(self.logw).any() else -np.inf  # the best particle's log likelihood, as to vanish
+        if not self.monitor.lost(np.log(evidence) if evidence > 0 else -np.inf, alive):
             return False
-        self.history.clear()
         level = float(snap_level_change(np.array([last[2]]), level_change, self.level_values)[0])
         x, y, sigma = (fix[0], fix[1], fix[2]) if fix is not None else (last[0], last[1], p.recovery_radius / 2.0)
         self._spread(x, y, sigma, level, np.arange(self.n))
         self._fresh_motion(np.arange(self.n), float(np.mean(self.gamma)))
         self.logw = np.full(self.n, -np.log(self.n))
-        self.w_slow = self.w_fast = None
         return True
 
-    def refresh_motion(self, evidence):
-        """Augmented MCL on the motion parameters (Thrun et al., Probabilistic Robotics §8.3.5): w_fast and w_slow,
-        the short- and long-term averages of the step evidence Σω·L (``recovery_fast``, ``recovery_slow``); when
-        w_fast falls below w_slow, a Binomial(Np, 1 − w_fast/w_slow) number of particles draw a fresh step scale
-        k ~ N(1, σk) and heading offset γ ~ γ̄ ± γmax (γ̄ the cloud's mean), where they are.  Walls kill the
-        particles whose step vector is wrong; when the PDR heading's error changes (a magnetic disturbance, gyro
-        drift) the whole cloud's γ is wrong, and the walls then select short steps (a particle's drift into the
-        wall per step is k·s·sin ε), so k collapses and the cloud lags along every corridor: fresh (k, γ) lets the
-        particles whose motion fits take over.  Returns their number."""
-        p = self.p
-        if self.w_slow is None:
-            self.w_slow = self.w_fast = evidence
-        self.w_slow += p.recovery_slow * (evidence - self.w_slow)
-        self.w_fast += p.recovery_fast * (evidence - self.w_fast)
-        share = 0.0 if self.w_slow <= 0 else 1.0 - self.w_fast / self.w_slow
+    def refresh_motion(self, recovered):
+        """Augmented MCL on the motion parameters (Thrun et al., Probabilistic Robotics §8.3.5): the monitor's
+        w_fast and w_slow, the short- and long-term averages of the step evidence Σω·L (``recovery_fast``,
+        ``recovery_slow``); when w_fast falls below w_slow, a Binomial(Np, 1 − w_fast/w_slow) number of particles
+        draw a fresh step scale k ~ N(1, σk) and heading offset γ ~ γ̄ ± γmax (γ̄ the cloud's mean), where they are.
+        Walls kill the particles whose step vector is wrong; when the PDR heading's error changes (a magnetic
+        disturbance, gyro drift) the whole cloud's γ is wrong, and the walls then select short steps (a particle's
+        drift into the wall per step is k·s·sin ε), so k collapses and the cloud lags along every corridor: fresh
+        (k, γ) lets the particles whose motion fits take over.  Returns their number (0 on a step that recovered)."""
+        share = self.monitor.injection_share(recovered)
         count = int(self.rng.binomial(self.n, min(share, 1.0))) if share > 0 else 0
         if count:
             self._fresh_motion(self.rng.choice(self.n, count, replace=False), float(np.mean(self.gamma)))
@@ -372,7 +375,8 @@ class SurfaceParticleFilter:
         change = np.nan_to_num(np.asarray(steps.level_change, dtype=float), nan=0.0)
         fix_at = gnss.at_steps(t) if gnss is not None else np.full(n_steps, -1)
         level = self.initialise(start_xy, start_level,
-                                self.p.surface_init_sigma if start_sigma is None else float(start_sigma))
+                                self.p.surface_init_sigma if start_sigma is None else float(start_sigma),
+                                np.radians(self.p.surface_heading_offset_sigma_deg))
         cloud_size = min(cloud_size, self.n)
         rec = StepRecords(n_steps, cloud_size if records else 0)
         cloud = np.random.default_rng(0).choice(self.n, cloud_size, replace=False)
@@ -394,7 +398,7 @@ class SurfaceParticleFilter:
                 rec.set(i, likelihood=0.0 if recovered else evidence, observations=len(observations), gnss_fix=fi)
                 self._record_details(rec, i, w, estimate, cloud)
             rec.set(i, resampled=self.resample(w, neff))
-            refreshed = 0 if recovered else self.refresh_motion(evidence)
+            refreshed = self.refresh_motion(recovered)
             if records:
                 rec.set(i, injected=self.n if recovered else refreshed)
             last = (mx, my, lvl)
