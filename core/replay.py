@@ -215,20 +215,6 @@ def levels_on_map(steps, graph, start_level):
                                                          levels_from="map floor elevations"))
 
 
-def door_openings(graph):
-    """(xy, level, is_door) of the graph's nodes, ``is_door`` where edges of two scenes or a change of level meet
-    (doors, building entrances, stair and lift ends): the walkable polygons are opened there and where a node lies
-    outside them (:func:`~pednav.core.filter.surface_filter.with_openings`), not at every node, so that a map of
-    one hall (the Microsoft mall) is walkable as drawn whichever graph of it is given."""
-    order = np.argsort(graph.node_id)
-    ends = order[np.searchsorted(graph.node_id, np.concatenate([graph.edge_a, graph.edge_b]), sorter=order)]
-    scene = np.unique(np.concatenate([graph.edge_scene, graph.edge_scene]).astype(str), return_inverse=True)[1]
-    pairs = np.unique(ends * (scene.max() + 1) + scene) // (scene.max() + 1)
-    is_door = np.bincount(pairs, minlength=len(graph.node_id)) >= 2
-    is_door[ends[np.tile(graph.edge_level_from != graph.edge_level_to, 2)]] = True
-    return graph.node_xy, graph.node_level, is_door
-
-
 def run_replay(trace, graph, config=None, reference=None, start=None, observer=None, walkable=None,
                progress=None, steps=None, start_sigma=None, start_time=None, crs=None, start_level=None):
     """Replay ``trace`` on ``graph`` (a :class:`~pednav.core.graphs.navgraph.NavGraph`, or None: the PDR baseline
@@ -264,7 +250,7 @@ def run_replay(trace, graph, config=None, reference=None, start=None, observer=N
     stated_sigma = begin.sigma if np.isfinite(begin.sigma) else None  # START_SIGMA or the GNSS fix's accuracy
     has_surface = walkable is not None
     rec, cloud_xy, cloud_w, levels = None, None, None, np.zeros(0)
-    openings = door_openings(graph) if graph is not None else None  # the doors of the map
+    openings = (graph.node_xy, graph.node_level) if graph is not None else None  # the doors of the map
     surfaces = walkable_by_level(walkable, crs, openings) if has_surface else None
     if graph is not None:
         arrays = GraphArrays.of(graph)

@@ -67,23 +67,16 @@ def _valid_polygons(geometry):
 DOOR_RADIUS = 0.75  # m: half the thickest wall a door of the map may cross (a disc at each graph node, see below)
 
 
-GAP_TOLERANCE = 0.02  # m: a node farther out of the walkable polygons is in a wall gap (mesh nodes: up to 4 mm)
-
-
-def with_openings(area, points, radius=DOOR_RADIUS, doors=None):
-    """``area`` with a disc of ``radius`` at each of ``points`` ((n, 2) array) that the area does not hold whole;
-    with ``doors`` (a mask of the points) only at the doors and at points beyond ``GAP_TOLERANCE`` outside it.
+def with_openings(area, points, radius=DOOR_RADIUS):
+    """``area`` with a disc of ``radius`` at each of ``points`` ((n, 2) array) that the area does not hold whole.
 
     The graph's nodes are where its edges pass from one scene to the next (doors, building entrances, stair
     ends); scenes drawn as rooms with the wall between them leave the door closed in their union, and the
     walker's true path then crosses a "wall" at every door (the sample campus: 7 times per walk), killing the
     particles that follow it."""
-    points = np.asarray(points, dtype=float).reshape(-1, 2)
-    if doors is not None:
-        points = points[np.asarray(doors, dtype=bool) | ~shapely.dwithin(area, shapely.points(points), GAP_TOLERANCE)]
     if not len(points):
         return area
-    discs = shapely.buffer(shapely.points(points), radius)
+    discs = shapely.buffer(shapely.points(np.asarray(points, dtype=float)), radius)
     shapely.prepare(area)
     gaps = discs[~shapely.contains(area, discs)]
     return shapely.union_all([area, *gaps]) if len(gaps) else area
@@ -92,8 +85,8 @@ def with_openings(area, points, radius=DOOR_RADIUS, doors=None):
 def walkable_by_level(walkable, crs, openings=None):
     """{level: _Level} from a dict level → geometry, (geometry, level) pairs, or a FeatureSet with ``level``.
     Invalid (e.g. self-intersecting) polygons are repaired and features without a polygon skipped, both
-    logged with their ids.  ``openings`` ((n, 2) xy, (n,) levels[, (n,) door mask]: the graph's nodes,
-    :func:`~pednav.core.replay.door_openings`) open the doors the polygons leave closed (:func:`with_openings`)."""
+    logged with their ids.  ``openings`` ((n, 2) xy, (n,) levels: the graph's nodes) open the doors the
+    polygons leave closed (:func:`with_openings`)."""
     parts = defaultdict(list)
     repaired, skipped = [], []
 
@@ -136,10 +129,7 @@ def walkable_by_level(walkable, crs, openings=None):
     areas = {lv: shapely.make_valid(shapely.union_all(gs)) for lv, gs in parts.items()}
     if openings is not None:
         xy, node_level = np.asarray(openings[0], dtype=float), np.asarray(openings[1], dtype=float)
-        doors = np.asarray(openings[2], dtype=bool) if len(openings) > 2 else None
-        on = {lv: np.abs(node_level - lv) < 0.25 for lv in areas}
-        areas = {lv: with_openings(area, xy[on[lv]], doors=None if doors is None else doors[on[lv]])
-                 for lv, area in areas.items()}
+        areas = {lv: with_openings(area, xy[np.abs(node_level - lv) < 0.25]) for lv, area in areas.items()}
     return {lv: _Level(area) for lv, area in areas.items()}
 
 
