@@ -151,9 +151,8 @@ def _edge_turns(graph, rows, corner_angle, arm=CORNER_ARM, step=CORNER_STEP):
     chords to the points ``arm`` m before and after (clipped at the edge's ends; points within ``MIN_CHORD``
     of an end are left to :func:`_junction_turns`); the sharpest point of each run turning by more than
     ``corner_angle`` (less than a way back) is a corner, its arms the chords before the bend's first point and
-    after its last.  Chords, not the
-    polyline's own segments: a skeleton's centreline zigzags every few decimetres and a smooth bend of a hall
-    turns over metres."""
+    after its last.  Chords, not the polyline's own segments: a skeleton's centreline zigzags every few
+    decimetres and a smooth bend of a hall turns over metres."""
     found = []
     for j in rows:
         line = graph.edge_geometry[j]

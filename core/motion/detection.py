@@ -425,8 +425,9 @@ class POIMeasurement(PositionObservation):
         near = np.exp(-0.5 * ((x[:, None] - pts[:, 0]) ** 2 + (y[:, None] - pts[:, 1]) ** 2) / self.sigma ** 2)
         if np.isfinite(self.level):
             near[np.abs(lv - self.level) >= 0.5] = 0.0
+        nearest = near.max(axis=1)  # the Gaussian term of the nearest point
         w, _ = normalise_log(flt.logw.astype(float))
-        consistency = float(w @ near.max(axis=1))
+        consistency = float(w @ nearest)
         if self.row is not None:
             self.row["consistency"] = consistency
         if consistency < self.min_consistency:
@@ -434,7 +435,7 @@ class POIMeasurement(PositionObservation):
                 self.row.update(accepted=False, reason=f"consistency {consistency:.3f} < {self.min_consistency:g} near "
                                                        "its POIs: it disagrees with the cloud")
             return False
-        w = w * (self.floor + near.max(axis=1))
+        w = w * (self.floor + nearest)
         w /= w.sum()
         count = int(flt.rng.binomial(flt.n, self.share * (1.0 - consistency)))
         if count == 0:

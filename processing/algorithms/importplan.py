@@ -171,15 +171,14 @@ class ImportPlan(PedNavAlgorithm):
         """(FeatureSet, names for its storey) of one INPUT entry: a GeoJSON file whose features carry a crs link
         read as plain JSON (``read_feature_crs_geojson``), any other layer through QGIS; named INPUT when
         ``alone``, else INPUT (its name)."""
-        if self.read_as_file(self.INPUT, entry):
-            fs = read_feature_crs_geojson(entry)
-            if fs is not None:
-                fs.name = self.INPUT if alone else f"{self.INPUT} ({fs.name})"
-                feedback.pushInfo(f"{entry}: read as plain JSON (its features carry their own crs link, which GDAL "
-                                  "would try to fetch)")
-                check_coordinates_fit(CRS.from_user_input(fs.crs), shapely.total_bounds(
-                    [f.geometry for f in fs if f.geometry is not None and not f.geometry.is_empty]), fs.name)
-                return fs, (Path(entry).stem,)
+        fs = read_feature_crs_geojson(entry) if isinstance(entry, str) else None  # None: not such a file
+        if fs is not None:
+            fs.name = self.INPUT if alone else f"{self.INPUT} ({fs.name})"
+            feedback.pushInfo(f"{entry}: read as plain JSON (its features carry their own crs link, which GDAL "
+                              "would try to fetch)")
+            check_coordinates_fit(CRS.from_user_input(fs.crs), shapely.total_bounds(
+                [f.geometry for f in fs if f.geometry is not None and not f.geometry.is_empty]), fs.name)
+            return fs, (Path(entry).stem,)
         layers = self.parameterAsLayerList(dict(parameters, **{self.INPUT: [entry]}), self.INPUT, context)
         if not layers:
             raise InputError(f"cannot open '{entry}' as a vector layer", field=self.INPUT)
